@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(arcbench VERSION 0.1.0 DESCRIPTION "Arclength of parametric cubics on CPU and Vulkan, against 50-digit references" LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(ARCBENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ARCBENCH_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
+option(ARCBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings per target, through this interface library (not global flags).
+add_library(arcbench_warnings INTERFACE)
+target_compile_options(arcbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-maybe-uninitialized)
+if(ARCBENCH_SANITIZE)
+  target_compile_options(arcbench_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(arcbench_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(cpu)
+add_subdirectory(experiments)
+
+if(ARCBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installable package: find_package(arcbench) gives arcbench::cpu.
+install(EXPORT arcbenchTargets NAMESPACE arcbench:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arcbench)
+configure_package_config_file(cmake/arcbenchConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/arcbenchConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arcbench)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/arcbenchConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/arcbenchConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/arcbenchConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/arcbench)

@@ -1,0 +1,25 @@
+# arcbench::cpu: curves, bases, splines, quadrature, arclength, inversion, kinetic control,
+# the batch engine and the 50-digit references.
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED)
+
+add_library(arcbench_cpu
+  src/curve_file.cpp
+  src/reference.cpp
+)
+add_library(arcbench::cpu ALIAS arcbench_cpu)
+set_target_properties(arcbench_cpu PROPERTIES EXPORT_NAME cpu OUTPUT_NAME arcbench_cpu)
+target_include_directories(arcbench_cpu PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(arcbench_cpu PUBLIC cxx_std_20)
+# The contraction policy (cubic.hpp): no fused multiply-adds, anywhere, so that CPU scalar, CPU
+# batch and GPU results can be compared bit for bit.  PUBLIC: the templates compile in the user's
+# translation units too.
+target_compile_options(arcbench_cpu PUBLIC -ffp-contract=off)
+target_link_libraries(arcbench_cpu PUBLIC Boost::headers OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:arcbench_warnings>)
+
+install(TARGETS arcbench_cpu EXPORT arcbenchTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,207 @@
+// arclength.hpp: the length of a cubic segment and of a spline, by every method arcbench studies.
+//
+//   s(u) = int_{u0}^{u} |Q'(v)| dv = int_{u0}^{u} sqrt(A v^4 + B v^3 + C v^2 + D v + E) dv
+//                                                          (seed, "Arclength computation")
+// Methods:
+//   simpson           composite Simpson on |Q'(u)| from the derivative (simpson.hpp)
+//   simpson_quartic   composite Simpson on the seed's sqrt(quartic), clamped at 0 (the expanded
+//                     quartic can round below zero near a cusp; sqrt of that would be NaN)
+//   gauss             adaptive Gauss-Kronrod (7, 15), split at the speed minima
+//                     (adaptive_gauss_kronrod.hpp, speed_minima.hpp)
+//   chord             chord sum; chord_richardson, its extrapolation (chord_sum.hpp)
+// The 50-digit reference is in reference.hpp.
+//
+// Scaling: before measuring, each segment is multiplied by 2^-e so that its largest coefficient
+// is in [1/2, 1), and the length is multiplied back by 2^e.  Both are exact, so results are the
+// same bits as without scaling whenever nothing over- or underflows, and curves near 1e300 or
+// 1e-300 are measured as accurately as unit ones (|Q'|^2 would overflow or underflow otherwise).
+// The constant term p0 is dropped first (length does not depend on position): the chord sum then
+// works on differences of points near the origin, which are more accurate than those of a curve
+// far from it.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arcbench/adaptive_gauss_kronrod.hpp"
+#include "arcbench/chord_sum.hpp"
+#include "arcbench/simpson.hpp"
+#include "arcbench/speed_minima.hpp"
+#include "arcbench/spline.hpp"
+
+namespace arcbench {
+
+enum class arclength_method { simpson, simpson_quartic, gauss, chord, chord_richardson };
+
+inline std::string_view to_string(arclength_method m) {
+    switch (m) {
+        case arclength_method::simpson: return "simpson";
+        case arclength_method::simpson_quartic: return "simpson-quartic";
+        case arclength_method::gauss: return "gauss";
+        case arclength_method::chord: return "chord";
+        default: return "chord-richardson";
+    }
+}
+
+// Throws std::invalid_argument naming the unknown method.
+inline arclength_method parse_arclength_method(std::string_view s) {
+    for (auto m : {arclength_method::simpson, arclength_method::simpson_quartic, arclength_method::gauss,
+                   arclength_method::chord, arclength_method::chord_richardson})
+        if (s == to_string(m)) return m;
+    throw std::invalid_argument("unknown arclength method '" + std::string(s) +
+                                "' (expected simpson, simpson-quartic, gauss, chord or chord-richardson)");
+}
+
+// Defaults: n = 64 intervals (Simpson's error at n = 64 is below 1e-8 relative on the smooth
+// random set, see experiments/default.toml); relative tolerance 1e-12 for gauss.
+template <class Real>
+struct arclength_options {
+    arclength_method method = arclength_method::gauss;
+    int n = 64;
+    tolerance<Real> tol{Real(1e-12), Real(0)};
+    int max_depth = default_max_depth;
+};
+
+// The power of two 2^e with the largest coefficient of c in [2^(e-1), 2^e); 0 for a point.
+template <class Real, int Dim>
+int scale_exponent(const cubic<Real, Dim>& c) {
+    using std::abs;
+    using std::frexp;
+    Real m(0);
+    for (int k = 1; k < 4; ++k)
+        for (int i = 0; i < Dim; ++i) m = std::max(m, Real(abs(c.p[k][i])));
+    if (m == Real(0) || !(m == m)) return 0;
+    int e = 0;
+    frexp(m, &e);
+    return e;
+}
+
+// Length of c between a and b (0 <= a <= b <= 1).
+template <class Real, int Dim>
+quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real& a, const Real& b,
+                                          const arclength_options<Real>& opt) {
+    using std::ldexp;
+    using std::sqrt;
+    quadrature_result<Real> r;
+    if (opt.method == arclength_method::gauss) r.status = quadrature_status::converged;
+    if (c.is_point() || !(b > a)) {
+        // Exactly zero, with the work a method would report on a general curve left at zero.
+        return r;
+    }
+    const int e = scale_exponent(c);
+    cubic<Real, Dim> s = c.scaled(ldexp(Real(1), -e));
+    s.p[0] = vec<Real, Dim>{};
+    switch (opt.method) {
+        case arclength_method::simpson:
+            r = simpson([&](const Real& u) { return s.speed(u); }, a, b, opt.n);
+            break;
+        case arclength_method::simpson_quartic: {
+            const auto q = s.quartic();
+            r = simpson(
+                [&](const Real& u) {
+                    const Real v = q(u);
+                    return v > Real(0) ? Real(sqrt(v)) : Real(0);
+                },
+                a, b, opt.n);
+            break;
+        }
+        case arclength_method::gauss: {
+            std::array<Real, 2> breaks{};
+            const int nb = speed_minima(s, a, b, breaks);
+            tolerance<Real> t{opt.tol.relative, ldexp(opt.tol.absolute, -e)};
+            r = adaptive_gauss_kronrod([&](const Real& u) { return s.speed(u); }, a, b, t, breaks.data(), nb,
+                                       opt.max_depth);
+            break;
+        }
+        case arclength_method::chord:
+        case arclength_method::chord_richardson:
+            r = chord_sum(s, a, b, opt.n, opt.method == arclength_method::chord_richardson);
+            break;
+    }
+    r.value = ldexp(r.value, e);
+    r.error_estimate = ldexp(r.error_estimate, e);
+    return r;
+}
+
+template <class Real, int Dim>
+quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const arclength_options<Real>& opt) {
+    return segment_arclength(c, Real(0), Real(1), opt);
+}
+
+// Per-segment lengths and the cumulative table of a spline:
+//   cumulative[0] = 0,  cumulative[i+1] = cumulative[i] + length of segment i,  total = cumulative[n].
+template <class Real>
+struct arclength_table {
+    std::vector<quadrature_result<Real>> segments;
+    std::vector<Real> cumulative;
+    Real total{0};
+    Real error_estimate{0};
+    std::size_t evaluations = 0;
+    std::size_t subdivisions = 0;
+    quadrature_status status = quadrature_status::not_adaptive;
+};
+
+// A relative tolerance applies to each segment (the errors then add to at most rel * total); an
+// absolute one is shared equally among the segments.
+template <class Real, int Dim>
+arclength_options<Real> per_segment_options(const spline<Real, Dim>& sp, arclength_options<Real> opt) {
+    if (!sp.segments.empty()) opt.tol.absolute /= Real(sp.segments.size());
+    return opt;
+}
+
+template <class Real, int Dim>
+arclength_table<Real> spline_arclength(const spline<Real, Dim>& sp, const arclength_options<Real>& options) {
+    const auto opt = per_segment_options(sp, options);
+    arclength_table<Real> t;
+    t.segments.reserve(sp.size());
+    t.cumulative.reserve(sp.size() + 1);
+    t.cumulative.push_back(Real(0));
+    compensated_sum<Real> total, err;
+    t.status = opt.method == arclength_method::gauss ? quadrature_status::converged : quadrature_status::not_adaptive;
+    for (const auto& seg : sp.segments) {
+        auto r = segment_arclength(seg, opt);
+        total.add(r.value);
+        err.add(r.error_estimate);
+        t.cumulative.push_back(total.value());
+        t.evaluations += r.evaluations;
+        t.subdivisions += r.subdivisions;
+        if (r.status != quadrature_status::converged && r.status != quadrature_status::not_adaptive) t.status = r.status;
+        t.segments.push_back(r);
+    }
+    t.total = total.value();
+    t.error_estimate = err.value();
+    return t;
+}
+
+// s(U0, U1), the length between two global parameters, 0 <= U0 <= U1 <= n: whole segments come
+// from the table, the partial ends are integrated with the same method.
+template <class Real, int Dim>
+quadrature_result<Real> partial_arclength(const spline<Real, Dim>& sp, const arclength_table<Real>& table,
+                                          const Real& U0, const Real& U1, const arclength_options<Real>& options) {
+    if (!(U0 <= U1)) throw std::invalid_argument("partial arclength needs U0 <= U1");
+    const auto opt = per_segment_options(sp, options);
+    const auto p0 = locate(U0, sp.size()), p1 = locate(U1, sp.size());
+    quadrature_result<Real> r;
+    r.status = opt.method == arclength_method::gauss ? quadrature_status::converged : quadrature_status::not_adaptive;
+    auto add = [&](const quadrature_result<Real>& q) {
+        r.value += q.value;
+        r.error_estimate += q.error_estimate;
+        r.evaluations += q.evaluations;
+        r.subdivisions += q.subdivisions;
+    };
+    if (p0.segment == p1.segment) {
+        add(segment_arclength(sp.segments[p0.segment], p0.u, p1.u, opt));
+        return r;
+    }
+    add(segment_arclength(sp.segments[p0.segment], p0.u, Real(1), opt));
+    r.value += table.cumulative[p1.segment] - table.cumulative[p0.segment + 1];
+    for (std::size_t i = p0.segment + 1; i < p1.segment; ++i) r.error_estimate += table.segments[i].error_estimate;
+    add(segment_arclength(sp.segments[p1.segment], Real(0), p1.u, opt));
+    return r;
+}
+
+}  // namespace arcbench

@@ -1,0 +1,116 @@
+// cubic.hpp: one cubic segment in the power basis, and what can be measured on it pointwise.
+//
+//   Q(u) = p0 + p1 u + p2 u^2 + p3 u^3,   0 <= u <= 1                       (seed, "Cubic bases")
+//   Q'(u) = p1 + 2 p2 u + 3 p3 u^2,  Q''(u) = 2 p2 + 6 p3 u,  Q'''(u) = 6 p3
+//
+// The speed is |Q'(u)|, and its square is the quartic of the seed, "Integration of arclength":
+// writing the seed's x(u) = a u^3 + b u^2 + c u + d per coordinate (so a = p3, b = p2, c = p1),
+//
+//   |Q'(u)|^2 = A u^4 + B u^3 + C u^2 + D u + E,
+//   A = 9 a.a,  B = 12 a.b,  C = 6 a.c + 4 b.b,  D = 4 b.c,  E = c.c.
+//
+// Floating-point contraction policy (all of arcbench): the library is compiled with
+// -ffp-contract=off, so a*b+c is two roundings everywhere, on every compiler and in the shaders
+// (which mark their arithmetic `precise`).  That makes the CPU scalar code, the CPU batch engine
+// and the GPU produce the same bits on the same inputs; fused multiply-adds would be slightly
+// more accurate but would make those comparisons depend on the compiler's whims.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "arcbench/vec.hpp"
+
+namespace arcbench {
+
+// Position and derivatives at one parameter value; unused orders are left zero.
+template <class Real, int Dim>
+struct jet {
+    vec<Real, Dim> position;
+    vec<Real, Dim> first;   // Q'(u)
+    vec<Real, Dim> second;  // Q''(u)
+    vec<Real, Dim> third;   // Q'''(u)
+
+    const vec<Real, Dim>& derivative(int order) const {
+        switch (order) {
+            case 0: return position;
+            case 1: return first;
+            case 2: return second;
+            default: return third;
+        }
+    }
+};
+
+// Coefficients of |Q'(u)|^2 = A u^4 + B u^3 + C u^2 + D u + E.
+template <class Real>
+struct speed_quartic {
+    Real A{}, B{}, C{}, D{}, E{};
+
+    // Horner's rule.  The expanded form cancels near a zero of the speed (its value is a
+    // difference of terms of size |Q'|^2 at nearby u); arclength_test measures the loss.
+    Real operator()(const Real& u) const { return (((A * u + B) * u + C) * u + D) * u + E; }
+    // d/du (|Q'|^2) = 4A u^3 + 3B u^2 + 2C u + D.
+    Real derivative(const Real& u) const { return ((Real(4) * A * u + Real(3) * B) * u + Real(2) * C) * u + D; }
+};
+
+template <class Real, int Dim>
+struct cubic {
+    using real_type = Real;
+    using point = vec<Real, Dim>;
+    static constexpr int dimension = Dim;
+
+    // Power-basis coefficients: p[k] multiplies u^k.
+    std::array<point, 4> p{};
+
+    // Q and its derivatives up to `order` (0..3) at u, all by Horner's rule.
+    jet<Real, Dim> evaluate(const Real& u, int order = 3) const {
+        jet<Real, Dim> j;
+        j.position = p[0] + u * (p[1] + u * (p[2] + u * p[3]));
+        if (order >= 1) j.first = p[1] + u * (Real(2) * p[2] + u * (Real(3) * p[3]));
+        if (order >= 2) j.second = Real(2) * p[2] + u * (Real(6) * p[3]);
+        if (order >= 3) j.third = Real(6) * p[3];
+        return j;
+    }
+
+    point position(const Real& u) const { return p[0] + u * (p[1] + u * (p[2] + u * p[3])); }
+    point velocity(const Real& u) const { return p[1] + u * (Real(2) * p[2] + u * (Real(3) * p[3])); }
+    point acceleration(const Real& u) const { return Real(2) * p[2] + u * (Real(6) * p[3]); }
+
+    // |Q'(u)|, computed from the derivative (no cancellation at zero speed).
+    Real speed(const Real& u) const { return norm(velocity(u)); }
+
+    // The seed's quartic, A..E as above.
+    speed_quartic<Real> quartic() const {
+        const point& a = p[3];
+        const point& b = p[2];
+        const point& c = p[1];
+        speed_quartic<Real> q;
+        q.A = Real(9) * dot(a, a);
+        q.B = Real(12) * dot(a, b);
+        q.C = Real(6) * dot(a, c) + Real(4) * dot(b, b);
+        q.D = Real(4) * dot(b, c);
+        q.E = dot(c, c);
+        return q;
+    }
+
+    // True when the curve is a single point (length exactly zero).
+    bool is_point() const { return p[1] == point{} && p[2] == point{} && p[3] == point{}; }
+
+    template <class To>
+    cubic<To, Dim> cast() const {
+        cubic<To, Dim> r;
+        for (int k = 0; k < 4; ++k) r.p[k] = p[k].template cast<To>();
+        return r;
+    }
+
+    // The same curve with every coefficient multiplied by s (exact when s is a power of two).
+    cubic scaled(const Real& s) const {
+        cubic r = *this;
+        for (auto& q : r.p) q *= s;
+        return r;
+    }
+
+    friend bool operator==(const cubic& a, const cubic& b) { return a.p == b.p; }
+};
+
+}  // namespace arcbench

@@ -1,0 +1,59 @@
+// reference.hpp: 50-digit reference arclengths and inverses, the yardstick for every accuracy
+// claim arcbench makes.
+//
+// Method: the double-precision curve is converted exactly to cpp_bin_float_50 (50 decimal
+// digits; Boost.Multiprecision), [a, b] is split at the minima of |Q'|^2 (speed_minima.hpp, in
+// 50 digits), and each piece is integrated twice, by two independent rules from Boost.Math:
+// adaptive Gauss-Kronrod with 61 points and tanh-sinh (Takahasi and Mori, "Double exponential
+// formulas for numerical integration", Publ. RIMS 9 (1974) 721-741), both asked for 1e-45.  The
+// result records how many digits the two agree to; reference_test requires at least 40 on every
+// curve it uses, and closed forms (a line, the parabola y = x^2, the cusp (t^2, t^3)) to 40 digits.
+//
+// Results are cached per (coefficients, a, b), in memory and, when a cache file is set, on disk
+// (one line per result, coefficients as hexadecimal floats), so no run computes the same
+// reference twice.  The functions are thread-safe.
+#pragma once
+
+#include <string>
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+
+#include "arcbench/cubic.hpp"
+#include "arcbench/spline.hpp"
+
+namespace arcbench {
+
+using reference_real = boost::multiprecision::cpp_bin_float_50;
+
+struct reference_length {
+    reference_real value;
+    reference_real gauss_kronrod_value;
+    reference_real tanh_sinh_value;
+    double agreement_digits = 0;  // -log10 |GK - TS| / |value|, capped at 50
+    std::size_t evaluations = 0;  // speed evaluations of both rules together
+};
+
+// Length of c between a and b, 0 <= a <= b <= 1, both given in double.  Cached.
+reference_length reference_arclength(const cubic<double, 3>& c, double a = 0, double b = 1);
+
+// Length between parameters given in 50 digits (not cached; used by the inverse).
+reference_real reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b);
+
+// Total length of a spline, the sum of its cached segment references.
+reference_real reference_spline_length(const spline<double, 3>& s);
+
+// The parameter u in [0, 1] of segment c with s(0, u) = target, 0 <= target <= L, to about 45
+// digits (Boost.Math's bracketed Newton-Raphson on the reference arclength).
+reference_real reference_inverse(const cubic<double, 3>& c, const reference_real& target);
+
+// Global U of a spline with s(0, U) = target (binary search on the reference cumulative table,
+// then reference_inverse on the segment).
+reference_real reference_spline_inverse(const spline<double, 3>& s, const reference_real& target);
+
+// Enables the on-disk cache: loads `path` if it exists and appends new results to it.
+void set_reference_cache_file(const std::string& path);
+
+// Formats a reference value with `digits` significant digits.
+std::string to_string(const reference_real& x, int digits = 40);
+
+}  // namespace arcbench

@@ -1,0 +1,230 @@
+// reference.cpp: see reference.hpp.
+#include "arcbench/reference.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/quadrature/tanh_sinh.hpp>
+#include <boost/math/tools/roots.hpp>
+
+#include "arcbench/speed_minima.hpp"
+
+namespace arcbench {
+namespace {
+
+using key_type = std::array<double, 14>;
+
+// Both rules are asked for 1e-45 relative: five digits beyond the 40 the tests require, and five
+// below the 50 digits of the type, which leaves room for the rounding of the sums.
+const reference_real requested_tolerance("1e-45");
+// Gauss-Kronrod depth: enough to resolve a near-cusp whose minimum speed is 1e-12 of its scale
+// (2^-40), which the hard set reaches; the pieces are split at the minima, so deeper is rare.
+constexpr unsigned gauss_kronrod_depth = 40;
+
+struct cache_state {
+    std::mutex mutex;
+    std::map<key_type, reference_length> entries;
+    std::string file;
+};
+
+cache_state& cache() {
+    static cache_state c;
+    return c;
+}
+
+key_type make_key(const cubic<double, 3>& c, double a, double b) {
+    key_type k{};
+    int n = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int d = 0; d < 3; ++d) k[n++] = c.p[i][d];
+    k[12] = a;
+    k[13] = b;
+    return k;
+}
+
+struct pieces {
+    std::array<reference_real, 4> knots;
+    int count = 0;  // number of pieces; knots[0..count]
+};
+
+pieces split_at_minima(const cubic<reference_real, 3>& c, const reference_real& a, const reference_real& b) {
+    std::array<reference_real, 2> m;
+    const int n = speed_minima(c, a, b, m);
+    pieces p;
+    p.knots[0] = a;
+    for (int i = 0; i < n; ++i) p.knots[i + 1] = m[i];
+    p.knots[n + 1] = b;
+    p.count = n + 1;
+    return p;
+}
+
+// One per thread: integrate() extends the rule's abscissa tables lazily, so it is not const.
+boost::math::quadrature::tanh_sinh<reference_real>& tanh_sinh_rule() {
+    thread_local boost::math::quadrature::tanh_sinh<reference_real> rule(15);
+    return rule;
+}
+
+reference_real gauss_kronrod_length(const cubic<reference_real, 3>& c, const pieces& p, std::size_t* evaluations = nullptr) {
+    using gk = boost::math::quadrature::gauss_kronrod<reference_real, 61>;
+    reference_real total = 0;
+    for (int i = 0; i < p.count; ++i) {
+        if (!(p.knots[i + 1] > p.knots[i])) continue;
+        reference_real error;
+        total += gk::integrate([&](const reference_real& u) { if (evaluations) ++*evaluations; return c.speed(u); }, p.knots[i], p.knots[i + 1],
+                               gauss_kronrod_depth, requested_tolerance, &error);
+    }
+    return total;
+}
+
+reference_real tanh_sinh_length(const cubic<reference_real, 3>& c, const pieces& p, std::size_t* evaluations) {
+    reference_real total = 0;
+    for (int i = 0; i < p.count; ++i) {
+        if (!(p.knots[i + 1] > p.knots[i])) continue;
+        reference_real error, l1;
+        std::size_t levels = 0;
+        total += tanh_sinh_rule().integrate([&](const reference_real& u) { ++*evaluations; return c.speed(u); }, p.knots[i],
+                                            p.knots[i + 1], requested_tolerance, &error, &l1, &levels);
+    }
+    return total;
+}
+
+std::string hex(double x) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%a", x);
+    return buf;
+}
+
+reference_length compute(const cubic<double, 3>& c, double a, double b) {
+    reference_length r;
+    const auto cr = c.cast<reference_real>();
+    if (c.is_point() || !(b > a)) {
+        r.agreement_digits = 50;
+        return r;
+    }
+    const auto p = split_at_minima(cr, reference_real(a), reference_real(b));
+    r.gauss_kronrod_value = gauss_kronrod_length(cr, p, &r.evaluations);
+    r.tanh_sinh_value = tanh_sinh_length(cr, p, &r.evaluations);
+    r.value = r.gauss_kronrod_value;
+    const reference_real diff = abs(r.gauss_kronrod_value - r.tanh_sinh_value);
+    if (diff == 0 || r.value == 0)
+        r.agreement_digits = 50;
+    else
+        r.agreement_digits = std::min(50.0, static_cast<double>(-log10(diff / abs(r.value))));
+    return r;
+}
+
+void append_to_file(const std::string& file, const key_type& k, const reference_length& r) {
+    std::ofstream out(file, std::ios::app);
+    for (double x : k) out << hex(x) << ' ';
+    out << to_string(r.value, 50) << ' ' << to_string(r.gauss_kronrod_value, 50) << ' '
+        << to_string(r.tanh_sinh_value, 50) << ' ' << r.agreement_digits << ' ' << r.evaluations << '\n';
+}
+
+}  // namespace
+
+std::string to_string(const reference_real& x, int digits) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << x;
+    return os.str();
+}
+
+void set_reference_cache_file(const std::string& path) {
+    auto& c = cache();
+    std::lock_guard lock(c.mutex);
+    c.file = path;
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream is(line);
+        key_type k{};
+        std::string tok;
+        bool ok = true;
+        for (auto& x : k) {
+            if (!(is >> tok)) {
+                ok = false;
+                break;
+            }
+            x = std::strtod(tok.c_str(), nullptr);
+        }
+        std::string v, g, t;
+        double digits = 0;
+        std::size_t evaluations = 0;
+        if (!ok || !(is >> v >> g >> t >> digits >> evaluations)) continue;  // a torn last line from a killed run
+        reference_length r;
+        r.value = reference_real(v);
+        r.gauss_kronrod_value = reference_real(g);
+        r.tanh_sinh_value = reference_real(t);
+        r.agreement_digits = digits;
+        r.evaluations = evaluations;
+        c.entries.emplace(k, r);
+    }
+}
+
+reference_length reference_arclength(const cubic<double, 3>& c, double a, double b) {
+    if (!(a >= 0 && a <= b && b <= 1)) throw std::domain_error("reference arclength needs 0 <= a <= b <= 1");
+    const key_type k = make_key(c, a, b);
+    auto& state = cache();
+    {
+        std::lock_guard lock(state.mutex);
+        auto it = state.entries.find(k);
+        if (it != state.entries.end()) return it->second;
+    }
+    reference_length r = compute(c, a, b);
+    std::lock_guard lock(state.mutex);
+    if (state.entries.emplace(k, r).second && !state.file.empty()) append_to_file(state.file, k, r);
+    return r;
+}
+
+reference_real reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b) {
+    if (c.is_point() || !(b > a)) return 0;
+    const auto cr = c.cast<reference_real>();
+    return gauss_kronrod_length(cr, split_at_minima(cr, a, b));
+}
+
+reference_real reference_spline_length(const spline<double, 3>& s) {
+    reference_real total = 0;
+    for (const auto& seg : s.segments) total += reference_arclength(seg).value;
+    return total;
+}
+
+reference_real reference_inverse(const cubic<double, 3>& c, const reference_real& target) {
+    const reference_real length = reference_arclength(c).value;
+    if (target <= 0 || length == 0) return 0;
+    if (target >= length) return 1;
+    const auto cr = c.cast<reference_real>();
+    // Incremental: each evaluation integrates from the last point it was asked about.
+    reference_real last_u = 0, last_s = 0;
+    auto f = [&](const reference_real& u) {
+        const reference_real s = last_s + (u >= last_u ? reference_arclength_between(c, last_u, u)
+                                                       : -reference_arclength_between(c, u, last_u));
+        last_u = u;
+        last_s = s;
+        return std::make_pair(reference_real(s - target), reference_real(cr.speed(u)));
+    };
+    std::uintmax_t iterations = 200;
+    const reference_real guess = target / length;
+    // 150 bits, about 45 digits.
+    return boost::math::tools::newton_raphson_iterate(f, guess, reference_real(0), reference_real(1), 150, iterations);
+}
+
+reference_real reference_spline_inverse(const spline<double, 3>& s, const reference_real& target) {
+    reference_real before = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const reference_real len = reference_arclength(s.segments[i]).value;
+        if (target <= before + len || i + 1 == s.size())
+            return reference_real(i) + reference_inverse(s.segments[i], target - before);
+        before += len;
+    }
+    return 0;
+}
+
+}  // namespace arcbench

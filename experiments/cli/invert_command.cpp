@@ -1,0 +1,4 @@
+#include "commands.hpp"
+namespace arcbench::cli {
+void add_invert_command(CLI::App&) {}
+}
