@@ -1,1 +1,32 @@
+# GoogleTest suites (one per concept), the bad-input corpus and the installed-package consumer.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+function(arcbench_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE arcbench::cpu GTest::gtest_main arcbench_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+arcbench_test(bases_test)
+arcbench_test(spline_test)
+arcbench_test(curve_file_test)
+arcbench_test(arclength_test)
+
+# Bad-input corpus: each file under bad_input/ with its expected message in NAME.expect; the
+# program must exit with code 2 and print that message.
+file(GLOB bad_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*/*.json ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*/*.toml)
+foreach(input IN LISTS bad_inputs)
+  get_filename_component(kind ${input} DIRECTORY)
+  get_filename_component(kind ${kind} NAME)
+  get_filename_component(stem ${input} NAME_WE)
+  add_test(NAME bad_input.${kind}.${stem}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input.sh $<TARGET_FILE:arcbench> ${kind} ${input})
+endforeach()
+
+# The installed package works for a consumer project: install, configure, build, run.
+add_test(NAME install_test.consumer_builds_against_installed_package
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(install_test.consumer_builds_against_installed_package PROPERTIES TIMEOUT 600)

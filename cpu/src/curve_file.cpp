@@ -219,6 +219,11 @@ curve_set parse_curve_text(const std::string& text, const std::string& file) {
         std::string what = e.what();
         if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
         throw input_error(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": invalid JSON: " + what);
+    } catch (const json::exception& e) {
+        // nlohmann reports a number beyond the range of double (1e999) this way, without a position.
+        std::string what = e.what();
+        if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+        throw input_error(file + ": a number is not finite (" + what + ")");
     }
     const context top{file, ""};
     if (!doc.is_object()) top.fail("", "expected an object {\"curves\": [...]}, found " + type_name(doc));

@@ -25,9 +25,10 @@ using key_type = std::array<double, 14>;
 // Both rules are asked for 1e-45 relative: five digits beyond the 40 the tests require, and five
 // below the 50 digits of the type, which leaves room for the rounding of the sums.
 const reference_real requested_tolerance("1e-45");
-// Gauss-Kronrod depth: enough to resolve a near-cusp whose minimum speed is 1e-12 of its scale
-// (2^-40), which the hard set reaches; the pieces are split at the minima, so deeper is rare.
-constexpr unsigned gauss_kronrod_depth = 40;
+// Gauss-Kronrod depth: intervals down to 2^-60, far below where a near-cusp of the hard set
+// needs them (its structure is at ~1e-7 from the piece ends); the roundoff floor of the driver
+// keeps the work bounded, so the limit is a guard, not a setting that shapes the result.
+constexpr unsigned gauss_kronrod_depth = 60;
 
 struct cache_state {
     std::mutex mutex;
@@ -72,14 +73,52 @@ boost::math::quadrature::tanh_sinh<reference_real>& tanh_sinh_rule() {
     return rule;
 }
 
+// Adaptive bisection driving Boost's non-adaptive 61-point Gauss-Kronrod rule.  Boost's own
+// adaptive driver halves its absolute tolerance at every level and so, once the tolerance falls
+// below the 50-digit roundoff of a deep interval, splits every interval down to its maximum
+// depth (measured: 2,500 evaluations at depth 20 and 120,000 at depth 30 on the d = 1e-6
+// Pythagorean-hodograph cubic).  This driver gives each interval a share of the tolerance in
+// proportion to its width, and accepts an interval whose estimate is at its roundoff floor:
+// 100 ulps of its L1 norm plus 100 ulps of C (b - a), where C = |p1| + 2|p2| + 3|p3| bounds the
+// size of the terms of Q', whose cancellation near a cusp makes the absolute error of the speed
+// about eps C rather than eps |Q'|.  The work then stays linear in the depth.
+// Note: Boost 1.74's gauss_kronrod reports the error estimate of the rule mapped to [-1, 1],
+// not multiplied by the half-width (gauss_kronrod.hpp, recursive_adaptive_integrate), so on an
+// interval of width w its estimate is 2/w times too large: a second reason why its adaptive
+// driver recurses to the maximum depth at tight tolerances.  The driver here rescales it.
+struct gauss_kronrod_61_driver {
+    const cubic<reference_real, 3>& c;
+    reference_real tolerance_per_width;
+    reference_real term_size;  // C above
+    std::size_t* evaluations;
+
+    reference_real operator()(const reference_real& a, const reference_real& b, unsigned depth) const {
+        using gk = boost::math::quadrature::gauss_kronrod<reference_real, 61>;
+        static const reference_real floor_ulps = 100 * std::numeric_limits<reference_real>::epsilon();
+        reference_real error, l1;
+        const reference_real v = gk::integrate([&](const reference_real& u) { return c.speed(u); }, a, b, 0, 0, &error, &l1);
+        if (evaluations) *evaluations += 61;
+        const reference_real width = b - a;
+        error *= width / 2;  // Boost 1.74 returns the estimate of the rule on [-1, 1], unscaled
+        if (error <= tolerance_per_width * width || error <= floor_ulps * (l1 + term_size * width) || depth == 0) return v;
+        const reference_real mid = (a + b) / 2;
+        return (*this)(a, mid, depth - 1) + (*this)(mid, b, depth - 1);
+    }
+};
+
 reference_real gauss_kronrod_length(const cubic<reference_real, 3>& c, const pieces& p, std::size_t* evaluations = nullptr) {
     using gk = boost::math::quadrature::gauss_kronrod<reference_real, 61>;
+    reference_real term_size = 0;
+    for (int k = 1; k < 4; ++k)
+        for (int d = 0; d < 3; ++d) term_size += k * abs(c.p[k][d]);
     reference_real total = 0;
     for (int i = 0; i < p.count; ++i) {
-        if (!(p.knots[i + 1] > p.knots[i])) continue;
-        reference_real error;
-        total += gk::integrate([&](const reference_real& u) { if (evaluations) ++*evaluations; return c.speed(u); }, p.knots[i], p.knots[i + 1],
-                               gauss_kronrod_depth, requested_tolerance, &error);
+        const reference_real a = p.knots[i], b = p.knots[i + 1];
+        if (!(b > a)) continue;
+        reference_real error, l1;
+        const reference_real first = gk::integrate([&](const reference_real& u) { return c.speed(u); }, a, b, 0, 0, &error, &l1);
+        const gauss_kronrod_61_driver drive{c, requested_tolerance * abs(first) / 10 / (b - a), term_size, evaluations};
+        total += drive(a, b, gauss_kronrod_depth);
     }
     return total;
 }
