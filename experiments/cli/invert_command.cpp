@@ -1,4 +1,120 @@
+// invert_command.cpp: `arcbench invert`, the global parameter U at given distances.
+//
+//   arcbench invert --curves FILE [--curve NAME] --method bisection|newton|table|reference
+//                   [--tol T | --abs-tol T] (--fractions LIST | --s LIST) [--precision float|double]
+//                   [--out-of-range clamp|error]
+// CSV: curve,method,precision,fraction,s,U,residual,iterations,evaluations,status, where
+// fraction = s / L, U is the global parameter and status is ok, clamped or tolerance_not_met.
+#include <iostream>
+#include <memory>
+
+#include "arcbench/inversion.hpp"
+#include "arcbench/reference.hpp"
+#include "cli_support.hpp"
 #include "commands.hpp"
+
 namespace arcbench::cli {
-void add_invert_command(CLI::App&) {}
+namespace {
+
+struct invert_options {
+    std::string curves, curve, method = "newton", precision = "double", fractions, distances, out_of_range = "clamp";
+    double tol = 1e-12, abs_tol = 0;
+};
+
+template <class Real>
+void print_inversions(const named_curve& c, const invert_options& o, const inversion_options<Real>& opt,
+                      const std::vector<double>& queries, bool by_fraction, int digits) {
+    const arclength_inverse<Real, 3> inv(c.curve.template cast<Real>(), opt);
+    for (double q : queries) {
+        const Real s = by_fraction ? Real(q) * inv.length() : Real(q);
+        inversion_result<Real> r;
+        try {
+            r = inv(s);
+        } catch (const std::domain_error&) {
+            throw input_error("option " + std::string(by_fraction ? "--fractions" : "--s") + ": " + format_number(q) +
+                              " is outside the curve '" + c.name + "' (length " + format_number(double(inv.length())) +
+                              ") and --out-of-range is error");
+        }
+        const double L = double(inv.length());
+        std::cout << c.name << ',' << o.method << ',' << o.precision << ','
+                  << format_number(L > 0 ? double(r.s) / L : 0.0, digits) << ',' << format_number(double(r.s), digits) << ','
+                  << format_number(double(r.U), digits) << ',' << format_number(double(r.residual), 3) << ',' << r.iterations
+                  << ',' << r.evaluations << ',' << (r.clamped ? "clamped" : r.met_tolerance ? "ok" : "tolerance_not_met") << '\n';
+    }
 }
+
+void print_reference(const named_curve& c, const std::vector<double>& queries, bool by_fraction, bool clamp) {
+    const reference_real L = reference_spline_length(c.curve);
+    for (double q : queries) {
+        reference_real s = by_fraction ? reference_real(q) * L : reference_real(q);
+        bool clamped = false;
+        if (s < 0 || s > L) {
+            if (!clamp) throw input_error("option " + std::string(by_fraction ? "--fractions" : "--s") + ": " + format_number(q) + " is outside the curve '" + c.name + "'");
+            s = s < 0 ? reference_real(0) : L;
+            clamped = true;
+        }
+        const reference_real U = reference_spline_inverse(c.curve, s);
+        std::cout << c.name << ",reference,cpp_bin_float_50," << to_string(L > 0 ? reference_real(s / L) : reference_real(0), 40)
+                  << ',' << to_string(s, 40) << ',' << to_string(U, 40) << ",0,0,0," << (clamped ? "clamped" : "ok") << '\n';
+    }
+}
+
+void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by_fraction) {
+    if (!(o.tol >= 0) || !std::isfinite(o.tol)) throw input_error("option --tol: must be a finite number >= 0");
+    if (!(o.abs_tol >= 0) || !std::isfinite(o.abs_tol)) throw input_error("option --abs-tol: must be a finite number >= 0");
+    if (o.precision != "double" && o.precision != "float")
+        throw input_error("option --precision: expected float or double, got '" + o.precision + "'");
+    if (o.out_of_range != "clamp" && o.out_of_range != "error")
+        throw input_error("option --out-of-range: expected clamp or error, got '" + o.out_of_range + "'");
+    const bool reference = o.method == "reference";
+    inversion_options<double> opt;
+    try {
+        if (!reference) opt.method = parse_inversion_method(o.method);
+    } catch (const std::invalid_argument& e) {
+        throw input_error(std::string("option --method: ") + e.what());
+    }
+    opt.tol = {abs_given && !tol_given ? 0.0 : o.tol, o.abs_tol};
+    if (opt.tol.relative == 0 && opt.tol.absolute == 0) throw input_error("option --tol: the tolerance must be positive");
+    opt.out_of_range = o.out_of_range == "clamp" ? out_of_range_policy::clamp : out_of_range_policy::error;
+    const auto queries = parse_number_list(by_fraction ? o.fractions : o.distances, by_fraction ? "--fractions" : "--s");
+
+    const auto set = load_curve_file(o.curves);
+    const auto selected = select_curves(set, o.curve);
+    std::cout << "curve,method,precision,fraction,s,U,residual,iterations,evaluations,status\n";
+    for (const named_curve* c : selected) {
+        if (reference) {
+            print_reference(*c, queries, by_fraction, opt.out_of_range == out_of_range_policy::clamp);
+        } else if (o.precision == "float") {
+            inversion_options<float> f;
+            f.method = opt.method;
+            f.tol = {float(opt.tol.relative), float(opt.tol.absolute)};
+            f.out_of_range = opt.out_of_range;
+            print_inversions<float>(*c, o, f, queries, by_fraction, 9);
+        } else {
+            print_inversions<double>(*c, o, opt, queries, by_fraction, 17);
+        }
+    }
+}
+
+}  // namespace
+
+void add_invert_command(CLI::App& app) {
+    auto o = std::make_shared<invert_options>();
+    auto* sub = app.add_subcommand("invert", "Global parameter U at given distances along each curve");
+    sub->add_option("--curves", o->curves, "Curve file (JSON)")->required();
+    sub->add_option("--curve", o->curve, "Only the curve with this name");
+    sub->add_option("--method", o->method, "bisection, newton, table or reference")->capture_default_str();
+    auto* tol = sub->add_option("--tol", o->tol, "Tolerance on the distance, relative to the length")->capture_default_str();
+    auto* abs_tol = sub->add_option("--abs-tol", o->abs_tol, "Absolute tolerance on the distance");
+    auto* fr = sub->add_option("--fractions", o->fractions, "Comma-separated distances as fractions of the length");
+    auto* s = sub->add_option("--s", o->distances, "Comma-separated distances in length units");
+    fr->excludes(s);
+    sub->add_option("--precision", o->precision, "float or double")->capture_default_str();
+    sub->add_option("--out-of-range", o->out_of_range, "clamp (default) or error, for distances outside [0, L]");
+    sub->callback([o, tol, abs_tol, fr, s] {
+        if (fr->count() == 0 && s->count() == 0) throw input_error("invert: give --fractions LIST or --s LIST");
+        run_invert(*o, tol->count() > 0, abs_tol->count() > 0, fr->count() > 0);
+    });
+}
+
+}  // namespace arcbench::cli

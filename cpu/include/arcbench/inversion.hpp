@@ -1,0 +1,290 @@
+// inversion.hpp: the parameter at a given distance along a curve, s -> U with s(U) = s.
+//
+//   F(u) = s(u) - s,  F'(u) = |Q'(u)| >= 0,
+// so F is nondecreasing and has a root in any bracket [lo, hi] with F(lo) <= 0 <= F(hi)
+// (seed, "Arclength computation (continued)": s(u) is not invertible in closed form; binary
+// search for an interval u, u' with s(u) < s < s(u'), then interpolate between them).
+//
+// Methods:
+//   bisection  the seed's binary search on the exact arclength: the bracket starts as the whole
+//              segment and is halved, each half-step integrating only [lo, mid], until
+//              s(hi) - s(lo) is within the tolerance; then linear interpolation between lo and hi.
+//   newton     u <- u - F(u) / |Q'(u)|, started from the table's interpolated guess, always kept
+//              inside a bracket from the table and shrunk at every step; a step that would leave
+//              the bracket (or a speed of zero) is replaced by bisection.  Each iteration
+//              integrates only the piece between the previous and the new u.
+//   table      what most engines do: a table of (u_j, s_j) per segment, binary search on s_j and
+//              linear interpolation.  Its residual is bounded by h^2/8 max|s''(u)| with h = 1/M
+//              and |s''| = |Q'.Q''| / |Q'| <= |Q''| (linear interpolation error, e.g. Davis,
+//              "Interpolation and Approximation", 1963, th. 3.1.1); M is chosen from that bound to
+//              meet the tolerance, capped at max_table_size (when capped, met_tolerance says so).
+//
+// Splines: the segment is found by binary search on the cumulative table at the keys, the
+// inversion is local, and the result is the global U = segment + u.
+//
+// Error budget, for an absolute tolerance T on the distance (T = max(abs, rel * L)):
+//   the tables (cumulative lengths at the keys and at the sub-nodes): at most T/8 in all, each
+//   of the n M sub-intervals integrated to T / (8 n M);  the pieces that an iteration adds: at
+//   most T/8 in all, each integrated to T / (8 max_iterations);  the root: |F(U)| <= T/2 as
+//   computed.  So |s_true(U) - s| <= T, which inversion_test checks against the 50-digit inverse.
+//
+// Termination: at most max_iterations (64 by default: more than the 53 halvings that take any
+// bracket in [0, 1] below the spacing of doubles); a bracket that cannot be split any more ends
+// the loop too, so a tolerance below what doubles resolve still terminates (met_tolerance false).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arcbench/arclength.hpp"
+
+namespace arcbench {
+
+enum class inversion_method { bisection, newton, table };
+
+inline std::string_view to_string(inversion_method m) {
+    switch (m) {
+        case inversion_method::bisection: return "bisection";
+        case inversion_method::newton: return "newton";
+        default: return "table";
+    }
+}
+
+inline inversion_method parse_inversion_method(std::string_view s) {
+    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table})
+        if (s == to_string(m)) return m;
+    throw std::invalid_argument("unknown inversion method '" + std::string(s) + "' (expected bisection, newton or table)");
+}
+
+enum class out_of_range_policy { clamp, error };
+
+// Defaults: 1e-12 relative (the accuracy the benchmarks compare at); Newton's starting table of
+// 16 intervals per segment (enough for a guess within the quadratic basin of a smooth cubic,
+// where Newton then needs 2 to 4 steps: inversion_test measures the counts).
+template <class Real>
+struct inversion_options {
+    inversion_method method = inversion_method::newton;
+    tolerance<Real> tol{Real(1e-12), Real(0)};
+    out_of_range_policy out_of_range = out_of_range_policy::clamp;
+    int newton_table_size = 16;
+    int max_table_size = 1 << 16;
+    int max_iterations = 64;
+};
+
+template <class Real>
+struct inversion_result {
+    Real U{0};               // global parameter
+    Real s{0};               // the distance actually inverted (after clamping)
+    Real residual{0};        // |s(U) - s| as computed (for table: the a-priori bound)
+    int iterations = 0;
+    std::size_t evaluations = 0;  // speed evaluations of this query (table: 0, its cost is set-up)
+    bool clamped = false;
+    bool met_tolerance = true;
+};
+
+template <class Real, int Dim>
+class arclength_inverse {
+public:
+    arclength_inverse(spline<Real, Dim> curve, const inversion_options<Real>& options)
+        : curve_(std::move(curve)), options_(options) {
+        if (curve_.size() == 0) throw std::invalid_argument("cannot invert an empty spline");
+        if (options_.max_iterations < 1) throw std::invalid_argument("max_iterations must be positive");
+        const std::size_t n = curve_.size();
+        // First pass: the lengths, to turn a relative tolerance into T.
+        arclength_options<Real> first;
+        first.tol = {options_.tol.relative / Real(16), options_.tol.absolute / Real(16 * n)};
+        if (first.tol.relative == Real(0) && first.tol.absolute == Real(0)) first.tol.relative = std::numeric_limits<Real>::epsilon();
+        Real total(0);
+        for (const auto& seg : curve_.segments) {
+            const auto r = segment_arclength(seg, first);
+            total += r.value;
+            setup_evaluations_ += r.evaluations;
+        }
+        tolerance_ = std::max(options_.tol.absolute, options_.tol.relative * total);
+
+        table_size_ = options_.newton_table_size;
+        if (options_.method == inversion_method::table) {
+            Real worst(0);  // max over segments of max |Q''| = max(|2 p2|, |2 p2 + 6 p3|)
+            for (const auto& seg : curve_.segments)
+                worst = std::max({worst, norm(seg.acceleration(Real(0))), norm(seg.acceleration(Real(1)))});
+            using std::ceil;
+            using std::sqrt;
+            const Real budget = tolerance_ / Real(2);  // the other half goes to the table's integration
+            const Real m = budget > Real(0) ? ceil(sqrt(worst / (Real(8) * budget))) : Real(options_.max_table_size);
+            table_size_ = static_cast<int>(std::clamp(m, Real(1), Real(options_.max_table_size)));
+            interpolation_bound_ = worst / (Real(8) * Real(table_size_) * Real(table_size_));
+        } else if (options_.method == inversion_method::bisection) {
+            table_size_ = 1;
+        }
+        table_size_ = std::max(table_size_, 1);
+
+        // The node tables: s at u_j = j / M of every segment, cumulative over the spline.
+        const std::size_t M = static_cast<std::size_t>(table_size_);
+        node_tol_ = tolerance<Real>{Real(0), tolerance_ / Real(8 * n * M)};
+        piece_tol_ = tolerance<Real>{Real(0), tolerance_ / Real(8 * options_.max_iterations)};
+        nodes_.resize(n * M + 1);
+        nodes_[0] = Real(0);
+        compensated_sum<Real> running;
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = 0; j < M; ++j) {
+                const auto r = integrate(curve_.segments[i], node_u(j), node_u(j + 1), node_tol_);
+                running.add(r.value);
+                setup_evaluations_ += r.evaluations;
+                nodes_[i * M + j + 1] = running.value();
+            }
+        length_ = nodes_.back();
+    }
+
+    Real length() const { return length_; }
+    Real absolute_tolerance() const { return tolerance_; }
+    std::size_t setup_evaluations() const { return setup_evaluations_; }
+    int table_size() const { return table_size_; }
+    const spline<Real, Dim>& curve() const { return curve_; }
+
+    // Cumulative length at key i (0 <= i <= n).
+    Real cumulative(std::size_t key) const { return nodes_[key * static_cast<std::size_t>(table_size_)]; }
+
+    // U with s(U) = s, by the configured method.  Throws std::domain_error for s outside [0, L]
+    // under out_of_range_policy::error, and for a NaN s always.
+    inversion_result<Real> operator()(Real s) const { return invert(s, options_.method); }
+
+    inversion_result<Real> invert(Real s, inversion_method method) const {
+        inversion_result<Real> r;
+        if (!(s == s)) throw std::domain_error("the distance to invert is NaN");
+        if (s < Real(0) || s > length_) {
+            if (options_.out_of_range == out_of_range_policy::error)
+                throw std::domain_error("distance outside [0, length]");
+            r.clamped = true;
+            s = s < Real(0) ? Real(0) : length_;
+        }
+        r.s = s;
+        const std::size_t n = curve_.size();
+        if (s <= Real(0)) return r;  // U = 0 exactly
+        if (s >= length_) {
+            r.U = Real(n);
+            return r;
+        }
+        // The node interval holding s: nodes_[k] <= s < nodes_[k+1] (skips zero-length pieces).
+        const std::size_t k = static_cast<std::size_t>(std::upper_bound(nodes_.begin(), nodes_.end(), s) - nodes_.begin()) - 1;
+        const std::size_t M = static_cast<std::size_t>(table_size_);
+        const std::size_t segment = std::min(k / M, n - 1);
+        const std::size_t j = k - segment * M;
+        local_bracket b{node_u(j), node_u(j + 1), nodes_[k], nodes_[k + 1]};
+        switch (method) {
+            case inversion_method::table: solve_table(b, s, r); break;
+            case inversion_method::bisection: solve_bisection(curve_.segments[segment], b, s, r); break;
+            default: solve_newton(curve_.segments[segment], b, s, r); break;
+        }
+        r.U = Real(segment) + r.U;
+        if (r.U > Real(n)) r.U = Real(n);
+        return r;
+    }
+
+private:
+    struct local_bracket {
+        Real lo, hi;      // local parameters
+        Real s_lo, s_hi;  // global distances at lo and hi
+    };
+
+    Real node_u(std::size_t j) const {
+        return j == static_cast<std::size_t>(table_size_) ? Real(1) : Real(j) / Real(table_size_);
+    }
+
+    static quadrature_result<Real> integrate(const cubic<Real, Dim>& c, const Real& a, const Real& b, const tolerance<Real>& t) {
+        arclength_options<Real> o;
+        o.method = arclength_method::gauss;
+        o.tol = t;
+        return segment_arclength(c, a, b, o);
+    }
+
+    // Linear interpolation of u between the bracket's ends at distance s.
+    static Real interpolate(const local_bracket& b, const Real& s) {
+        const Real ds = b.s_hi - b.s_lo;
+        if (!(ds > Real(0))) return b.lo;
+        const Real u = b.lo + (b.hi - b.lo) * ((s - b.s_lo) / ds);
+        return std::clamp(u, b.lo, b.hi);
+    }
+
+    void solve_table(const local_bracket& b, const Real& s, inversion_result<Real>& r) const {
+        r.U = interpolate(b, s);
+        r.residual = interpolation_bound_;
+        r.met_tolerance = interpolation_bound_ <= tolerance_ / Real(2);
+    }
+
+    void solve_bisection(const cubic<Real, Dim>& c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
+        const Real target_width = tolerance_ / Real(2);
+        while (b.s_hi - b.s_lo > target_width && r.iterations < options_.max_iterations) {
+            const Real mid = (b.lo + b.hi) / Real(2);
+            if (!(mid > b.lo && mid < b.hi)) break;  // the bracket is two adjacent doubles
+            ++r.iterations;
+            const auto piece = integrate(c, b.lo, mid, piece_tol_);
+            r.evaluations += piece.evaluations;
+            const Real s_mid = b.s_lo + piece.value;
+            if (s_mid < s) {
+                b.lo = mid;
+                b.s_lo = s_mid;
+            } else {
+                b.hi = mid;
+                b.s_hi = s_mid;
+            }
+        }
+        r.U = interpolate(b, s);
+        const auto piece = integrate(c, b.lo, r.U, piece_tol_);
+        r.evaluations += piece.evaluations;
+        using std::abs;
+        r.residual = abs(b.s_lo + piece.value - s);
+        r.met_tolerance = r.residual <= target_width;
+    }
+
+    void solve_newton(const cubic<Real, Dim>& c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
+        using std::abs;
+        const Real target = tolerance_ / Real(2);
+        Real u = interpolate(b, s);
+        auto first = integrate(c, b.lo, u, piece_tol_);
+        r.evaluations += first.evaluations;
+        Real su = b.s_lo + first.value;
+        for (;;) {
+            const Real f = su - s;
+            if (abs(f) <= target) break;
+            if (f < Real(0)) {
+                b.lo = u;
+                b.s_lo = su;
+            } else {
+                b.hi = u;
+                b.s_hi = su;
+            }
+            if (r.iterations >= options_.max_iterations) break;
+            const Real speed = c.speed(u);
+            ++r.evaluations;
+            Real next = speed > Real(0) ? u - f / speed : b.lo;  // b.lo forces bisection below
+            if (!(next > b.lo && next < b.hi)) next = (b.lo + b.hi) / Real(2);
+            if (!(next > b.lo && next < b.hi)) break;  // two adjacent doubles: nothing left to refine
+            ++r.iterations;
+            const auto piece = next > u ? integrate(c, u, next, piece_tol_) : integrate(c, next, u, piece_tol_);
+            r.evaluations += piece.evaluations;
+            su = next > u ? su + piece.value : su - piece.value;
+            u = next;
+        }
+        r.U = u;
+        r.residual = abs(su - s);
+        r.met_tolerance = r.residual <= target;
+    }
+
+    spline<Real, Dim> curve_;
+    inversion_options<Real> options_;
+    std::vector<Real> nodes_;
+    Real length_{0};
+    Real tolerance_{0};
+    Real interpolation_bound_{0};
+    tolerance<Real> node_tol_{}, piece_tol_{};
+    int table_size_ = 1;
+    std::size_t setup_evaluations_ = 0;
+};
+
+}  // namespace arcbench

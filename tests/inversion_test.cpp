@@ -1,0 +1,219 @@
+// inversion_test: s -> U by bisection, Newton and the table, against the 50-digit reference.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "arcbench/inversion.hpp"
+#include "arcbench/kochanek_bartels.hpp"
+#include "arcbench/reference.hpp"
+#include "test_support.hpp"
+
+using namespace arcbench;
+
+namespace {
+inversion_options<double> with(inversion_method m, double rel, double abs = 0) {
+    inversion_options<double> o;
+    o.method = m;
+    o.tol = {rel, abs};
+    return o;
+}
+
+// The reference distance s(0, U) of a global U on a spline.
+reference_real reference_distance(const spline<double, 3>& s, double U) {
+    const auto at = locate(U, s.size());
+    reference_real before = 0;
+    for (std::size_t i = 0; i < at.segment; ++i) before += reference_arclength(s.segments[i]).value;
+    return before + reference_arclength_between(s.segments[at.segment], 0, reference_real(at.u));
+}
+
+const std::vector<double> fractions = {0.013, 0.37, 0.5, 0.999};
+}  // namespace
+
+// Round trips s -> U -> s_ref(U) within the tolerance, for tolerances from 1e-2 down to 1e-13
+// relative to L, on every hard curve, for bisection and Newton.
+TEST(inversion_test, round_trips_within_tolerance) {
+    int checked = 0;
+    for (const auto& h : test::hard_curves()) {
+        for (int e = 2; e <= 13; ++e) {
+            const double tol = std::pow(10.0, -e);
+            for (auto m : {inversion_method::bisection, inversion_method::newton}) {
+                const arclength_inverse<double, 3> inv(h.curve, with(m, tol));
+                const double L = inv.length();
+                for (double f : fractions) {
+                    const auto r = inv(f * L);
+                    ASSERT_TRUE(std::isfinite(r.U)) << h.name;
+                    const double err = std::fabs(double(reference_distance(h.curve, r.U) - reference_real(f * L)));
+                    EXPECT_LE(err, tol * L) << h.name << " " << to_string(m) << " tol " << tol << " fraction " << f;
+                    EXPECT_TRUE(r.met_tolerance) << h.name << " " << to_string(m) << " tol " << tol;
+                    ++checked;
+                }
+            }
+        }
+    }
+    std::printf("%d round trips checked\n", checked);
+}
+
+// The table meets the tolerance when its size bound allows it (here down to 1e-8), and says
+// so; beyond the size cap it reports met_tolerance = false rather than pretending.
+TEST(inversion_test, table_meets_tolerance_or_says_it_does_not) {
+    for (const auto& h : test::hard_curves()) {
+        for (double tol : {1e-2, 1e-4, 1e-6, 1e-8}) {
+            const arclength_inverse<double, 3> inv(h.curve, with(inversion_method::table, tol));
+            for (double f : fractions) {
+                const auto r = inv(f * inv.length());
+                const double err = std::fabs(double(reference_distance(h.curve, r.U) - reference_real(f * inv.length())));
+                if (r.met_tolerance) {
+                    EXPECT_LE(err, tol * inv.length()) << h.name << " tol " << tol;
+                }
+                EXPECT_LE(err, r.residual + tol * inv.length() / 2) << h.name << " residual bound";
+            }
+        }
+    }
+    const arclength_inverse<double, 3> tight(test::hard_curves()[7].curve, with(inversion_method::table, 1e-15));
+    EXPECT_FALSE(tight(0.5 * tight.length()).met_tolerance);
+}
+
+// Against the 50-digit inverse: |U - U_ref| <= 2 T / speed where the speed is not small, and the
+// residual small everywhere.
+TEST(inversion_test, agrees_with_the_reference_inverse) {
+    const auto hard = test::hard_curves();
+    for (const auto& h : hard) {
+        const arclength_inverse<double, 3> inv(h.curve, with(inversion_method::newton, 1e-12));
+        const auto& seg = h.curve.segments[0];
+        for (double f : fractions) {
+            const double s = f * inv.length();
+            const auto r = inv(s);
+            const double U_ref = double(reference_spline_inverse(h.curve, reference_real(s)));
+            const double speed = seg.speed(U_ref);
+            const double T = inv.absolute_tolerance();
+            if (speed > 1e-3 * inv.length()) {
+                EXPECT_LE(std::fabs(r.U - U_ref), 2 * T / speed + 4e-16) << h.name << " fraction " << f;
+            }
+            EXPECT_LE(std::fabs(double(reference_distance(h.curve, r.U) - reference_real(s))), T) << h.name;
+        }
+    }
+}
+
+// The Pythagorean-hodograph family has the exact s(t) = ((2t-1)^3 + 1)/6 + d^2 t: inverted to the
+// tolerance for every d (the rounding of its control points moves s by about 1e-16).
+TEST(inversion_test, pythagorean_hodograph_inverts_to_tolerance) {
+    for (double d : test::pythagorean_hodograph_parameters()) {
+        spline<double, 3> s{{test::pythagorean_hodograph(d)}};
+        for (double tol : {1e-4, 1e-8, 1e-12}) {
+            for (auto m : {inversion_method::bisection, inversion_method::newton}) {
+                const arclength_inverse<double, 3> inv(s, with(m, tol));
+                for (double f : {0.1, 0.5, 0.5 + 1e-9, 0.9}) {
+                    const double target = f * inv.length();
+                    const auto r = inv(target);
+                    const double exact = (std::pow(2 * r.U - 1, 3) + 1) / 6 + d * d * r.U;
+                    EXPECT_LE(std::fabs(exact - target), tol * inv.length() + 1e-15) << "d " << d << " " << to_string(m);
+                }
+            }
+        }
+    }
+}
+
+// Newton stays in its bracket and never divides by a zero speed (a NaN or a U outside the
+// segment would show it), including at the zero-speed points of the cusps; on smooth curves it
+// needs a handful of iterations where bisection needs dozens.
+TEST(inversion_test, newton_is_safeguarded_and_fast) {
+    for (const auto& h : test::hard_curves()) {
+        const arclength_inverse<double, 3> inv(h.curve, with(inversion_method::newton, 1e-13));
+        for (double f : {1e-12, 1e-6, 0.25, 0.5, 0.75, 1 - 1e-12}) {
+            const auto r = inv(f * inv.length());
+            EXPECT_TRUE(std::isfinite(r.U) && r.U >= 0 && r.U <= 1) << h.name;
+            EXPECT_LE(r.iterations, 64);
+        }
+    }
+    const spline<double, 3> smooth{{test::smooth_curve()}};
+    const arclength_inverse<double, 3> newton(smooth, with(inversion_method::newton, 1e-12));
+    const arclength_inverse<double, 3> bisection(smooth, with(inversion_method::bisection, 1e-12));
+    int worst_newton = 0, least_bisection = 1000;
+    for (int k = 1; k < 50; ++k) {
+        const double s = k / 50.0 * newton.length();
+        worst_newton = std::max(worst_newton, newton(s).iterations);
+        least_bisection = std::min(least_bisection, bisection(s).iterations);
+    }
+    std::printf("iterations at 1e-12: newton at most %d, bisection at least %d\n", worst_newton, least_bisection);
+    EXPECT_LE(worst_newton, 4);
+    EXPECT_GE(least_bisection, 30);
+}
+
+// Edge cases: s = 0 and s = L give U = 0 and U = n exactly; outside [0, L] is clamped and
+// flagged, or an error by option; NaN is an error.
+TEST(inversion_test, ends_and_out_of_range) {
+    const auto s = catmull_rom_spline(std::vector<vec<double, 3>>{{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {4, 1, 2}});
+    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table}) {
+        const arclength_inverse<double, 3> inv(s, with(m, 1e-10));
+        EXPECT_EQ(inv(0.0).U, 0.0);
+        EXPECT_EQ(inv(inv.length()).U, 3.0);
+        const auto below = inv(-1.0), above = inv(inv.length() * 2);
+        EXPECT_TRUE(below.clamped && above.clamped);
+        EXPECT_EQ(below.U, 0.0);
+        EXPECT_EQ(above.U, 3.0);
+        EXPECT_THROW(inv(std::nan("")), std::domain_error);
+        auto strict = with(m, 1e-10);
+        strict.out_of_range = out_of_range_policy::error;
+        const arclength_inverse<double, 3> inv2(s, strict);
+        EXPECT_THROW(inv2(-1e-300), std::domain_error);
+        EXPECT_THROW(inv2(inv2.length() * (1 + 1e-15)), std::domain_error);
+    }
+}
+
+// A zero-length segment inside a spline (a repeated key with zero tangents around it) is
+// skipped: distances on either side invert into their own segments, and the key's distance
+// round-trips.
+TEST(inversion_test, zero_length_segments_inside_a_spline) {
+    spline<double, 3> s;
+    s.segments.push_back(test::bezier({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}));
+    cubic<double, 3> point;
+    point.p[0] = {3, 0, 0};
+    s.segments.push_back(point);
+    s.segments.push_back(test::bezier({3, 0, 0}, {3, 1, 0}, {3, 2, 0}, {3, 3, 0}));
+    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table}) {
+        const arclength_inverse<double, 3> inv(s, with(m, 1e-10));
+        EXPECT_NEAR(inv.length(), 6.0, 1e-12);
+        EXPECT_NEAR(inv(3.0).U, 2.0, 1e-9);  // the start of the third segment
+        EXPECT_NEAR(inv(1.5).U, 0.5, 1e-9);
+        EXPECT_NEAR(inv(4.5).U, 2.5, 1e-9);
+    }
+}
+
+// No query fails to terminate, even with a tolerance below the spacing of doubles: a 1e6-long
+// curve at 1e-13 relative, and at an absolute 1e-20.
+TEST(inversion_test, terminates_below_the_spacing_of_doubles) {
+    const auto hard = test::hard_curves();
+    const auto& huge = hard[7].curve;
+    ASSERT_EQ(hard[7].name, "huge_1e6");
+    for (auto m : {inversion_method::bisection, inversion_method::newton}) {
+        for (auto t : {tolerance<double>{1e-13, 0}, tolerance<double>{0, 1e-20}}) {
+            auto o = with(m, t.relative, t.absolute);
+            const arclength_inverse<double, 3> inv(huge, o);
+            for (double f : {0.1, 0.5, 0.9}) {
+                const auto r = inv(f * inv.length());
+                EXPECT_TRUE(std::isfinite(r.U));
+                EXPECT_LE(r.iterations, 64);
+                const double err = std::fabs(double(reference_distance(huge, r.U) - reference_real(f * inv.length())));
+                EXPECT_LE(err, std::max(1e-13 * inv.length(), 4 * inv.length() * std::numeric_limits<double>::epsilon()));
+            }
+        }
+    }
+}
+
+// float: Newton at 1e-5 relative round-trips against the reference.
+TEST(inversion_test, float_round_trips) {
+    for (const auto& h : test::hard_curves()) {
+        const auto sf = h.curve.cast<float>();
+        inversion_options<float> o;
+        o.tol = {1e-5f, 0};
+        const arclength_inverse<float, 3> inv(sf, o);
+        const auto widened = sf.cast<double>();
+        for (double f : fractions) {
+            const float s = float(f) * inv.length();
+            const auto r = inv(s);
+            const double err = std::fabs(double(reference_distance(widened, double(r.U)) - reference_real(double(s))));
+            EXPECT_LE(err, 2e-5 * inv.length()) << h.name;
+        }
+    }
+}
