@@ -7,6 +7,7 @@ find_package(OpenMP REQUIRED)
 add_library(arcbench_cpu
   src/curve_file.cpp
   src/reference.cpp
+  src/kinetic_file.cpp
 )
 add_library(arcbench::cpu ALIAS arcbench_cpu)
 set_target_properties(arcbench_cpu PROPERTIES EXPORT_NAME cpu OUTPUT_NAME arcbench_cpu)

@@ -6,6 +6,7 @@ add_executable(arcbench
   cli/eval_command.cpp
   cli/length_command.cpp
   cli/invert_command.cpp
+  cli/animate_command.cpp
 )
 target_link_libraries(arcbench PRIVATE arcbench::cpu CLI11::CLI11 arcbench_warnings)
 install(TARGETS arcbench EXPORT arcbenchTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

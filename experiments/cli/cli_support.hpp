@@ -14,6 +14,7 @@ namespace arcbench::cli {
 // 17 significant digits for double (enough to read back exactly), 9 for float.
 inline std::string format_number(double x, int digits = 17) {
     char buf[64];
+    if (x == 0) x = 0;  // print -0 as 0
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);
     return buf;
 }

@@ -8,5 +8,6 @@ namespace arcbench::cli {
 void add_eval_command(CLI::App& app);
 void add_length_command(CLI::App& app);
 void add_invert_command(CLI::App& app);
+void add_animate_command(CLI::App& app);
 
 }  // namespace arcbench::cli
