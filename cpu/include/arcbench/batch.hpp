@@ -1,0 +1,161 @@
+// batch.hpp: every operation as a batch operation, parallel over the cores, in the one data
+// layout that the Vulkan backend shares (STYLE.md, principle 8).
+//
+// Layout.  A curve is a curve_record: its four power-basis coefficients p0..p3, each padded to
+// four lanes (x, y, z, 0), exactly like a GLSL std430 block `struct { vec4 p[4]; }` (dvec4 for
+// double), so a std::vector<curve_record<Real>> is uploaded to a storage buffer as it is.
+// Queries are structure-of-arrays: curve indices (uint32) and parameters (u, or distances s).
+// Results are arrays: points as padded vec4, lengths and inversions as result records.
+//
+// Determinism.  Each item is computed by the same scalar code (cubic.hpp, arclength.hpp,
+// inversion.hpp) whatever thread runs it, and nothing is reduced across items, so results are
+// bitwise identical for any thread count (batch_test checks 1 against 2 threads).
+//
+// Memory.  The batch functions write into caller-provided spans and allocate nothing per query;
+// inversion allocates its per-curve tables once, in batch_inverse's constructor.  Callers stream
+// large batches in chunks (batch_chunk_size items at a time; see experiments/cli/eval_command.cpp).
+#pragma once
+
+#include <omp.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "arcbench/arclength.hpp"
+#include "arcbench/inversion.hpp"
+
+namespace arcbench {
+
+template <class Real>
+struct alignas(4 * sizeof(Real)) curve_record {
+    Real p[4][4];  // p[k] = (x, y, z, 0) of the coefficient of u^k
+
+    static curve_record from(const cubic<Real, 3>& c) {
+        curve_record r{};
+        for (int k = 0; k < 4; ++k)
+            for (int d = 0; d < 3; ++d) r.p[k][d] = c.p[k][d];
+        return r;
+    }
+    cubic<Real, 3> to_cubic() const {
+        cubic<Real, 3> c;
+        for (int k = 0; k < 4; ++k)
+            for (int d = 0; d < 3; ++d) c.p[k][d] = p[k][d];
+        return c;
+    }
+};
+static_assert(sizeof(curve_record<double>) == 128 && alignof(curve_record<double>) == 32, "std430 dvec4 p[4]");
+static_assert(sizeof(curve_record<float>) == 64 && alignof(curve_record<float>) == 16, "std430 vec4 p[4]");
+static_assert(offsetof(curve_record<double>, p) == 0);
+
+// A point or derivative, padded like a std430 vec4 / dvec4.
+template <class Real>
+struct alignas(4 * sizeof(Real)) point_record {
+    Real x, y, z, w;
+};
+static_assert(sizeof(point_record<double>) == 32 && sizeof(point_record<float>) == 16);
+
+// One arclength or inversion result, std430-compatible (4 lanes of Real).
+template <class Real>
+struct alignas(4 * sizeof(Real)) scalar_result {
+    Real value;           // the length, or the parameter U
+    Real error_estimate;  // the length's error estimate, or the inversion's residual
+    Real evaluations;     // integrand evaluations (exact in float up to 2^24)
+    Real status;          // 0 = converged / met tolerance, 1 = not (roundoff, depth, or clamped)
+};
+static_assert(sizeof(scalar_result<double>) == 32 && sizeof(scalar_result<float>) == 16);
+
+// Batches larger than this are streamed by the callers; 2^16 items of 32 bytes is 2 MiB.
+inline constexpr std::size_t batch_chunk_size = std::size_t(1) << 16;
+
+// The number of threads to use: `requested` if positive, else all cores.
+inline int batch_threads(int requested) { return requested > 0 ? requested : omp_get_num_procs(); }
+
+template <class Real>
+std::vector<curve_record<Real>> to_records(const std::vector<cubic<Real, 3>>& curves) {
+    std::vector<curve_record<Real>> r;
+    r.reserve(curves.size());
+    for (const auto& c : curves) r.push_back(curve_record<Real>::from(c));
+    return r;
+}
+
+// out[i] = derivative `order` (0..3) of curve curve_index[i] at u[i].
+template <class Real>
+void batch_evaluate(std::span<const curve_record<Real>> curves, std::span<const std::uint32_t> curve_index,
+                    std::span<const Real> u, int order, std::span<point_record<Real>> out, int threads = 0) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(u.size());
+#pragma omp parallel for schedule(static) num_threads(batch_threads(threads))
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const auto& c = curves[curve_index[i]];
+        const Real t = u[i];
+        Real v[3];
+        for (int d = 0; d < 3; ++d) {
+            // The same Horner forms as cubic::evaluate, so results equal the scalar ones bit for bit.
+            const Real p0 = c.p[0][d], p1 = c.p[1][d], p2 = c.p[2][d], p3 = c.p[3][d];
+            switch (order) {
+                case 0: v[d] = p0 + t * (p1 + t * (p2 + t * p3)); break;
+                case 1: v[d] = p1 + t * (Real(2) * p2 + t * (Real(3) * p3)); break;
+                case 2: v[d] = Real(2) * p2 + t * (Real(6) * p3); break;
+                default: v[d] = Real(6) * p3; break;
+            }
+        }
+        out[i] = {v[0], v[1], v[2], Real(0)};
+    }
+}
+
+// out[i] = the length of curves[i] by the method of `opt`.
+template <class Real>
+void batch_arclength(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
+                     std::span<scalar_result<Real>> out, int threads = 0) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
+#pragma omp parallel for schedule(dynamic, 16) num_threads(batch_threads(threads))
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const auto r = segment_arclength(curves[i].to_cubic(), opt);
+        const bool ok = r.status == quadrature_status::converged || r.status == quadrature_status::not_adaptive;
+        out[i] = {r.value, r.error_estimate, Real(r.evaluations), ok ? Real(0) : Real(1)};
+    }
+}
+
+// Inversion of many distances on many curves: per-curve tables are built once (in parallel),
+// then each query (curve index, s) is answered without allocating.
+template <class Real>
+class batch_inverse {
+public:
+    batch_inverse(std::span<const curve_record<Real>> curves, const inversion_options<Real>& opt, int threads = 0)
+        : threads_(threads) {
+        inverses_.reserve(curves.size());
+        for (const auto& c : curves) inverses_.emplace_back(spline<Real, 3>{{c.to_cubic()}}, opt, deferred{});
+        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
+#pragma omp parallel for schedule(dynamic, 16) num_threads(batch_threads(threads_))
+        for (std::ptrdiff_t i = 0; i < n; ++i) inverses_[i].build();
+    }
+
+    const arclength_inverse<Real, 3>& curve(std::size_t i) const { return *inverses_[i].inverse; }
+    std::size_t size() const { return inverses_.size(); }
+
+    void invert(std::span<const std::uint32_t> curve_index, std::span<const Real> s, std::span<scalar_result<Real>> out,
+                inversion_method method) const {
+        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(dynamic, 64) num_threads(batch_threads(threads_))
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const auto r = inverses_[curve_index[i]].inverse->invert(s[i], method);
+            out[i] = {r.U, r.residual, Real(r.evaluations), (r.met_tolerance && !r.clamped) ? Real(0) : Real(1)};
+        }
+    }
+
+private:
+    struct deferred {};
+    struct slot {
+        spline<Real, 3> curve;
+        inversion_options<Real> options;
+        std::optional<arclength_inverse<Real, 3>> inverse;
+        slot(spline<Real, 3> c, const inversion_options<Real>& o, deferred) : curve(std::move(c)), options(o) {}
+        void build() { inverse.emplace(std::move(curve), options); }
+    };
+    std::vector<slot> inverses_;
+    int threads_;
+};
+
+}  // namespace arcbench

@@ -1,0 +1,120 @@
+// batch_test: the batch engine equals the scalar code exactly, whatever the thread count.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "arcbench/batch.hpp"
+#include "test_support.hpp"
+
+using namespace arcbench;
+
+namespace {
+std::vector<cubic<double, 3>> curve_set(std::size_t n) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> x(-1, 1);
+    std::vector<cubic<double, 3>> out;
+    for (const auto& h : test::hard_curves()) out.push_back(h.curve.segments[0]);
+    cubic<double, 3> point;  // degenerate: a single point
+    point.p[0] = {1, 2, 3};
+    out.push_back(point);
+    while (out.size() < n) {
+        cubic<double, 3> c;
+        for (auto& p : c.p)
+            for (int d = 0; d < 3; ++d) p[d] = x(rng);
+        out.push_back(c);
+    }
+    return out;
+}
+
+template <class T>
+bool bitwise_equal(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+}  // namespace
+
+// Evaluation: every order, exactly the scalar cubic::evaluate, for batch sizes 0, 1 and 1001
+// (not a multiple of any vector width), with 1 and 2 threads giving the same bits.
+TEST(batch_test, evaluation_equals_scalar_exactly) {
+    const auto curves = curve_set(37);
+    const auto records = to_records(curves);
+    for (std::size_t n : {0u, 1u, 1001u}) {
+        std::vector<std::uint32_t> index(n);
+        std::vector<double> u(n);
+        for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % curves.size()), u[i] = double(i) / double(n);
+        for (int order = 0; order <= 3; ++order) {
+            std::vector<point_record<double>> one(n), two(n);
+            batch_evaluate<double>(records, index, u, order, one, 1);
+            batch_evaluate<double>(records, index, u, order, two, 2);
+            EXPECT_TRUE(bitwise_equal(one, two));
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto v = curves[index[i]].evaluate(u[i], order).derivative(order);
+                EXPECT_EQ(one[i].x, v[0]);
+                EXPECT_EQ(one[i].y, v[1]);
+                EXPECT_EQ(one[i].z, v[2]);
+            }
+        }
+    }
+}
+
+// Arclength: every method, exactly the scalar segment_arclength, degenerate curves included,
+// identical with 1 and 2 threads.
+TEST(batch_test, arclength_equals_scalar_exactly) {
+    const auto curves = curve_set(101);
+    const auto records = to_records(curves);
+    for (auto m : {arclength_method::simpson, arclength_method::gauss, arclength_method::chord, arclength_method::chord_richardson}) {
+        arclength_options<double> o;
+        o.method = m;
+        o.n = 32;
+        std::vector<scalar_result<double>> one(curves.size()), two(curves.size());
+        batch_arclength<double>(records, o, one, 1);
+        batch_arclength<double>(records, o, two, 2);
+        EXPECT_TRUE(bitwise_equal(one, two)) << to_string(m);
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            const auto r = segment_arclength(curves[i], o);
+            EXPECT_EQ(one[i].value, r.value);
+            EXPECT_EQ(one[i].error_estimate, r.error_estimate);
+            EXPECT_EQ(one[i].evaluations, double(r.evaluations));
+        }
+    }
+    std::vector<scalar_result<double>> none;
+    batch_arclength<double>(std::span<const curve_record<double>>{}, arclength_options<double>{}, none, 2);
+}
+
+// Inversion: the same as the scalar inverse, identical with 1 and 2 threads.
+TEST(batch_test, inversion_equals_scalar_exactly) {
+    const auto curves = curve_set(64);
+    const auto records = to_records(curves);
+    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table}) {
+        inversion_options<double> o;
+        o.method = m;
+        o.tol = {1e-10, 0};
+        const batch_inverse<double> one_thread(records, o, 1), two_threads(records, o, 2);
+        const std::size_t n = 333;
+        std::vector<std::uint32_t> index(n);
+        std::vector<double> s(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            index[i] = std::uint32_t((i * 7) % curves.size());
+            s[i] = one_thread.curve(index[i]).length() * double(i % 11) / 10.0;
+        }
+        std::vector<scalar_result<double>> a(n), b(n);
+        one_thread.invert(index, s, a, m);
+        two_threads.invert(index, s, b, m);
+        EXPECT_TRUE(bitwise_equal(a, b)) << to_string(m);
+        std::vector<arclength_inverse<double, 3>> scalar;
+        for (const auto& c : curves) scalar.emplace_back(spline<double, 3>{{c}}, o);
+        for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(a[i].value, scalar[index[i]](s[i]).U) << i;
+    }
+}
+
+// The shared layout: one curve record is the std430 block `dvec4 p[4]`.
+TEST(batch_test, records_have_the_std430_layout) {
+    const auto c = test::smooth_curve();
+    const auto r = curve_record<double>::from(c);
+    const double* lanes = &r.p[0][0];
+    for (int k = 0; k < 4; ++k) {
+        for (int d = 0; d < 3; ++d) EXPECT_EQ(lanes[4 * k + d], c.p[k][d]);
+        EXPECT_EQ(lanes[4 * k + 3], 0.0);
+    }
+    EXPECT_EQ(r.to_cubic(), c);
+}
