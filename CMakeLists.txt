@@ -20,11 +20,14 @@ if(ARCBENCH_SANITIZE)
   target_link_options(arcbench_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(ARCBENCH_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(cpu)
 add_subdirectory(experiments)
 
 if(ARCBENCH_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

@@ -10,3 +10,16 @@ add_executable(arcbench
 )
 target_link_libraries(arcbench PRIVATE arcbench::cpu CLI11::CLI11 arcbench_warnings)
 install(TARGETS arcbench EXPORT arcbenchTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(ARCBENCH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(arcbench_benchmarks benchmarks.cpp)
+  target_link_libraries(arcbench_benchmarks PRIVATE arcbench::cpu benchmark::benchmark arcbench_warnings)
+  if(ARCBENCH_BUILD_TESTS)
+    # A short smoke run, so that the benchmarks cannot rot.
+    add_test(NAME benchmark_test.smoke_run
+      COMMAND arcbench_benchmarks --benchmark_min_time=0.001 --benchmark_filter=threads:1|baseline)
+    set_tests_properties(benchmark_test.smoke_run PROPERTIES TIMEOUT 600
+      ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache.txt)
+  endif()
+endif()

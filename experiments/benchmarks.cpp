@@ -1,0 +1,273 @@
+// benchmarks.cpp: every speed claim of arcbench comes from this one binary, as a ratio against a
+// baseline measured in the same run (README, "Performance").
+//
+// Items are evaluation points, curves (arclength) or queries (inversion).  Counters:
+//   evaluations_per_item   integrand (speed) evaluations, or position evaluations for chord sums
+//   max_rel_error          worst relative error against the 50-digit reference on the set
+//                          (computed once, outside the timed loop; references cached on disk in
+//                          $ARCBENCH_REFERENCE_CACHE, default arcbench-reference-cache.txt)
+// Multi-threaded benchmarks use real time.  Sets: "random" (256 random cubic Beziers in
+// [-1, 1]^3, seed 1) and "hard" (curve_sets.hpp).
+#include <benchmark/benchmark.h>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/tools/roots.hpp>
+#include <cstdlib>
+#include <string>
+
+#include "arcbench/batch.hpp"
+#include "arcbench/curve_sets.hpp"
+#include "arcbench/reference.hpp"
+
+using namespace arcbench;
+
+namespace {
+
+const std::vector<cubic<double, 3>>& curve_set(const std::string& name) {
+    static const auto random = random_beziers(1, 256);
+    static const auto hard = [] {
+        std::vector<cubic<double, 3>> v;
+        for (const auto& h : hard_curves()) v.push_back(h.curve.segments[0]);
+        return v;
+    }();
+    return name == "hard" ? hard : random;
+}
+
+const std::vector<double>& reference_lengths(const std::string& name) {
+    static std::map<std::string, std::vector<double>> cache;
+    auto it = cache.find(name);
+    if (it != cache.end()) return it->second;
+    static bool file_set = false;
+    if (!file_set) {
+        const char* env = std::getenv("ARCBENCH_REFERENCE_CACHE");
+        set_reference_cache_file(env ? env : "arcbench-reference-cache.txt");
+        file_set = true;
+    }
+    std::vector<double> v;
+    for (const auto& c : curve_set(name)) v.push_back(double(reference_arclength(c).value));
+    return cache[name] = v;
+}
+
+template <class Real>
+std::vector<curve_record<Real>> records_of(const std::string& set) {
+    std::vector<curve_record<Real>> r;
+    for (const auto& c : curve_set(set)) r.push_back(curve_record<Real>::from(c.cast<Real>()));
+    return r;
+}
+
+// Evaluation: 2^20 points on the random set, order 0, in batch.
+template <class Real>
+void evaluate(benchmark::State& state, int threads) {
+    const auto curves = records_of<Real>("random");
+    const std::size_t n = std::size_t(1) << 20;
+    std::vector<std::uint32_t> index(n);
+    std::vector<Real> u(n);
+    for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % curves.size()), u[i] = Real(double(i) / double(n));
+    std::vector<point_record<Real>> out(n);
+    for (auto _ : state) {
+        batch_evaluate<Real>(curves, index, u, 0, out, threads);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(n));
+    state.SetBytesProcessed(state.iterations() * std::int64_t(n * sizeof(point_record<Real>)));
+}
+
+// The roofline: a streaming write of the same output (2^20 padded points), nothing computed.
+template <class Real>
+void stream_write(benchmark::State& state, int threads) {
+    const std::size_t n = std::size_t(1) << 20;
+    std::vector<point_record<Real>> out(n);
+    const std::ptrdiff_t m = std::ptrdiff_t(n);
+    for (auto _ : state) {
+        const Real v = Real(state.iterations());
+#pragma omp parallel for schedule(static) num_threads(threads)
+        for (std::ptrdiff_t i = 0; i < m; ++i) out[i] = {v, v, v, Real(0)};
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(n));
+    state.SetBytesProcessed(state.iterations() * std::int64_t(n * sizeof(point_record<Real>)));
+}
+
+void report_error(benchmark::State& state, const std::string& set, const std::vector<scalar_result<double>>& out) {
+    const auto& ref = reference_lengths(set);
+    double worst = 0, evals = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        if (ref[i] > 0) worst = std::max(worst, std::fabs(out[i].value - ref[i]) / ref[i]);
+        evals += out[i].evaluations;
+    }
+    state.counters["max_rel_error"] = worst;
+    state.counters["evaluations_per_item"] = evals / double(out.size());
+}
+
+// Arclength of every curve of a set by the batch engine.
+void arclength(benchmark::State& state, arclength_method method, int n, double tol, std::string set, int threads) {
+    const auto curves = records_of<double>(set);
+    arclength_options<double> o;
+    o.method = method;
+    o.n = n;
+    o.tol = {tol, 0};
+    std::vector<scalar_result<double>> out(curves.size());
+    for (auto _ : state) {
+        batch_arclength<double>(curves, o, out, threads);
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
+    report_error(state, set, out);
+}
+
+// Baseline: a plain scalar single-thread loop of the same method.
+void arclength_scalar_loop(benchmark::State& state, arclength_method method, int n, double tol, std::string set) {
+    const auto& curves = curve_set(set);
+    arclength_options<double> o;
+    o.method = method;
+    o.n = n;
+    o.tol = {tol, 0};
+    std::vector<scalar_result<double>> out(curves.size());
+    for (auto _ : state)
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            const auto r = segment_arclength(curves[i], o);
+            out[i] = {r.value, r.error_estimate, double(r.evaluations), 0};
+        }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
+    report_error(state, set, out);
+}
+
+// Baseline: Boost.Math's adaptive gauss_kronrod<double, 15>::integrate on |Q'(u)| at the same
+// relative tolerance (its default maximum depth, 15).
+void boost_gauss_kronrod(benchmark::State& state, double tol, std::string set) {
+    const auto& curves = curve_set(set);
+    std::vector<scalar_result<double>> out(curves.size());
+    for (auto _ : state)
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            std::size_t evals = 0;
+            const auto& c = curves[i];
+            double err = 0;
+            const double v = boost::math::quadrature::gauss_kronrod<double, 15>::integrate(
+                [&](double u) {
+                    ++evals;
+                    return c.speed(u);
+                },
+                0.0, 1.0, 15, tol, &err);
+            out[i] = {v, err, double(evals), 0};
+        }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
+    report_error(state, set, out);
+}
+
+struct query_set {
+    std::vector<std::uint32_t> index;
+    std::vector<double> s;
+};
+
+// 4096 queries at distances uniform in (0, L) of each curve, deterministic.
+query_set queries_for(const batch_inverse<double>& inv) {
+    query_set q;
+    std::mt19937_64 rng(5);
+    for (int i = 0; i < 4096; ++i) {
+        const auto c = std::uint32_t(rng() % inv.size());
+        q.index.push_back(c);
+        q.s.push_back(inv.curve(c).length() * (double(rng() >> 11) * 0x1.0p-53));
+    }
+    return q;
+}
+
+void invert(benchmark::State& state, inversion_method method, double tol, std::string set, int threads) {
+    const auto curves = records_of<double>(set);
+    inversion_options<double> o;
+    o.method = method;
+    o.tol = {tol, 0};
+    const batch_inverse<double> inv(curves, o, threads);
+    const auto q = queries_for(inv);
+    std::vector<scalar_result<double>> out(q.s.size());
+    for (auto _ : state) {
+        inv.invert(q.index, q.s, out, method);
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
+    double evals = 0, failed = 0;
+    for (const auto& r : out) evals += r.evaluations, failed += r.status;
+    state.counters["evaluations_per_item"] = evals / double(out.size());
+    state.counters["not_met"] = failed;
+}
+
+// Baseline: Boost's toms748_solve on s(u) - s, with s(u) from Boost's gauss_kronrod<double, 15>
+// (from 0 to u at every evaluation), stopping when the bracket is 2^-40 relative.
+void boost_toms748(benchmark::State& state, double tol, std::string set) {
+    const auto curves = records_of<double>(set);
+    inversion_options<double> o;
+    o.tol = {tol, 0};
+    const batch_inverse<double> inv(curves, o, 1);
+    const auto q = queries_for(inv);
+    double evals = 0;
+    for (auto _ : state) {
+        evals = 0;
+        for (std::size_t i = 0; i < q.s.size(); ++i) {
+            const auto c = curves[q.index[i]].to_cubic();
+            const double target = q.s[i], L = inv.curve(q.index[i]).length();
+            auto f = [&](double u) {
+                return boost::math::quadrature::gauss_kronrod<double, 15>::integrate(
+                           [&](double x) {
+                               ++evals;
+                               return c.speed(x);
+                           },
+                           0.0, u, 15, tol) -
+                       target;
+            };
+            std::uintmax_t iterations = 100;
+            if (target <= 0 || target >= L) continue;
+            auto r = boost::math::tools::toms748_solve(f, 0.0, 1.0, -target, L - target,
+                                                       boost::math::tools::eps_tolerance<double>(40), iterations);
+            benchmark::DoNotOptimize(r);
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
+    state.counters["evaluations_per_item"] = evals / double(q.s.size());
+}
+
+std::string fmt(double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", x);
+    return b;
+}
+
+void register_all() {
+    using benchmark::RegisterBenchmark;
+    for (int t : {1, 2}) {
+        const std::string th = "/threads:" + std::to_string(t);
+        RegisterBenchmark(("evaluate/precision:double" + th).c_str(), evaluate<double>, t)->UseRealTime();
+        RegisterBenchmark(("evaluate/precision:float" + th).c_str(), evaluate<float>, t)->UseRealTime();
+        RegisterBenchmark(("stream_write/precision:double" + th).c_str(), stream_write<double>, t)->UseRealTime();
+        RegisterBenchmark(("stream_write/precision:float" + th).c_str(), stream_write<float>, t)->UseRealTime();
+    }
+    for (std::string set : {"random", "hard"}) {
+        for (int t : {1, 2}) {
+            const std::string tail = "/set:" + set + "/threads:" + std::to_string(t);
+            for (int n : {16, 64, 256}) {
+                RegisterBenchmark(("arclength/method:simpson/n:" + std::to_string(n) + tail).c_str(), arclength, arclength_method::simpson, n, 0.0, set, t)->UseRealTime();
+                RegisterBenchmark(("arclength/method:chord-richardson/n:" + std::to_string(n) + tail).c_str(), arclength, arclength_method::chord_richardson, n, 0.0, set, t)->UseRealTime();
+            }
+            for (double tol : {1e-6, 1e-9, 1e-12})
+                RegisterBenchmark(("arclength/method:gauss/tol:" + fmt(tol) + tail).c_str(), arclength, arclength_method::gauss, 0, tol, set, t)->UseRealTime();
+            for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table})
+                RegisterBenchmark(("invert/method:" + std::string(to_string(m)) + "/tol:1e-12" + tail).c_str(), invert, m, m == inversion_method::table ? 1e-8 : 1e-12, set, t)->UseRealTime();
+        }
+        RegisterBenchmark(("baseline/scalar_loop/method:gauss/tol:1e-12/set:" + set).c_str(), arclength_scalar_loop, arclength_method::gauss, 0, 1e-12, set);
+        RegisterBenchmark(("baseline/scalar_loop/method:simpson/n:64/set:" + set).c_str(), arclength_scalar_loop, arclength_method::simpson, 64, 0.0, set);
+        for (double tol : {1e-6, 1e-9, 1e-12})
+            RegisterBenchmark(("baseline/boost_gauss_kronrod15/tol:" + fmt(tol) + "/set:" + set).c_str(), boost_gauss_kronrod, tol, set);
+        RegisterBenchmark(("baseline/boost_toms748/tol:1e-12/set:" + set).c_str(), boost_toms748, 1e-12, set);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    register_all();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
