@@ -18,7 +18,9 @@ target_compile_features(arcbench_cpu PUBLIC cxx_std_20)
 # The contraction policy (cubic.hpp): no fused multiply-adds, anywhere, so that CPU scalar, CPU
 # batch and GPU results can be compared bit for bit.  PUBLIC: the templates compile in the user's
 # translation units too.
-target_compile_options(arcbench_cpu PUBLIC -ffp-contract=off)
+# -fno-math-errno: sqrt need not set errno (nothing here reads it), which lets loops of square
+# roots vectorize.
+target_compile_options(arcbench_cpu PUBLIC -ffp-contract=off -fno-math-errno)
 target_link_libraries(arcbench_cpu PUBLIC Boost::headers OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:arcbench_warnings>)
 
 install(TARGETS arcbench_cpu EXPORT arcbenchTargets

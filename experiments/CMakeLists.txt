@@ -23,3 +23,7 @@ if(ARCBENCH_BUILD_BENCHMARKS)
       ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache.txt)
   endif()
 endif()
+
+# The split-ratio study (arclength_options::split_ratio).
+add_executable(arcbench_split_ratio split_ratio.cpp)
+target_link_libraries(arcbench_split_ratio PRIVATE arcbench::cpu arcbench_warnings)

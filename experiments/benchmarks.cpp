@@ -7,7 +7,7 @@
 //                          (computed once, outside the timed loop; references cached on disk in
 //                          $ARCBENCH_REFERENCE_CACHE, default arcbench-reference-cache.txt)
 // Multi-threaded benchmarks use real time.  Sets: "random" (256 random cubic Beziers in
-// [-1, 1]^3, seed 1) and "hard" (curve_sets.hpp).
+// [-1, 1]^3, seed 1) and "hard" (curve_sets.hpp), each repeated to 4096 curves per batch.
 #include <benchmark/benchmark.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -48,10 +48,16 @@ const std::vector<double>& reference_lengths(const std::string& name) {
     return cache[name] = v;
 }
 
+// The set repeated to at least 4096 curves, so that a batch is large enough for two threads to
+// pay off (a batch of 14 hard curves takes microseconds, less than waking a thread).
+constexpr std::size_t batch_curves = 4096;
+
 template <class Real>
 std::vector<curve_record<Real>> records_of(const std::string& set) {
     std::vector<curve_record<Real>> r;
-    for (const auto& c : curve_set(set)) r.push_back(curve_record<Real>::from(c.cast<Real>()));
+    const auto& curves = curve_set(set);
+    while (r.size() < batch_curves)
+        for (const auto& c : curves) r.push_back(curve_record<Real>::from(c.cast<Real>()));
     return r;
 }
 
@@ -94,7 +100,8 @@ void report_error(benchmark::State& state, const std::string& set, const std::ve
     const auto& ref = reference_lengths(set);
     double worst = 0, evals = 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
-        if (ref[i] > 0) worst = std::max(worst, std::fabs(out[i].value - ref[i]) / ref[i]);
+        const double r = ref[i % ref.size()];
+        if (r > 0) worst = std::max(worst, std::fabs(out[i].value - r) / r);
         evals += out[i].evaluations;
     }
     state.counters["max_rel_error"] = worst;
@@ -119,7 +126,8 @@ void arclength(benchmark::State& state, arclength_method method, int n, double t
 
 // Baseline: a plain scalar single-thread loop of the same method.
 void arclength_scalar_loop(benchmark::State& state, arclength_method method, int n, double tol, std::string set) {
-    const auto& curves = curve_set(set);
+    std::vector<cubic<double, 3>> curves;
+    for (const auto& r : records_of<double>(set)) curves.push_back(r.to_cubic());
     arclength_options<double> o;
     o.method = method;
     o.n = n;
@@ -137,7 +145,8 @@ void arclength_scalar_loop(benchmark::State& state, arclength_method method, int
 // Baseline: Boost.Math's adaptive gauss_kronrod<double, 15>::integrate on |Q'(u)| at the same
 // relative tolerance (its default maximum depth, 15).
 void boost_gauss_kronrod(benchmark::State& state, double tol, std::string set) {
-    const auto& curves = curve_set(set);
+    std::vector<cubic<double, 3>> curves;
+    for (const auto& r : records_of<double>(set)) curves.push_back(r.to_cubic());
     std::vector<scalar_result<double>> out(curves.size());
     for (auto _ : state)
         for (std::size_t i = 0; i < curves.size(); ++i) {

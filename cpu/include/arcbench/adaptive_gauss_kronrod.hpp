@@ -75,11 +75,12 @@ inline constexpr int quadpack_scale = 200;
 inline constexpr int default_max_depth = 30;
 inline constexpr int gauss_kronrod_stack_size = 64;
 
+// No default member initializers: the fixed-size stack of these is not zeroed on every call.
 template <class Real>
 struct gauss_kronrod_interval {
-    Real a{0}, b{0};
-    Real value{0}, error{0}, floor{0};
-    int depth = 0;
+    Real a, b;
+    Real value, error, floor;
+    int depth;
 };
 
 // One application of the (7, 15) pair on [a, b], with QUADPACK's estimate and the roundoff floor.
@@ -89,13 +90,16 @@ gauss_kronrod_interval<Real> gauss_kronrod_15_rule(F& f, const Real& a, const Re
     using std::sqrt;
     const auto& rule = gauss_kronrod_15<Real>::get();
     const Real centre = (a + b) / Real(2), half = (b - a) / Real(2);
-    std::array<Real, 15> fv;
-    fv[0] = f(centre);
+    // All abscissae first, then the integrand in one loop: independent evaluations that the
+    // compiler can vectorize when f inlines (the speed of a cubic does).
+    Real x[15], fv[15];
+    x[0] = centre;
     for (int j = 1; j < 8; ++j) {
         const Real dx = half * rule.node[j];
-        fv[2 * j - 1] = f(centre - dx);
-        fv[2 * j] = f(centre + dx);
+        x[2 * j - 1] = centre - dx;
+        x[2 * j] = centre + dx;
     }
+    for (int i = 0; i < 15; ++i) fv[i] = f(x[i]);
     Real kronrod = rule.kronrod_weight[0] * fv[0];
     Real gauss = rule.gauss_weight[0] * fv[0];
     Real resabs = abs(kronrod);
@@ -112,6 +116,7 @@ gauss_kronrod_interval<Real> gauss_kronrod_15_rule(F& f, const Real& a, const Re
 
     const Real width = abs(half);
     gauss_kronrod_interval<Real> r;
+    r.depth = 0;
     r.a = a;
     r.b = b;
     r.value = kronrod * half;
@@ -138,7 +143,7 @@ quadrature_result<Real> adaptive_gauss_kronrod(F&& f, const Real& a, const Real&
     if (!(b > a)) return result;  // empty interval: exactly zero
     max_depth = std::clamp(max_depth, 0, gauss_kronrod_stack_size - 8);
 
-    std::array<gauss_kronrod_interval<Real>, gauss_kronrod_stack_size> stack;
+    gauss_kronrod_interval<Real> stack[gauss_kronrod_stack_size];
     int top = 0;
     Real first_estimate(0);
     // Pieces pushed right to left, so that they are visited left to right.

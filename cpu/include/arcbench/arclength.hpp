@@ -64,6 +64,11 @@ struct arclength_options {
     int n = 64;
     tolerance<Real> tol{Real(1e-12), Real(0)};
     int max_depth = default_max_depth;
+    // gauss: split at an interior speed minimum u0 only when its nearest complex singularity,
+    // at distance |Q'(u0)| / |Q''(u0)| from the real axis, is closer than split_ratio times the
+    // interval's width; farther ones cost the Gauss rule little, and splitting would cost a rule
+    // application.  See the split-ratio study in experiments/split_ratio.cpp.
+    Real split_ratio = Real(0.05);
 };
 
 // The power of two 2^e with the largest coefficient of c in [2^(e-1), 2^e); 0 for a point.
@@ -110,8 +115,11 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
             break;
         }
         case arclength_method::gauss: {
-            std::array<Real, 2> breaks{};
-            const int nb = speed_minima(s, a, b, breaks);
+            std::array<Real, 2> minima{}, breaks{};
+            const int nm = speed_minima(s, a, b, minima);
+            int nb = 0;
+            for (int i = 0; i < nm; ++i)
+                if (s.speed(minima[i]) < opt.split_ratio * (b - a) * norm(s.acceleration(minima[i]))) breaks[nb++] = minima[i];
             tolerance<Real> t{opt.tol.relative, ldexp(opt.tol.absolute, -e)};
             r = adaptive_gauss_kronrod([&](const Real& u) { return s.speed(u); }, a, b, t, breaks.data(), nb,
                                        opt.max_depth);
