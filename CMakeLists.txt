@@ -25,6 +25,7 @@ if(ARCBENCH_BUILD_TESTS)
 endif()
 
 add_subdirectory(cpu)
+add_subdirectory(reports)
 add_subdirectory(experiments)
 
 if(ARCBENCH_BUILD_TESTS)

@@ -1,14 +1,28 @@
 # The arcbench program (experiments/cli) and the benchmark executable.
 find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The git revision recorded in every run's metadata.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE ARCBENCH_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ARCBENCH_GIT_REVISION)
+  set(ARCBENCH_GIT_REVISION unknown)
+endif()
 
 add_executable(arcbench
   cli/main.cpp
+  cli/run_command.cpp
+  experiment.cpp
+  runner.cpp
+
   cli/eval_command.cpp
   cli/length_command.cpp
   cli/invert_command.cpp
   cli/animate_command.cpp
 )
-target_link_libraries(arcbench PRIVATE arcbench::cpu CLI11::CLI11 arcbench_warnings)
+target_link_libraries(arcbench PRIVATE arcbench::cpu arcbench::reports CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json arcbench_warnings)
+target_compile_definitions(arcbench PRIVATE ARCBENCH_GIT_REVISION="${ARCBENCH_GIT_REVISION}")
 install(TARGETS arcbench EXPORT arcbenchTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(ARCBENCH_BUILD_BENCHMARKS)

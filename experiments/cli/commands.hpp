@@ -9,5 +9,6 @@ void add_eval_command(CLI::App& app);
 void add_length_command(CLI::App& app);
 void add_invert_command(CLI::App& app);
 void add_animate_command(CLI::App& app);
+void add_run_commands(CLI::App& app);
 
 }  // namespace arcbench::cli

@@ -1,0 +1,212 @@
+// experiment.cpp: reading and expanding experiment files (see experiment.hpp).
+#include "experiment.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include <toml++/toml.h>
+
+#include "arcbench/input_error.hpp"
+
+namespace arcbench {
+namespace {
+
+struct reader {
+    const std::string& file;
+
+    [[noreturn]] void fail(const toml::node* at, const std::string& what) const {
+        std::string where = file;
+        if (at && at->source().begin.line > 0) where += ":" + std::to_string(at->source().begin.line);
+        throw input_error(where + ": " + what);
+    }
+
+    void only(const toml::table& t, const std::string& section, std::initializer_list<const char*> allowed) const {
+        for (auto&& [k, v] : t) {
+            bool ok = false;
+            for (const char* a : allowed) ok = ok || k.str() == a;
+            if (!ok) {
+                std::string list;
+                for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+                fail(&v, "unknown key '" + std::string(k.str()) + "' in " + section + " (expected one of: " + list + ")");
+            }
+        }
+    }
+
+    std::string string(const toml::table& t, const char* key, const std::string& section, const std::string* fallback = nullptr) const {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (fallback) return *fallback;
+            fail(&t, section + ": missing key '" + key + "'");
+        }
+        if (!n->is_string()) fail(n, section + "." + key + ": expected a string");
+        return std::string(*n->value<std::string>());
+    }
+
+    long long integer(const toml::table& t, const char* key, const std::string& section, long long fallback, long long lo) const {
+        const toml::node* n = t.get(key);
+        if (!n) return fallback;
+        if (!n->is_integer()) fail(n, section + "." + key + ": expected an integer");
+        const long long v = *n->value<long long>();
+        if (v < lo) fail(n, section + "." + key + ": must be at least " + std::to_string(lo));
+        return v;
+    }
+
+    double number(const toml::table& t, const char* key, const std::string& section, double fallback) const {
+        const toml::node* n = t.get(key);
+        if (!n) return fallback;
+        if (!n->is_number()) fail(n, section + "." + key + ": expected a number");
+        return *n->value<double>();
+    }
+
+    const toml::array* array(const toml::table& t, const char* key, const std::string& section, bool required) const {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (required) fail(&t, section + ": missing key '" + key + "'");
+            return nullptr;
+        }
+        if (!n->is_array()) fail(n, section + "." + key + ": expected an array");
+        if (n->as_array()->empty()) fail(n, section + "." + key + ": empty sweep");
+        return n->as_array();
+    }
+
+    std::vector<std::string> strings(const toml::table& t, const char* key, const std::string& section,
+                                     const std::vector<std::string>& allowed, std::vector<std::string> fallback) const {
+        const toml::array* a = array(t, key, section, fallback.empty());
+        if (!a) return fallback;
+        std::vector<std::string> out;
+        for (auto&& v : *a) {
+            if (!v.is_string()) fail(&v, section + "." + key + ": expected strings");
+            const std::string s(*v.value<std::string>());
+            if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
+                std::string list;
+                for (const auto& x : allowed) list += (list.empty() ? "" : ", ") + x;
+                fail(&v, section + "." + key + ": unknown value '" + s + "' (expected one of: " + list + ")");
+            }
+            out.push_back(s);
+        }
+        return out;
+    }
+};
+
+}  // namespace
+
+std::string configuration::key() const {
+    char p[64];
+    std::snprintf(p, sizeof p, "%.17g", parameter);
+    return curve_set + "|" + operation + "|" + method + "|" + parameter_name + "=" + p + "|" + precision + "|" + backend;
+}
+
+std::vector<configuration> experiment::configurations() const {
+    std::vector<configuration> out;
+    for (const auto& cs : curve_sets)
+        for (const auto& op : operations)
+            for (const auto& m : op.methods)
+                for (const auto& prec : op.precisions)
+                    for (const auto& be : op.backends) {
+                        configuration c{cs.name, op.kind, m, prec, be, 0, "-", op.queries};
+                        const bool by_n = op.kind == "arclength" && m != "gauss";
+                        const bool by_tol = (op.kind == "arclength" && m == "gauss") || op.kind == "inversion";
+                        if (by_n) {
+                            for (long long n : op.n) {
+                                c.parameter = double(n), c.parameter_name = "n";
+                                out.push_back(c);
+                            }
+                        } else if (by_tol) {
+                            for (double t : op.tol) {
+                                c.parameter = t, c.parameter_name = "tol";
+                                out.push_back(c);
+                            }
+                        } else {
+                            out.push_back(c);
+                        }
+                    }
+    std::sort(out.begin(), out.end(), [](const configuration& a, const configuration& b) { return a.key() < b.key(); });
+    return out;
+}
+
+experiment load_experiment(const std::string& path) {
+    toml::table doc;
+    try {
+        doc = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+        throw input_error(path + ":" + std::to_string(e.source().begin.line) + ": invalid TOML: " + std::string(e.description()));
+    }
+    const reader r{path};
+    r.only(doc, "the experiment", {"name", "repetitions", "curve_set", "operation"});
+    experiment ex;
+    ex.file = path;
+    const std::string unnamed = "experiment";
+    ex.name = r.string(doc, "name", "the experiment", &unnamed);
+    ex.repetitions = r.integer(doc, "repetitions", "the experiment", 3, 1);
+
+    const toml::node* sets = doc.get("curve_set");
+    if (!sets) r.fail(nullptr, "no [[curve_set]]: the experiment measures nothing");
+    if (!sets->is_array_of_tables()) r.fail(sets, "curve_set: expected [[curve_set]] tables");
+    std::set<std::string> names;
+    for (auto&& node : *sets->as_array()) {
+        const auto& t = *node.as_table();
+        const std::string sec = "[[curve_set]]";
+        r.only(t, sec, {"name", "kind", "seed", "count", "box", "keys", "path"});
+        curve_set_spec cs;
+        cs.name = r.string(t, "name", sec);
+        if (!names.insert(cs.name).second) r.fail(&t, sec + ": duplicate name '" + cs.name + "'");
+        cs.kind = r.string(t, "kind", sec);
+        static const std::vector<std::string> kinds = {"random_bezier", "catmull_rom", "kochanek_bartels", "hard", "file"};
+        if (std::find(kinds.begin(), kinds.end(), cs.kind) == kinds.end())
+            r.fail(t.get("kind"), sec + ".kind: unknown kind '" + cs.kind + "' (expected random_bezier, catmull_rom, kochanek_bartels, hard or file)");
+        cs.seed = static_cast<unsigned long long>(r.integer(t, "seed", sec, 1, 0));
+        cs.count = r.integer(t, "count", sec, 16, 1);
+        cs.keys = r.integer(t, "keys", sec, 6, 2);
+        cs.box = r.number(t, "box", sec, 1.0);
+        if (cs.kind == "file") {
+            cs.path = r.string(t, "path", sec);
+            const auto slash = path.find_last_of('/');
+            if (!cs.path.empty() && cs.path[0] != '/' && slash != std::string::npos) cs.path = path.substr(0, slash + 1) + cs.path;
+        }
+        ex.curve_sets.push_back(cs);
+    }
+
+    const toml::node* ops = doc.get("operation");
+    if (!ops) r.fail(nullptr, "no [[operation]]: the experiment measures nothing");
+    if (!ops->is_array_of_tables()) r.fail(ops, "operation: expected [[operation]] tables");
+    for (auto&& node : *ops->as_array()) {
+        const auto& t = *node.as_table();
+        const std::string sec = "[[operation]]";
+        r.only(t, sec, {"kind", "methods", "n", "tol", "queries", "precisions", "backends"});
+        operation_spec op;
+        op.kind = r.string(t, "kind", sec);
+        std::vector<std::string> methods;
+        if (op.kind == "arclength") methods = {"simpson", "simpson-quartic", "gauss", "chord", "chord-richardson"};
+        else if (op.kind == "inversion") methods = {"bisection", "newton", "table"};
+        else if (op.kind == "evaluation") methods = {"horner"};
+        else r.fail(t.get("kind"), sec + ".kind: unknown operation '" + op.kind + "' (expected arclength, inversion or evaluation)");
+        op.methods = r.strings(t, "methods", sec, methods, op.kind == "evaluation" ? std::vector<std::string>{"horner"} : std::vector<std::string>{});
+        op.precisions = r.strings(t, "precisions", sec, {"float", "double"}, {"double"});
+        op.backends = r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"});
+        for (const auto& b : op.backends)
+            if (b == "gpu") r.fail(t.get("backends"), sec + ".backends: the gpu backend is not part of this build yet");
+        op.queries = r.integer(t, "queries", sec, 16, 1);
+        const bool needs_n = std::any_of(op.methods.begin(), op.methods.end(), [&](const std::string& m) { return op.kind == "arclength" && m != "gauss"; });
+        const bool needs_tol = op.kind == "inversion" || std::find(op.methods.begin(), op.methods.end(), "gauss") != op.methods.end();
+        if (const toml::array* a = r.array(t, "n", sec, needs_n)) {
+            for (auto&& v : *a) {
+                if (!v.is_integer() || *v.value<long long>() < 1) r.fail(&v, sec + ".n: expected positive integers");
+                const long long n = *v.value<long long>();
+                if (n % 2 != 0 && std::any_of(op.methods.begin(), op.methods.end(), [](const std::string& m) { return m == "simpson" || m == "simpson-quartic" || m == "chord-richardson"; }))
+                    r.fail(&v, sec + ".n: " + std::to_string(n) + " is odd; Simpson and the extrapolated chord sum need even n");
+                op.n.push_back(n);
+            }
+        }
+        if (const toml::array* a = r.array(t, "tol", sec, needs_tol)) {
+            for (auto&& v : *a) {
+                if (!v.is_number() || !(*v.value<double>() > 0)) r.fail(&v, sec + ".tol: expected positive numbers");
+                op.tol.push_back(*v.value<double>());
+            }
+        }
+        ex.operations.push_back(op);
+    }
+    return ex;
+}
+
+}  // namespace arcbench

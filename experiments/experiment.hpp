@@ -1,0 +1,65 @@
+// experiment.hpp: a declarative study, read from TOML, expanded into configurations.
+//
+//   name = "default"
+//   repetitions = 3                      # timing repetitions per configuration (median, spread)
+//   [[curve_set]]                        # one or more
+//   name = "random"; kind = "random_bezier" | "catmull_rom" | "kochanek_bartels" | "hard" | "file"
+//   seed = 1; count = 64                 # generated kinds;  box = 1.0 (random_bezier); keys = 6 (paths)
+//   path = "curves.json"                 # kind = "file", relative to the experiment file
+//   [[operation]]                        # one or more
+//   kind = "arclength" | "inversion" | "evaluation"
+//   methods = ["simpson", "gauss", ...]  # arclength: simpson, simpson-quartic, gauss, chord,
+//                                        # chord-richardson;  inversion: bisection, newton, table
+//   n = [8, 16, 64]                      # Simpson and chord sums: intervals per segment
+//   tol = [1e-6, 1e-12]                  # gauss and inversion: relative tolerance
+//   queries = 16                         # inversion: distances per curve;  evaluation: points per curve
+//   precisions = ["float", "double"]; backends = ["cpu"]
+//
+// A configuration is one (curve set, operation, method, parameter, precision, backend); its key
+// (a string of those) orders the configurations deterministically, which makes --shard K/N and
+// --resume exact.  Unknown keys, wrong types, empty sweeps and unknown methods are input_errors
+// naming the file and line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace arcbench {
+
+struct curve_set_spec {
+    std::string name, kind, path;
+    unsigned long long seed = 1;
+    long long count = 16, keys = 6;
+    double box = 1.0;
+};
+
+struct operation_spec {
+    std::string kind;
+    std::vector<std::string> methods;
+    std::vector<long long> n;
+    std::vector<double> tol;
+    long long queries = 16;
+    std::vector<std::string> precisions{"double"}, backends{"cpu"};
+};
+
+struct configuration {
+    std::string curve_set, operation, method, precision, backend;
+    double parameter = 0;  // n or tol
+    std::string parameter_name;  // "n", "tol" or "-"
+    long long queries = 0;
+    std::string key() const;
+};
+
+struct experiment {
+    std::string file, name;
+    long long repetitions = 3;
+    std::vector<curve_set_spec> curve_sets;
+    std::vector<operation_spec> operations;
+
+    // All configurations, sorted by key.
+    std::vector<configuration> configurations() const;
+};
+
+experiment load_experiment(const std::string& path);
+
+}  // namespace arcbench

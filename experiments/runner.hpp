@@ -1,0 +1,29 @@
+// runner.hpp: runs an experiment's configurations and records their results as JSON Lines.
+//
+// DIR/results.jsonl  one line per configuration, appended and flushed as each finishes, so that
+//                    an interrupted run loses at most the configuration in progress;
+// DIR/run.json       the experiment, machine, device, compiler and git revision.
+// With resume, configurations already in results.jsonl are skipped (a torn last line from a
+// killed run is dropped and recomputed), so the final file equals an uninterrupted run's, timing
+// fields aside (each record keeps them in its "throughput" object).
+#pragma once
+
+#include <string>
+
+#include "experiment.hpp"
+
+namespace arcbench {
+
+struct run_options {
+    std::string out = "results";
+    bool resume = false;
+    int shard = 1, shards = 1;  // run configurations i with i % shards == shard - 1
+    int threads = 0;
+};
+
+void run_experiment(const experiment& ex, const run_options& opt);
+
+// Joins the results of shard folders into `out` (sorted by configuration key, duplicates refused).
+void merge_results(const std::vector<std::string>& shard_dirs, const std::string& out);
+
+}  // namespace arcbench

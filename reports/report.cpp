@@ -1,0 +1,206 @@
+// report.cpp: see report.hpp.
+#include "report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "arcbench/input_error.hpp"
+
+namespace arcbench {
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string sci(double x) {
+    if (x == 0) return "0";
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2e", x);
+    return b;
+}
+
+std::string fixed3(double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", x);
+    return b;
+}
+
+std::string parameter(const json& r) {
+    const std::string name = r["parameter_name"];
+    if (name == "-") return "-";
+    return name + "=" + (name == "n" ? std::to_string(static_cast<long long>(r["parameter"].get<double>())) : sci(r["parameter"].get<double>()));
+}
+
+struct table {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+
+    void write(const fs::path& stem, const std::string& caption) const {
+        std::ofstream md(stem.string() + ".md"), tex(stem.string() + ".tex"), csv(stem.string() + ".csv");
+        for (std::size_t i = 0; i < header.size(); ++i) md << "| " << header[i] << ' ';
+        md << "|\n";
+        for (std::size_t i = 0; i < header.size(); ++i) md << "|---";
+        md << "|\n";
+        for (const auto& r : rows) {
+            for (const auto& c : r) md << "| " << c << ' ';
+            md << "|\n";
+        }
+        auto tex_escape = [](std::string s) {
+            std::string o;
+            for (char c : s) {
+                if (c == '_' || c == '%' || c == '&' || c == '#') o += '\\';
+                o += c;
+            }
+            return o;
+        };
+        tex << "% " << caption << "\n\\begin{tabular}{" << std::string(header.size(), 'l') << "}\n\\toprule\n";
+        for (std::size_t i = 0; i < header.size(); ++i) tex << (i ? " & " : "") << tex_escape(header[i]);
+        tex << " \\\\\n\\midrule\n";
+        for (const auto& r : rows) {
+            for (std::size_t i = 0; i < r.size(); ++i) tex << (i ? " & " : "") << tex_escape(r[i]);
+            tex << " \\\\\n";
+        }
+        tex << "\\bottomrule\n\\end{tabular}\n";
+        for (std::size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
+        csv << '\n';
+        for (const auto& r : rows) {
+            for (std::size_t i = 0; i < r.size(); ++i) csv << (i ? "," : "") << r[i];
+            csv << '\n';
+        }
+    }
+};
+
+double ns_per_item(const json& r) {
+    const double ips = r["throughput"]["items_per_second"].get<double>();
+    return ips > 0 ? 1e9 / ips : 0;
+}
+
+void gnuplot(const fs::path& script) {
+    const std::string cmd = "gnuplot " + script.string() + " 2>&1";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed on " + script.string());
+}
+
+// One plot as SVG and PNG; `body` is the plot command over data files in `data`.
+void plot(const fs::path& dir, const std::string& name, const std::string& setup, const std::string& body) {
+    const fs::path script = dir / "data" / (name + ".gp");
+    std::ofstream gp(script);
+    for (const char* term : {"svg size 800,560 font 'sans,12'", "pngcairo size 800,560 font 'sans,10'"}) {
+        const bool svg = std::string(term).rfind("svg", 0) == 0;
+        gp << "set terminal " << term << "\nset output '" << (dir / (name + (svg ? ".svg" : ".png"))).string() << "'\n"
+           << setup << "\n" << body << "\n";
+    }
+    gp.close();
+    gnuplot(script);
+}
+
+}  // namespace
+
+void write_report(const std::string& dir_name) {
+    const fs::path dir(dir_name), file = dir / "results.jsonl";
+    std::ifstream in(file);
+    if (!in) throw input_error(file.string() + ": no results to report");
+    std::vector<json> results;
+    std::string line;
+    while (std::getline(in, line))
+        if (!line.empty()) {
+            json j = json::parse(line, nullptr, false);
+            if (j.is_object() && j.contains("key")) results.push_back(std::move(j));
+        }
+    if (results.empty()) throw input_error(file.string() + ": no results to report");
+    const fs::path out = dir / "report";
+    fs::create_directories(out / "data");
+
+    table errors{{"curve set", "operation", "method", "parameter", "precision", "max rel. error", "median rel. error",
+                  "p99 rel. error", "max ulps", "evaluations/item"}, {}};
+    table speed{{"curve set", "operation", "method", "parameter", "precision", "backend", "items/s (median)", "min", "max"}, {}};
+    for (const auto& r : results) {
+        const auto& rel = r["error"]["relative"];
+        errors.rows.push_back({r["curve_set"], r["operation"], r["method"], parameter(r), r["precision"], sci(rel["max"]),
+                               sci(rel["median"]), sci(rel["p99"]), fixed3(r["error"]["ulps"]["max"].get<double>()),
+                               fixed3(r["work"]["evaluations_per_item"].get<double>())});
+        const auto& t = r["throughput"];
+        speed.rows.push_back({r["curve_set"], r["operation"], r["method"], parameter(r), r["precision"], r["backend"],
+                              sci(t["items_per_second"]), sci(t["min"]), sci(t["max"])});
+    }
+    errors.write(out / "error_by_method", "Relative error against the 50-digit reference");
+    speed.write(out / "throughput", "Throughput in items per second");
+
+    // Cost at equal accuracy.
+    table cost{{"curve set", "operation", "method", "precision", "1e-6: evals/item", "1e-6: ns/item", "1e-9: evals/item",
+                "1e-9: ns/item", "1e-12: evals/item", "1e-12: ns/item"}, {}};
+    std::map<std::vector<std::string>, std::vector<const json*>> groups;
+    for (const auto& r : results)
+        groups[{r["curve_set"], r["operation"], r["method"], r["precision"]}].push_back(&r);
+    for (const auto& [g, rs] : groups) {
+        std::vector<std::string> row = g;
+        for (double target : {1e-6, 1e-9, 1e-12}) {
+            const json* best = nullptr;
+            for (const json* r : rs)
+                if ((*r)["error"]["relative"]["max"].get<double>() <= target &&
+                    (!best || ns_per_item(*r) < ns_per_item(*best)))
+                    best = r;
+            row.push_back(best ? fixed3((*best)["work"]["evaluations_per_item"].get<double>()) : "-");
+            row.push_back(best ? fixed3(ns_per_item(*best)) : "-");
+        }
+        cost.rows.push_back(row);
+    }
+    cost.write(out / "cost_at_accuracy", "Cheapest configuration reaching each accuracy");
+
+    // Plots: convergence and Pareto per curve set (arclength, every method and precision).
+    std::map<std::string, std::map<std::string, std::vector<const json*>>> series;  // set -> method/precision -> points
+    for (const auto& r : results)
+        if (r["operation"] == "arclength") series[r["curve_set"]][std::string(r["method"]) + " (" + std::string(r["precision"]) + ")"].push_back(&r);
+    for (const auto& [set, by_method] : series) {
+        std::string conv = "plot ", pareto = "plot ";
+        int k = 0;
+        for (const auto& [label, pts] : by_method) {
+            const fs::path dat = out / "data" / ("arclength-" + set + "-" + std::to_string(k++) + ".dat");
+            std::ofstream d(dat);
+            std::vector<const json*> sorted = pts;
+            std::sort(sorted.begin(), sorted.end(), [](const json* a, const json* b) {
+                return (*a)["work"]["evaluations_per_item"].get<double>() < (*b)["work"]["evaluations_per_item"].get<double>();
+            });
+            for (const json* r : sorted)
+                d << (*r)["work"]["evaluations_per_item"].get<double>() << ' '
+                  << std::max(1e-18, (*r)["error"]["relative"]["max"].get<double>()) << ' ' << ns_per_item(*r) << '\n';
+            const std::string sep = k > 1 ? ", " : "";
+            conv += sep + "'" + dat.string() + "' using 1:2 with linespoints title '" + label + "'";
+            pareto += sep + "'" + dat.string() + "' using 3:2 with linespoints title '" + label + "'";
+        }
+        const std::string common = "set logscale xy\nset grid\nset key outside right\nset ylabel 'max relative error'\n";
+        plot(out, "convergence-" + set, common + "set xlabel 'integrand evaluations per curve'\nset title 'Arclength convergence, " + set + "'", conv);
+        plot(out, "pareto-" + set, common + "set xlabel 'time per curve (ns)'\nset title 'Error against time, " + set + "'", pareto);
+    }
+    {
+        const fs::path dat = out / "data" / "throughput.dat";
+        std::ofstream d(dat);
+        int i = 0;
+        for (const auto& r : results)
+            d << i++ << " \"" << std::string(r["method"]) << ' ' << parameter(r) << ' ' << std::string(r["precision"]) << ' '
+              << std::string(r["curve_set"]) << "\" " << r["throughput"]["items_per_second"].get<double>() << ' '
+              << std::string(r["backend"]) << '\n';
+        d.close();
+        plot(out, "throughput",
+             "set logscale y\nset grid y\nset ylabel 'items per second'\nset style fill solid 0.6\nset boxwidth 0.8\n"
+             "set xtics rotate by 90 right font ',6'\nset bmargin 16\nset title 'Throughput by configuration (CPU backend; no GPU backend in this build)'",
+             "plot '" + dat.string() + "' using 1:3:xtic(2) with boxes title 'cpu'");
+    }
+    if (fs::exists(dir / "kinetic.csv")) {
+        const std::string k = (dir / "kinetic.csv").string();
+        plot(out, "kinetic",
+             "set datafile separator ','\nset grid\nset xlabel 't'\nset ylabel 'distance s'\nset y2label 'speed ds/dt'\n"
+             "set ytics nomirror\nset y2tics\nset key top left\nset title 'Kinetic control: distance and speed along the path'",
+             "plot '" + k + "' using 1:2 every ::1 with lines title 's(t)', '' using 1:10 every ::1 axes x1y2 with lines title 'speed'");
+    }
+}
+
+}  // namespace arcbench

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# experiment_test.sh ARCBENCH SMALL.toml CASE: end-to-end tests of `arcbench run`, `merge` and
+# `report` on a small experiment.
+#   report   the run produces every table and plot, with the expected columns
+#   resume   a run killed in the middle of writing a result, resumed, equals an uninterrupted run
+#   shards   two shards merged equal the unsharded run
+# Results are compared without their "throughput" objects (timings differ from run to run).
+set -euo pipefail
+bin=$1 experiment=$2 case=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+strip() { sed -E 's/"throughput":\{[^}]*\}//' "$1"; }
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$bin" run "$experiment" --out "$work/full" >/dev/null
+case "$case" in
+  report)
+    r="$work/full/report"
+    for t in error_by_method throughput cost_at_accuracy; do
+      for ext in md tex csv; do [ -s "$r/$t.$ext" ] || fail "missing $r/$t.$ext"; done
+    done
+    head -1 "$r/error_by_method.csv" | grep -qx 'curve set,operation,method,parameter,precision,max rel. error,median rel. error,p99 rel. error,max ulps,evaluations/item' || fail "error_by_method columns: $(head -1 "$r/error_by_method.csv")"
+    head -1 "$r/throughput.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,items/s (median),min,max' || fail "throughput columns"
+    head -1 "$r/cost_at_accuracy.csv" | grep -q '^curve set,operation,method,precision,1e-6: evals/item' || fail "cost columns"
+    grep -q '\\toprule' "$r/error_by_method.tex" || fail "LaTeX table is not booktabs"
+    for p in convergence-random pareto-random convergence-paths pareto-paths throughput; do
+      for ext in svg png; do [ -s "$r/$p.$ext" ] || fail "missing plot $r/$p.$ext"; done
+    done
+    n=$(wc -l < "$work/full/results.jsonl")
+    [ "$n" -eq 36 ] || fail "expected 36 configurations, found $n"
+    grep -q '"git_revision"' "$work/full/run.json" || fail "run.json lacks the git revision"
+    # Running again without --resume refuses to touch the results.
+    if "$bin" run "$experiment" --out "$work/full" 2>/dev/null; then fail "a second run overwrote results"; fi
+    ;;
+  resume)
+    set +e
+    ARCBENCH_CRASH_AFTER=5 "$bin" run "$experiment" --out "$work/killed" --no-report >/dev/null 2>&1
+    rc=$?
+    set -e
+    [ "$rc" -eq 137 ] || fail "the injected crash did not happen (rc $rc)"
+    [ "$(wc -l < "$work/killed/results.jsonl")" -eq 5 ] || fail "expected 5 complete lines before the crash"
+    "$bin" run "$experiment" --out "$work/killed" --resume >/dev/null
+    diff <(strip "$work/full/results.jsonl") <(strip "$work/killed/results.jsonl") >/dev/null || fail "resumed results differ"
+    ;;
+  shards)
+    "$bin" run "$experiment" --out "$work/s1" --shard 1/2 >/dev/null
+    "$bin" run "$experiment" --out "$work/s2" --shard 2/2 >/dev/null
+    "$bin" merge --out "$work/merged" "$work/s1" "$work/s2" >/dev/null
+    diff <(strip "$work/full/results.jsonl") <(strip "$work/merged/results.jsonl") >/dev/null || fail "merged shards differ"
+    [ -s "$work/merged/report/error_by_method.md" ] || fail "merge did not report"
+    ;;
+esac
+echo "ok: $case"
