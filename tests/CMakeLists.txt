@@ -16,6 +16,7 @@ arcbench_test(arclength_test)
 arcbench_test(inversion_test)
 arcbench_test(kinetic_test)
 arcbench_test(batch_test)
+arcbench_test(extremes_test)
 
 # Bad-input corpus: each file under bad_input/ with its expected message in NAME.expect; the
 # program must exit with code 2 and print that message.

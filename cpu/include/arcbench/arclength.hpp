@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -72,14 +73,22 @@ struct arclength_options {
 };
 
 // The power of two 2^e with the largest coefficient of c in [2^(e-1), 2^e); 0 for a point.
+// Throws std::domain_error when a coefficient that the length depends on (p1, p2, p3) is NaN
+// or infinite: there is no length to give, and a NaN result would be silent.
 template <class Real, int Dim>
 int scale_exponent(const cubic<Real, Dim>& c) {
     using std::abs;
     using std::frexp;
     Real m(0);
+    bool finite = true;
     for (int k = 1; k < 4; ++k)
-        for (int i = 0; i < Dim; ++i) m = std::max(m, Real(abs(c.p[k][i])));
-    if (m == Real(0) || !(m == m)) return 0;
+        for (int i = 0; i < Dim; ++i) {
+            const Real a = abs(c.p[k][i]);
+            finite = finite && a <= std::numeric_limits<Real>::max();
+            m = std::max(m, a);
+        }
+    if (!finite) throw std::domain_error("a curve coefficient is NaN or infinite");
+    if (m == Real(0)) return 0;
     int e = 0;
     frexp(m, &e);
     return e;
@@ -93,12 +102,12 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
     using std::sqrt;
     quadrature_result<Real> r;
     if (opt.method == arclength_method::gauss) r.status = quadrature_status::converged;
+    const int e = scale_exponent(c);
     if (c.is_point() || !(b > a)) {
         // Exactly zero, with the work a method would report on a general curve left at zero.
         return r;
     }
-    const int e = scale_exponent(c);
-    cubic<Real, Dim> s = c.scaled(ldexp(Real(1), -e));
+    cubic<Real, Dim> s = c.times_power_of_two(-e);
     s.p[0] = vec<Real, Dim>{};
     switch (opt.method) {
         case arclength_method::simpson:

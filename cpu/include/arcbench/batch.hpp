@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -63,7 +64,8 @@ struct alignas(4 * sizeof(Real)) scalar_result {
     Real value;           // the length, or the parameter U
     Real error_estimate;  // the length's error estimate, or the inversion's residual
     Real evaluations;     // integrand evaluations (exact in float up to 2^24)
-    Real status;          // 0 = converged / met tolerance, 1 = not (roundoff, depth, or clamped)
+    Real status;          // 0 = converged / met tolerance, 1 = not (roundoff, depth, or clamped),
+                          // 2 = invalid input (a NaN or infinite coefficient; value is NaN)
 };
 static_assert(sizeof(scalar_result<double>) == 32 && sizeof(scalar_result<float>) == 16);
 
@@ -112,9 +114,14 @@ void batch_arclength(std::span<const curve_record<Real>> curves, const arclength
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
 #pragma omp parallel for schedule(dynamic, 16) num_threads(batch_threads(threads))
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const auto r = segment_arclength(curves[i].to_cubic(), opt);
-        const bool ok = r.status == quadrature_status::converged || r.status == quadrature_status::not_adaptive;
-        out[i] = {r.value, r.error_estimate, Real(r.evaluations), ok ? Real(0) : Real(1)};
+        try {
+            const auto r = segment_arclength(curves[i].to_cubic(), opt);
+            const bool ok = r.status == quadrature_status::converged || r.status == quadrature_status::not_adaptive;
+            out[i] = {r.value, r.error_estimate, Real(r.evaluations), ok ? Real(0) : Real(1)};
+        } catch (const std::domain_error&) {
+            // A NaN or infinite coefficient: no length, flagged (status 2), never a silent NaN.
+            out[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(2)};
+        }
     }
 }
 

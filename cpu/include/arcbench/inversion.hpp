@@ -92,8 +92,16 @@ template <class Real, int Dim>
 class arclength_inverse {
 public:
     arclength_inverse(spline<Real, Dim> curve, const inversion_options<Real>& options)
-        : curve_(std::move(curve)), options_(options) {
-        if (curve_.size() == 0) throw std::invalid_argument("cannot invert an empty spline");
+        : original_(std::move(curve)), options_(options) {
+        if (original_.size() == 0) throw std::invalid_argument("cannot invert an empty spline");
+        // Work on the curve rescaled by 2^-e (exact), so that speeds neither overflow nor
+        // underflow for curves near 1e300 or 1e-300; distances are scaled on the way in and out.
+        scale_ = 0;
+        for (const auto& seg : original_.segments) scale_ = std::max(scale_, scale_exponent(seg));
+        using std::ldexp;
+        curve_ = original_;
+        for (auto& seg : curve_.segments) seg = seg.times_power_of_two(-scale_);
+        options_.tol.absolute = ldexp(options_.tol.absolute, -scale_);
         if (options_.max_iterations < 1) throw std::invalid_argument("max_iterations must be positive");
         const std::size_t n = curve_.size();
         // First pass: the lengths, to turn a relative tolerance into T.
@@ -141,20 +149,34 @@ public:
         length_ = nodes_.back();
     }
 
-    Real length() const { return length_; }
-    Real absolute_tolerance() const { return tolerance_; }
+    Real length() const { return unscale(length_); }
+    Real absolute_tolerance() const { return unscale(tolerance_); }
     std::size_t setup_evaluations() const { return setup_evaluations_; }
     int table_size() const { return table_size_; }
-    const spline<Real, Dim>& curve() const { return curve_; }
+    const spline<Real, Dim>& curve() const { return original_; }
 
     // Cumulative length at key i (0 <= i <= n).
-    Real cumulative(std::size_t key) const { return nodes_[key * static_cast<std::size_t>(table_size_)]; }
+    Real cumulative(std::size_t key) const { return unscale(nodes_[key * static_cast<std::size_t>(table_size_)]); }
 
     // U with s(U) = s, by the configured method.  Throws std::domain_error for s outside [0, L]
     // under out_of_range_policy::error, and for a NaN s always.
     inversion_result<Real> operator()(Real s) const { return invert(s, options_.method); }
 
     inversion_result<Real> invert(Real s, inversion_method method) const {
+        using std::ldexp;
+        auto r = invert_scaled(ldexp(s, -scale_), method);
+        r.s = unscale(r.s);
+        r.residual = unscale(r.residual);
+        return r;
+    }
+
+private:
+    Real unscale(const Real& x) const {
+        using std::ldexp;
+        return ldexp(x, scale_);
+    }
+
+    inversion_result<Real> invert_scaled(Real s, inversion_method method) const {
         inversion_result<Real> r;
         if (!(s == s)) throw std::domain_error("the distance to invert is NaN");
         if (s < Real(0) || s > length_) {
@@ -186,7 +208,6 @@ public:
         return r;
     }
 
-private:
     struct local_bracket {
         Real lo, hi;      // local parameters
         Real s_lo, s_hi;  // global distances at lo and hi
@@ -276,7 +297,8 @@ private:
         r.met_tolerance = r.residual <= target;
     }
 
-    spline<Real, Dim> curve_;
+    spline<Real, Dim> original_, curve_;  // as given, and rescaled by 2^-scale_
+    int scale_ = 0;
     inversion_options<Real> options_;
     std::vector<Real> nodes_;
     Real length_{0};
