@@ -7,6 +7,7 @@ include(CMakePackageConfigHelpers)
 option(ARCBENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ARCBENCH_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
 option(ARCBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARCBENCH_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -14,7 +15,7 @@ endif()
 
 # Warnings per target, through this interface library (not global flags).
 add_library(arcbench_warnings INTERFACE)
-target_compile_options(arcbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-maybe-uninitialized)
+target_compile_options(arcbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(ARCBENCH_SANITIZE)
   target_compile_options(arcbench_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(arcbench_warnings INTERFACE -fsanitize=address,undefined)

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include <toml++/toml.h>
 
@@ -126,9 +128,17 @@ std::vector<configuration> experiment::configurations() const {
 }
 
 experiment load_experiment(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw input_error(path + ": cannot open the experiment file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_experiment_text(text.str(), path);
+}
+
+experiment parse_experiment_text(const std::string& text, const std::string& path) {
     toml::table doc;
     try {
-        doc = toml::parse_file(path);
+        doc = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
         throw input_error(path + ":" + std::to_string(e.source().begin.line) + ": invalid TOML: " + std::string(e.description()));
     }

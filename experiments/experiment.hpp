@@ -61,5 +61,7 @@ struct experiment {
 };
 
 experiment load_experiment(const std::string& path);
+// The same from text; `path` names the source in messages and anchors relative curve paths.
+experiment parse_experiment_text(const std::string& text, const std::string& path);
 
 }  // namespace arcbench

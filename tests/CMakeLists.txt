@@ -42,3 +42,4 @@ foreach(case report resume shards)
   set_tests_properties(experiment_test.${case} PROPERTIES TIMEOUT 600
     ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache-experiments.txt)
 endforeach()
+add_subdirectory(fuzz)

@@ -1,0 +1,21 @@
+# Fuzz targets for the three parsers.  In every build: replay executables that run the
+# regression corpus (tests/fuzz/corpus/KIND, plus the bad-input corpus) under ctest.  With
+# ARCBENCH_FUZZ=ON and clang (the `fuzz` preset): libFuzzer binaries, see tools/fuzz.sh.
+set(fuzz_sources_curves fuzz_curve_file.cpp)
+set(fuzz_sources_kinetic fuzz_kinetic_file.cpp)
+set(fuzz_sources_experiment fuzz_experiment_file.cpp ${PROJECT_SOURCE_DIR}/experiments/experiment.cpp)
+find_package(tomlplusplus REQUIRED)
+foreach(kind curves kinetic experiment)
+  set(target fuzz_${kind})
+  if(ARCBENCH_FUZZ)
+    add_executable(${target} ${fuzz_sources_${kind}})
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${target} ${fuzz_sources_${kind}} replay_main.cpp)
+    file(GLOB corpus CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind}/* ${PROJECT_SOURCE_DIR}/tests/bad_input/${kind}/*)
+    add_test(NAME fuzz_regression.${kind} COMMAND ${target} ${corpus})
+  endif()
+  target_link_libraries(${target} PRIVATE arcbench::cpu tomlplusplus::tomlplusplus arcbench_warnings)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/experiments)
+endforeach()
