@@ -10,6 +10,7 @@
 #include "test_support.hpp"
 
 using namespace arcbench;
+using arcbench::test::reference_distance;
 
 namespace {
 inversion_options<double> with(inversion_method m, double rel, double abs = 0) {
@@ -19,13 +20,6 @@ inversion_options<double> with(inversion_method m, double rel, double abs = 0) {
     return o;
 }
 
-// The reference distance s(0, U) of a global U on a spline.
-reference_real reference_distance(const spline<double, 3>& s, double U) {
-    const auto at = locate(U, s.size());
-    reference_real before = 0;
-    for (std::size_t i = 0; i < at.segment; ++i) before += reference_arclength(s.segments[i]).value;
-    return before + reference_arclength_between(s.segments[at.segment], 0, reference_real(at.u));
-}
 
 const std::vector<double> fractions = {0.013, 0.37, 0.5, 0.999};
 }  // namespace

@@ -10,18 +10,13 @@
 #include "test_support.hpp"
 
 using namespace arcbench;
+using arcbench::test::reference_distance;
 
 namespace {
 spline<double, 3> path() {
     return catmull_rom_spline(std::vector<vec<double, 3>>{{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {4, 1, 2}, {6, 0, 1}});
 }
 
-reference_real reference_distance(const spline<double, 3>& s, double U) {
-    const auto at = locate(U, s.size());
-    reference_real before = 0;
-    for (std::size_t i = 0; i < at.segment; ++i) before += reference_arclength(s.segments[i]).value;
-    return before + reference_arclength_between(s.segments[at.segment], 0, reference_real(at.u));
-}
 
 inversion_options<double> newton(double tol) {
     inversion_options<double> o;
@@ -40,8 +35,11 @@ TEST(kinetic_test, constant_speed_gives_equal_steps) {
     const auto profile = distance_profile::from_distance_keys({0, 2}, {0, L}, kinetic_interpolation::monotone);
     const int N = 16;
     reference_real previous = 0;
+    std::size_t hint = 0;
     for (int k = 1; k <= N; ++k) {
-        const auto m = sample_motion(inv, profile, 2.0 * k / N, inversion_method::newton);
+        const auto m = sample_motion(inv, profile, 2.0 * k / N, inversion_method::newton, &hint);
+        // The hint changes nothing but the search.
+        EXPECT_EQ(m.U, sample_motion(inv, profile, 2.0 * k / N, inversion_method::newton).U);
         const reference_real here = reference_distance(s, m.U);
         EXPECT_NEAR(double(here - previous), L / N, 2 * tol * L) << "step " << k;
         EXPECT_NEAR(m.speed, L / 2, 1e-12 * L);

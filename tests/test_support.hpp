@@ -11,6 +11,7 @@
 
 #include "arcbench/bases.hpp"
 #include "arcbench/curve_sets.hpp"
+#include "arcbench/reference.hpp"
 
 namespace arcbench::test {
 
@@ -31,6 +32,14 @@ using arcbench::hard_curves;
 using arcbench::named_spline;
 using arcbench::pythagorean_hodograph;
 using arcbench::pythagorean_hodograph_parameters;
+
+// The reference distance s(0, U) of a global U on a spline.
+inline reference_real reference_distance(const spline<double, 3>& s, double U) {
+    const auto at = locate(U, s.size());
+    reference_real before = 0;
+    for (std::size_t i = 0; i < at.segment; ++i) before += reference_arclength(s.segments[i]).value;
+    return before + reference_arclength_between(s.segments[at.segment], 0, reference_real(at.u));
+}
 
 // Smooth curves with closed-form-free lengths, for convergence orders.
 inline cubic<double, 3> smooth_curve() { return bezier({0, 0, 0}, {1, 2, 0.5}, {3, 2, -0.5}, {4, 0, 1}); }

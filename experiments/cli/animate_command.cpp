@@ -52,8 +52,9 @@ void run_animate(const animate_options& o, bool by_dt) {
     std::cout << '\n';
     const bool is3d = curve.dimension == 3;
     auto coord = [&](const vec<double, 3>& v, int d) { return d < 2 || is3d ? format_number(v[d]) : std::string(); };
+    std::size_t hint = 0;  // the previous frame's place in the inversion table
     for (double t : times) {
-        const auto m = sample_motion(inv, spec.profile, t, opt.method);
+        const auto m = sample_motion(inv, spec.profile, t, opt.method, &hint);
         std::cout << format_number(t) << ',' << format_number(m.s) << ',' << format_number(m.U);
         for (int d = 0; d < 3; ++d) std::cout << ',' << coord(m.position, d);
         for (int d = 0; d < 3; ++d) std::cout << ',' << coord(m.velocity, d);

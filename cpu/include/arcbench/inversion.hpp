@@ -162,9 +162,12 @@ public:
     // under out_of_range_policy::error, and for a NaN s always.
     inversion_result<Real> operator()(Real s) const { return invert(s, options_.method); }
 
-    inversion_result<Real> invert(Real s, inversion_method method) const {
+    // With a hint: the node interval of the previous query (animation steps move forward a
+    // little each frame), checked first and then its successor, before the binary search; the
+    // hint is updated.  The result is the same as without the hint.
+    inversion_result<Real> invert(Real s, inversion_method method, std::size_t* hint = nullptr) const {
         using std::ldexp;
-        auto r = invert_scaled(ldexp(s, -scale_), method);
+        auto r = invert_scaled(ldexp(s, -scale_), method, hint);
         r.s = unscale(r.s);
         r.residual = unscale(r.residual);
         return r;
@@ -176,7 +179,18 @@ private:
         return ldexp(x, scale_);
     }
 
-    inversion_result<Real> invert_scaled(Real s, inversion_method method) const {
+    // The node interval k with nodes_[k] <= s < nodes_[k+1].
+    std::size_t find_node(const Real& s, std::size_t* hint) const {
+        if (hint) {
+            for (std::size_t k = *hint; k < *hint + 2 && k + 1 < nodes_.size(); ++k)
+                if (nodes_[k] <= s && s < nodes_[k + 1]) return *hint = k;
+        }
+        const std::size_t k = static_cast<std::size_t>(std::upper_bound(nodes_.begin(), nodes_.end(), s) - nodes_.begin()) - 1;
+        if (hint) *hint = k;
+        return k;
+    }
+
+    inversion_result<Real> invert_scaled(Real s, inversion_method method, std::size_t* hint) const {
         inversion_result<Real> r;
         if (!(s == s)) throw std::domain_error("the distance to invert is NaN");
         if (s < Real(0) || s > length_) {
@@ -193,7 +207,7 @@ private:
             return r;
         }
         // The node interval holding s: nodes_[k] <= s < nodes_[k+1] (skips zero-length pieces).
-        const std::size_t k = static_cast<std::size_t>(std::upper_bound(nodes_.begin(), nodes_.end(), s) - nodes_.begin()) - 1;
+        const std::size_t k = find_node(s, hint);
         const std::size_t M = static_cast<std::size_t>(table_size_);
         const std::size_t segment = std::min(k / M, n - 1);
         const std::size_t j = k - segment * M;

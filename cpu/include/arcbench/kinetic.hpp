@@ -150,12 +150,13 @@ struct motion_sample {
 };
 
 // Samples the motion at time t: distance, parameter (by `inv`), position, velocity, acceleration.
+// `hint` carries the previous step's place in the inversion table from frame to frame.
 inline motion_sample sample_motion(const arclength_inverse<double, 3>& inv, const distance_profile& profile, double t,
-                                   inversion_method method) {
+                                   inversion_method method, std::size_t* hint = nullptr) {
     motion_sample m;
     m.t = t;
     const auto d = profile.evaluate(t);
-    const auto r = inv.invert(std::clamp(d.s, 0.0, inv.length()), method);
+    const auto r = inv.invert(std::clamp(d.s, 0.0, inv.length()), method, hint);
     m.s = r.s;
     m.U = r.U;
     m.met_tolerance = r.met_tolerance;
