@@ -26,6 +26,7 @@ if(ARCBENCH_BUILD_TESTS)
 endif()
 
 add_subdirectory(cpu)
+add_subdirectory(gpu)
 add_subdirectory(reports)
 add_subdirectory(experiments)
 

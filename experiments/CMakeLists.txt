@@ -13,6 +13,7 @@ endif()
 add_executable(arcbench
   cli/main.cpp
   cli/run_command.cpp
+  cli/devices_command.cpp
   experiment.cpp
   runner.cpp
 
@@ -21,7 +22,7 @@ add_executable(arcbench
   cli/invert_command.cpp
   cli/animate_command.cpp
 )
-target_link_libraries(arcbench PRIVATE arcbench::cpu arcbench::reports CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json arcbench_warnings)
+target_link_libraries(arcbench PRIVATE arcbench::cpu arcbench::gpu arcbench::reports CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json arcbench_warnings)
 target_compile_definitions(arcbench PRIVATE ARCBENCH_GIT_REVISION="${ARCBENCH_GIT_REVISION}")
 install(TARGETS arcbench EXPORT arcbenchTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

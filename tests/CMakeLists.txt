@@ -17,6 +17,8 @@ arcbench_test(inversion_test)
 arcbench_test(kinetic_test)
 arcbench_test(batch_test)
 arcbench_test(extremes_test)
+arcbench_test(gpu_test)
+target_link_libraries(gpu_test PRIVATE arcbench::gpu)
 
 # Bad-input corpus: each file under bad_input/ with its expected message in NAME.expect; the
 # program must exit with code 2 and print that message.
@@ -43,3 +45,7 @@ foreach(case report resume shards)
     ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache-experiments.txt)
 endforeach()
 add_subdirectory(fuzz)
+
+# The GPU backend through the program: eval --backend gpu equals the CPU, devices lists one.
+add_test(NAME gpu_test.cli_eval_equals_cpu
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_cli_test.sh $<TARGET_FILE:arcbench> ${PROJECT_SOURCE_DIR}/experiments/curves/examples.json)

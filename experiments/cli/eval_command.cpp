@@ -1,12 +1,15 @@
 // eval_command.cpp: `arcbench eval`, positions or derivatives at global parameters.
 //
 //   arcbench eval --curves FILE [--curve NAME] (--u LIST | --samples N) [--derivative K]
-// CSV on stdout: curve,U,x,y,z (z empty for 2D curves); with K in 1..3 the columns hold the K-th
-// derivative with respect to the global parameter (equal to the local one: dU = du).
+//                 [--threads T] [--backend cpu|gpu] [--device INDEX|NAME]
+// CSV on stdout: curve,U,x,y,z,backend (z empty for 2D curves); with K in 1..3 the columns hold
+// the K-th derivative with respect to the global parameter (equal to the local one: dU = du).
+// Both backends give the same bits (no fused multiply-adds on either side).
 #include <iostream>
 #include <memory>
 
 #include "arcbench/batch.hpp"
+#include "arcbench/gpu/gpu_batch.hpp"
 
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -19,6 +22,7 @@ struct eval_options {
     long long samples = 0;
     int derivative = 0;
     int threads = 0;
+    std::string backend = "cpu", device;
 };
 
 // Streams the output in chunks of batch_chunk_size points, each computed by the parallel batch
@@ -28,7 +32,18 @@ void run_eval(const eval_options& o) {
     const auto selected = select_curves(set, o.curve);
     std::vector<double> us;
     if (!o.u_list.empty()) us = parse_number_list(o.u_list, "--u");
-    std::cout << "curve,U,x,y,z\n";
+    if (o.backend != "cpu" && o.backend != "gpu") throw input_error("option --backend: expected cpu or gpu, got '" + o.backend + "'");
+    std::unique_ptr<gpu::vulkan_context> context;
+    std::unique_ptr<gpu::gpu_batch> device_batch;
+    if (o.backend == "gpu") {
+        try {
+            context = std::make_unique<gpu::vulkan_context>(o.device);
+            device_batch = std::make_unique<gpu::gpu_batch>(*context);
+        } catch (const gpu::gpu_error& e) {
+            throw input_error(std::string("--backend gpu: ") + e.what());
+        }
+    }
+    std::cout << "curve,U,x,y,z,backend\n";
     std::vector<std::uint32_t> index;
     std::vector<double> local, global;
     std::vector<point_record<double>> out;
@@ -53,11 +68,19 @@ void run_eval(const eval_options& o) {
                 global.push_back(U);
             }
             out.resize(local.size());
-            batch_evaluate<double>(records, index, local, o.derivative, out, o.threads);
+            if (device_batch) {
+                try {
+                    device_batch->evaluate<double>(records, index, local, o.derivative, out);
+                } catch (const gpu::gpu_error& e) {
+                    throw input_error(std::string("--backend gpu: ") + e.what());
+                }
+            } else {
+                batch_evaluate<double>(records, index, local, o.derivative, out, o.threads);
+            }
             for (std::size_t i = 0; i < out.size(); ++i)
                 std::cout << c->name << ',' << format_number(global[i]) << ',' << format_number(out[i].x) << ','
                           << format_number(out[i].y) << ',' << (c->dimension == 3 ? format_number(out[i].z) : std::string())
-                          << '\n';
+                          << ',' << o.backend << '\n';
         }
     }
 }
@@ -73,6 +96,8 @@ void add_eval_command(CLI::App& app) {
     auto* s = sub->add_option("--samples", o->samples, "N evenly spaced U from 0 to the number of segments")
                   ->check(CLI::Range(2LL, 1LL << 40));
     sub->add_option("--threads", o->threads, "Threads (default: all cores)")->check(CLI::Range(0, 1024));
+    sub->add_option("--backend", o->backend, "cpu or gpu (Vulkan)")->capture_default_str();
+    sub->add_option("--device", o->device, "Vulkan device index or name (default: ARCBENCH_VULKAN_DEVICE, else the best)");
     u->excludes(s);
     sub->add_option("--derivative", o->derivative, "Derivative order K (0 = position)")->check(CLI::Range(0, 3));
     sub->callback([o, u, s] {

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     arcbench::cli::add_invert_command(app);
     arcbench::cli::add_animate_command(app);
     arcbench::cli::add_run_commands(app);
+    arcbench::cli::add_devices_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,51 @@
+// gpu_batch.hpp: batch operations on the Vulkan device, in the layout of cpu/batch.hpp.
+//
+// Layers: vulkan_context (device), storage buffers (host-visible and coherent: lavapipe has
+// only such memory; on a discrete GPU this trades bandwidth for simplicity, a known limit),
+// compute pipelines from the SPIR-V embedded at build time (shaders/), one submission per chunk.
+// Batches larger than a storage-buffer binding (maxStorageBufferRange; 128 MiB on lavapipe) or
+// than the workgroup-count limit are split into chunks transparently; `max_chunk_items` lowers
+// the chunk size for tests.  Timing: kernel time from timestamp queries and wall-clock time with
+// the transfers, reported separately.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "arcbench/batch.hpp"
+#include "arcbench/gpu/vulkan_context.hpp"
+
+namespace arcbench::gpu {
+
+struct gpu_timing {
+    double kernel_seconds = 0;  // sum of the dispatches, from timestamps
+    double wall_seconds = 0;    // including uploads and downloads
+    std::size_t chunks = 0;
+};
+
+class gpu_batch {
+public:
+    explicit gpu_batch(vulkan_context& context, std::size_t max_chunk_items = 0);
+    ~gpu_batch();
+    gpu_batch(const gpu_batch&) = delete;
+    gpu_batch& operator=(const gpu_batch&) = delete;
+
+    // out[i] = derivative `order` of curves[index[i]] at u[i]; the GPU twin of batch_evaluate.
+    // double needs shaderFloat64 (gpu_error otherwise).
+    template <class Real>
+    gpu_timing evaluate(std::span<const curve_record<Real>> curves, std::span<const std::uint32_t> index,
+                        std::span<const Real> u, int order, std::span<point_record<Real>> out);
+
+    // For tests: behave as if the device had no float64 support.
+    void pretend_no_float64() { float64_ = false; }
+
+private:
+    struct impl;
+    std::unique_ptr<impl> impl_;
+    vulkan_context& context_;
+    std::size_t max_chunk_items_;
+    bool float64_;
+};
+
+}  // namespace arcbench::gpu

@@ -1,0 +1,44 @@
+// evaluate.comp: batch evaluation of cubic segments, the GPU twin of batch_evaluate (cpu/batch.hpp).
+//
+// Layout (std430, shared with curve_record / point_record of batch.hpp):
+//   binding 0: curves   { VEC4 p[4]; }   p[k] = (x, y, z, 0) of the coefficient of u^k
+//   binding 1: indices  uint
+//   binding 2: params   REAL u
+//   binding 3: out      VEC4 (x, y, z, 0)
+// Variants: REAL/VEC4 are float/vec4 or double/dvec4 (-DARCBENCH_DOUBLE); the derivative order
+// is specialization constant 0.  Every operation is `precise`, so no multiply-add is fused, as on
+// the CPU (-ffp-contract=off): results are the same bits.
+#version 450
+#ifdef ARCBENCH_DOUBLE
+#extension GL_ARB_gpu_shader_fp64 : require
+#define REAL double
+#define VEC4 dvec4
+#else
+#define REAL float
+#define VEC4 vec4
+#endif
+
+layout(local_size_x = 64) in;
+layout(constant_id = 0) const int ORDER = 0;
+
+struct curve_record { VEC4 p[4]; };
+layout(std430, binding = 0) readonly buffer Curves { curve_record curves[]; };
+layout(std430, binding = 1) readonly buffer Indices { uint indices[]; };
+layout(std430, binding = 2) readonly buffer Params { REAL params[]; };
+layout(std430, binding = 3) writeonly buffer Out { VEC4 results[]; };
+layout(push_constant) uniform Push { uint count; uint first; } pc;
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= pc.count) return;
+    i += pc.first;
+    curve_record c = curves[indices[i]];
+    precise REAL x = params[i];
+    precise VEC4 v;
+    if (ORDER == 0) v = c.p[0] + x * (c.p[1] + x * (c.p[2] + x * c.p[3]));
+    else if (ORDER == 1) v = c.p[1] + x * (REAL(2) * c.p[2] + x * (REAL(3) * c.p[3]));
+    else if (ORDER == 2) v = REAL(2) * c.p[2] + x * (REAL(6) * c.p[3]);
+    else v = REAL(6) * c.p[3];
+    v.w = REAL(0);
+    results[i] = v;
+}
