@@ -18,8 +18,8 @@
 // estimate below
 //   floor = roundoff_floor_ulps * eps * resabs,   roundoff_floor_ulps = 8,
 // is meaningless: the estimate is raised to it.  (QUADPACK uses 50 eps, which would make 1e-14
-// relative unreachable in double; 8 is the smallest multiple for which arclength_test finds no
-// estimate below the true error on its hard-curve set.)
+// relative unreachable in double; with 8, arclength_test finds no estimate below the true error
+// on its hard-curve set, 56 cases from 1e-6 to 1e-14.  Smaller multiples have not been studied.)
 //
 // Adaptivity.  Depth-first bisection with a fixed-size stack (so that the same algorithm runs in
 // a shader) and an error budget: the absolute tolerance T = max(abs, rel |L0|), with L0 the
