@@ -16,5 +16,5 @@ for backend in cpu gpu; do
   start=$(date +%s.%N)
   "$bin" eval --curves experiments/curves/examples.json --samples 2000000 --backend "$backend" > /dev/null
   end=$(date +%s.%N)
-  echo "eval --samples 2000000 on 5 curves, backend $backend: $(echo "$end - $start" | bc) s (wall clock, CSV formatting included)"
+  echo "eval --samples 2000000 on 5 curves, backend $backend: $(awk "BEGIN {print $end - $start}") s (wall clock, CSV formatting included)"
 done
