@@ -11,6 +11,7 @@
 #include "arcbench/bases.hpp"
 #include "arcbench/input_error.hpp"
 #include "arcbench/kochanek_bartels.hpp"
+#include "json_fields.hpp"
 
 namespace arcbench {
 namespace {
@@ -32,12 +33,7 @@ struct context {
 
 std::string type_name(const json& j) { return j.type_name(); }
 
-double number(const context& ctx, const json& j, const std::string& field) {
-    if (!j.is_number()) ctx.fail(field, "expected a number, found " + type_name(j));
-    const double x = j.get<double>();
-    if (!std::isfinite(x)) ctx.fail(field, "the value is not finite");
-    return x;
-}
+double number(const context& ctx, const json& j, const std::string& field) { return detail::json_number(ctx, j, field); }
 
 // A point of 2 or 3 numbers; *dimension is set by the first point and enforced afterwards.
 vec<double, 3> point(const context& ctx, const json& j, const std::string& field, int* dimension) {
@@ -65,15 +61,7 @@ std::vector<vec<double, 3>> point_list(const context& ctx, const json& j, const 
 }
 
 void only_fields(const context& ctx, const json& obj, const std::string& where, std::initializer_list<const char*> allowed) {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-        bool ok = false;
-        for (const char* a : allowed) ok = ok || it.key() == a;
-        if (!ok) {
-            std::string list;
-            for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-            ctx.fail(where.empty() ? it.key() : where + "." + it.key(), "unknown field (expected one of: " + list + ")");
-        }
-    }
+    detail::json_only_fields(ctx, obj, where, allowed);
 }
 
 const json& required(const context& ctx, const json& obj, const std::string& where, const char* key) {

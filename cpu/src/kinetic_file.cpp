@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arcbench/input_error.hpp"
+#include "json_fields.hpp"
 
 namespace arcbench {
 namespace {
@@ -21,12 +22,7 @@ struct context {
     }
 };
 
-double number(const context& ctx, const json& j, const std::string& field) {
-    if (!j.is_number()) ctx.fail(field, std::string("expected a number, found ") + j.type_name());
-    const double x = j.get<double>();
-    if (!std::isfinite(x)) ctx.fail(field, "the value is not finite");
-    return x;
-}
+double number(const context& ctx, const json& j, const std::string& field) { return detail::json_number(ctx, j, field); }
 
 // Rows of `width` numbers, at least 2, with strictly increasing first entries.
 std::vector<std::vector<double>> key_rows(const context& ctx, const json& j, const std::string& field, std::size_t width) {
@@ -47,11 +43,7 @@ std::vector<std::vector<double>> key_rows(const context& ctx, const json& j, con
 }
 
 void only_fields(const context& ctx, const json& obj, const std::string& where, std::initializer_list<const char*> allowed) {
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-        bool ok = false;
-        for (const char* a : allowed) ok = ok || it.key() == a;
-        if (!ok) ctx.fail(where.empty() ? it.key() : where + "." + it.key(), "unknown field");
-    }
+    detail::json_only_fields(ctx, obj, where, allowed);
 }
 
 std::string string_field(const context& ctx, const json& obj, const char* key, const std::string& fallback) {

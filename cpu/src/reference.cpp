@@ -25,9 +25,9 @@ using key_type = std::array<double, 14>;
 // Both rules are asked for 1e-45 relative: five digits beyond the 40 the tests require, and five
 // below the 50 digits of the type, which leaves room for the rounding of the sums.
 const reference_real requested_tolerance("1e-45");
-// Gauss-Kronrod depth: intervals down to 2^-60, far below where a near-cusp of the hard set
-// needs them (its structure is at ~1e-7 from the piece ends); the roundoff floor of the driver
-// keeps the work bounded, so the limit is a guard, not a setting that shapes the result.
+// Gauss-Kronrod depth: the interior cusp of the hard set needs intervals of about 1e-17 next to
+// its speed minimum, depth 55 (seen in a trace of the driver while developing it); 60 leaves a
+// margin, and the roundoff floor of the driver keeps the work bounded at any depth.
 constexpr unsigned gauss_kronrod_depth = 60;
 
 struct cache_state {

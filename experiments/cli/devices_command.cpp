@@ -5,7 +5,6 @@
 #include <iostream>
 
 #include "arcbench/gpu/vulkan_context.hpp"
-#include "arcbench/input_error.hpp"
 #include "commands.hpp"
 
 namespace arcbench::cli {
@@ -13,17 +12,13 @@ namespace arcbench::cli {
 void add_devices_command(CLI::App& app) {
     auto* sub = app.add_subcommand("devices", "List the Vulkan devices (the GPU backend's choices)");
     sub->callback([] {
-        try {
-            const auto devices = gpu::list_devices();
-            const gpu::vulkan_context chosen;
-            std::cout << "index,name,type,driver,float64,max_storage_buffer_range,max_workgroup_count_x,selected\n";
-            for (const auto& d : devices)
-                std::cout << d.index << ',' << d.name << ',' << d.type << ',' << d.driver << ',' << (d.float64 ? "yes" : "no")
-                          << ',' << d.max_storage_buffer_range << ',' << d.max_workgroup_count_x << ','
-                          << (d.index == chosen.info().index ? "yes" : "no") << '\n';
-        } catch (const gpu::gpu_error& e) {
-            throw input_error(std::string("devices: ") + e.what());
-        }
+        const auto devices = gpu::list_devices();
+        const gpu::vulkan_context chosen;
+        std::cout << "index,name,type,driver,float64,max_storage_buffer_range,max_workgroup_count_x,selected\n";
+        for (const auto& d : devices)
+            std::cout << d.index << ',' << d.name << ',' << d.type << ',' << d.driver << ',' << (d.float64 ? "yes" : "no") << ','
+                      << d.max_storage_buffer_range << ',' << d.max_workgroup_count_x << ','
+                      << (d.index == chosen.info().index ? "yes" : "no") << '\n';
     });
 }
 

@@ -36,12 +36,8 @@ void run_eval(const eval_options& o) {
     std::unique_ptr<gpu::vulkan_context> context;
     std::unique_ptr<gpu::gpu_batch> device_batch;
     if (o.backend == "gpu") {
-        try {
-            context = std::make_unique<gpu::vulkan_context>(o.device);
-            device_batch = std::make_unique<gpu::gpu_batch>(*context);
-        } catch (const gpu::gpu_error& e) {
-            throw input_error(std::string("--backend gpu: ") + e.what());
-        }
+        context = std::make_unique<gpu::vulkan_context>(o.device);
+        device_batch = std::make_unique<gpu::gpu_batch>(*context);
     }
     std::cout << "curve,U,x,y,z,backend\n";
     std::vector<std::uint32_t> index;
@@ -69,11 +65,7 @@ void run_eval(const eval_options& o) {
             }
             out.resize(local.size());
             if (device_batch) {
-                try {
-                    device_batch->evaluate<double>(records, index, local, o.derivative, out);
-                } catch (const gpu::gpu_error& e) {
-                    throw input_error(std::string("--backend gpu: ") + e.what());
-                }
+                device_batch->evaluate<double>(records, index, local, o.derivative, out);
             } else {
                 batch_evaluate<double>(records, index, local, o.derivative, out, o.threads);
             }

@@ -1,9 +1,11 @@
 // main.cpp: the arcbench program.  Subcommands live in their own files (eval_command.cpp, ...).
-// Exit codes: 0 success, 2 bad input (a malformed file or option), 1 anything else.
+// Exit codes: 0 success, 2 bad input (a malformed file or option) or a GPU set-up or run failure,
+// 1 anything else.
 #include <cstdio>
 #include <exception>
 #include <iostream>
 
+#include "arcbench/gpu/vulkan_context.hpp"
 #include "arcbench/input_error.hpp"
 #include "commands.hpp"
 
@@ -24,6 +26,11 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         std::cerr << "arcbench: " << e.what() << "\n";
+        return arcbench::exit_code_bad_input;
+    } catch (const arcbench::gpu::gpu_error& e) {
+        // No device, no float64, a failed pipeline, out of memory, a lost device: exit code 2.
+        std::cout.flush();
+        std::cerr << "arcbench: GPU backend: " << e.what() << "\n";
         return arcbench::exit_code_bad_input;
     } catch (const arcbench::input_error& e) {
         std::cout.flush();

@@ -57,8 +57,10 @@ inline arclength_method parse_arclength_method(std::string_view s) {
                                 "' (expected simpson, simpson-quartic, gauss, chord or chord-richardson)");
 }
 
-// Defaults: n = 64 intervals (Simpson's error at n = 64 is below 1e-8 relative on the smooth
-// random set, see experiments/default.toml); relative tolerance 1e-12 for gauss.
+// Defaults: n = 64 intervals, the middle of the sweeps, not an accuracy promise (Simpson at
+// n = 64 has a worst relative error of 8.9e-5 on the random benchmark set and 3.8e-4 on the hard
+// set: arcbench_benchmarks, arclength/method:simpson/n:64; choose n from the report's
+// cost_at_accuracy table); relative tolerance 1e-12 for gauss.
 template <class Real>
 struct arclength_options {
     arclength_method method = arclength_method::gauss;

@@ -26,8 +26,8 @@ struct kinetic_spec {
     std::optional<orientation_track> orientation;
 };
 
-// Reads a kinetic file against the curves of `curves`; `length_of` gives the length of the
-// named curve (to check and scale the distances).
+// Reads a kinetic file against the curves of `curves` (the named curve's length, by adaptive
+// Gauss at 1e-12, checks and scales the distances).
 kinetic_spec load_kinetic_file(const std::string& path, const curve_set& curves);
 kinetic_spec parse_kinetic_text(const std::string& text, const std::string& file, const curve_set& curves);
 
