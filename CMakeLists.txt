@@ -8,6 +8,11 @@ option(ARCBENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ARCBENCH_BUILD_BENCHMARKS "Build the Google Benchmark executable" ON)
 option(ARCBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ARCBENCH_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+# The harness is built where it runs, so its own binaries use the host's vector units (AVX2,
+# AVX-512: 4 or 8 square roots per instruction in the quadrature rules).  Results are the same
+# bits either way: contraction is off (-ffp-contract=off), and vector +, *, sqrt are IEEE-exact
+# like their scalar forms.  Not exported: consumers of the installed package choose their own.
+option(ARCBENCH_NATIVE "Compile arcbench's own binaries with -march=native" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -16,6 +21,13 @@ endif()
 # Warnings per target, through this interface library (not global flags).
 add_library(arcbench_warnings INTERFACE)
 target_compile_options(arcbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+include(CheckCXXCompilerFlag)
+if(ARCBENCH_NATIVE)
+  check_cxx_compiler_flag(-march=native ARCBENCH_HAS_MARCH_NATIVE)
+  if(ARCBENCH_HAS_MARCH_NATIVE)
+    target_compile_options(arcbench_warnings INTERFACE -march=native)
+  endif()
+endif()
 if(ARCBENCH_SANITIZE)
   target_compile_options(arcbench_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(arcbench_warnings INTERFACE -fsanitize=address,undefined)

@@ -109,10 +109,12 @@ void report_error(benchmark::State& state, const std::string& set, const std::ve
 }
 
 // Arclength of every curve of a set by the batch engine.
-void arclength(benchmark::State& state, arclength_method method, int n, double tol, std::string set, int threads) {
+void arclength(benchmark::State& state, arclength_method method, int n, double tol, std::string set, int threads,
+               int rule) {
     const auto curves = records_of<double>(set);
     arclength_options<double> o;
     o.method = method;
+    o.rule_points = rule;
     o.n = n;
     o.tol = {tol, 0};
     std::vector<scalar_result<double>> out(curves.size());
@@ -242,6 +244,7 @@ std::string fmt(double x) {
 }
 
 void register_all() {
+    const int default_rule = arclength_options<double>{}.rule_points;
     using benchmark::RegisterBenchmark;
     for (int t : {1, 2}) {
         const std::string th = "/threads:" + std::to_string(t);
@@ -254,11 +257,13 @@ void register_all() {
         for (int t : {1, 2}) {
             const std::string tail = "/set:" + set + "/threads:" + std::to_string(t);
             for (int n : {16, 64, 256}) {
-                RegisterBenchmark(("arclength/method:simpson/n:" + std::to_string(n) + tail).c_str(), arclength, arclength_method::simpson, n, 0.0, set, t)->UseRealTime();
-                RegisterBenchmark(("arclength/method:chord-richardson/n:" + std::to_string(n) + tail).c_str(), arclength, arclength_method::chord_richardson, n, 0.0, set, t)->UseRealTime();
+                RegisterBenchmark(("arclength/method:simpson/n:" + std::to_string(n) + tail).c_str(), arclength, arclength_method::simpson, n, 0.0, set, t, default_rule)->UseRealTime();
+                RegisterBenchmark(("arclength/method:chord-richardson/n:" + std::to_string(n) + tail).c_str(), arclength, arclength_method::chord_richardson, n, 0.0, set, t, default_rule)->UseRealTime();
             }
             for (double tol : {1e-6, 1e-9, 1e-12})
-                RegisterBenchmark(("arclength/method:gauss/tol:" + fmt(tol) + tail).c_str(), arclength, arclength_method::gauss, 0, tol, set, t)->UseRealTime();
+                RegisterBenchmark(("arclength/method:gauss/tol:" + fmt(tol) + tail).c_str(), arclength, arclength_method::gauss, 0, tol, set, t, default_rule)->UseRealTime();
+            for (int rule : {15, 31})
+                RegisterBenchmark(("arclength/method:gauss/rule:" + std::to_string(rule) + "/tol:1e-12" + tail).c_str(), arclength, arclength_method::gauss, 0, 1e-12, set, t, rule)->UseRealTime();
             for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table})
                 RegisterBenchmark(("invert/method:" + std::string(to_string(m)) + "/tol:1e-12" + tail).c_str(), invert, m, m == inversion_method::table ? 1e-8 : 1e-12, set, t)->UseRealTime();
         }

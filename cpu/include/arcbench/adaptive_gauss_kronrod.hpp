@@ -39,7 +39,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -48,21 +50,37 @@
 
 namespace arcbench {
 
-// Nodes (non-negative half, node 0 is the centre) and weights of the (7, 15) pair.
-template <class Real>
-struct gauss_kronrod_15 {
-    std::array<Real, 8> node{};
-    std::array<Real, 8> kronrod_weight{};
-    std::array<Real, 4> gauss_weight{};  // for node[0], node[2], node[4], node[6]
+// The Gauss-Kronrod pair with `Points` Kronrod points: Points = 2m + 1 Kronrod nodes extend
+// the m-point Gauss rule, whose nodes are the Kronrod nodes of odd index (m even) or of even
+// index, the centre included (m odd), in Boost's ordering of the non-negative nodes.  Stored in
+// the layout the rule evaluates: offset[0] = 0 (the centre), offset[j] = -node[j] and
+// offset[half_count - 1 + j] = +node[j]; weights alike, the Gauss weight zero at Kronrod-only
+// nodes, and everything padded with zeros to a multiple of `lanes` for the reductions.
+template <class Real, int Points>
+struct gauss_kronrod_pair {
+    static constexpr int lanes = 4;
+    static constexpr int half_count = (Points + 1) / 2;
+    static constexpr int gauss_count = (Points - 1) / 2;
+    static constexpr bool gauss_has_centre = gauss_count % 2 == 1;
+    static constexpr int padded = (Points + lanes - 1) / lanes * lanes;
+    std::array<Real, padded> offset{}, kronrod_weight{}, gauss_weight{};
 
-    static const gauss_kronrod_15& get() {
-        static const gauss_kronrod_15 rule = [] {
-            gauss_kronrod_15 r;
-            const auto& x = boost::math::quadrature::gauss_kronrod<Real, 15>::abscissa();
-            const auto& wk = boost::math::quadrature::gauss_kronrod<Real, 15>::weights();
-            const auto& wg = boost::math::quadrature::gauss<Real, 7>::weights();
-            for (int i = 0; i < 8; ++i) r.node[i] = x[i], r.kronrod_weight[i] = wk[i];
-            for (int i = 0; i < 4; ++i) r.gauss_weight[i] = wg[i];
+    static const gauss_kronrod_pair& get() {
+        static const gauss_kronrod_pair rule = [] {
+            gauss_kronrod_pair r;
+            const auto& x = boost::math::quadrature::gauss_kronrod<Real, Points>::abscissa();
+            const auto& wk = boost::math::quadrature::gauss_kronrod<Real, Points>::weights();
+            const auto& wg = boost::math::quadrature::gauss<Real, gauss_count>::weights();
+            std::array<Real, half_count> g{};
+            for (int i = gauss_has_centre ? 0 : 1, k = 0; i < half_count; i += 2, ++k) g[i] = wg[k];
+            r.kronrod_weight[0] = wk[0];
+            r.gauss_weight[0] = g[0];
+            for (int j = 1; j < half_count; ++j) {
+                r.offset[j] = -x[j];
+                r.offset[half_count - 1 + j] = x[j];
+                r.kronrod_weight[j] = r.kronrod_weight[half_count - 1 + j] = wk[j];
+                r.gauss_weight[j] = r.gauss_weight[half_count - 1 + j] = g[j];
+            }
             return r;
         }();
         return rule;
@@ -83,36 +101,110 @@ struct gauss_kronrod_interval {
     int depth;
 };
 
-// One application of the (7, 15) pair on [a, b], with QUADPACK's estimate and the roundoff floor.
-template <class Real, class F>
-gauss_kronrod_interval<Real> gauss_kronrod_15_rule(F& f, const Real& a, const Real& b) {
+// s + e = a + b exactly (Knuth's branch-free two-sum; Knuth, TAOCP vol. 2, 4.2.2).
+template <class Real>
+inline void two_sum(Real& s, Real& e, const Real& b) {
+    const Real a = s;
+    s = a + b;
+    const Real bp = s - a;
+    e += (a - (s - bp)) + (b - bp);
+}
+
+// The sums of one rule application, each over `L` independent accumulators in a fixed order, so
+// that the result does not depend on how the compiler vectorizes.  For float and double the
+// accumulators are GCC/Clang vector types (one SIMD register), otherwise plain arrays.
+template <class Real, int L>
+struct lane_sums {
+    Real kronrod, gauss, resabs;
+};
+
+template <class Real, int L>
+struct lanes_of {
+    Real v[L];
+    lanes_of() { for (int l = 0; l < L; ++l) v[l] = Real(0); }
+    static lanes_of load(const Real* p) { lanes_of r; for (int l = 0; l < L; ++l) r.v[l] = p[l]; return r; }
+    friend lanes_of operator+(lanes_of a, const lanes_of& b) { for (int l = 0; l < L; ++l) a.v[l] += b.v[l]; return a; }
+    friend lanes_of operator-(lanes_of a, const lanes_of& b) { for (int l = 0; l < L; ++l) a.v[l] -= b.v[l]; return a; }
+    friend lanes_of operator*(lanes_of a, const lanes_of& b) { for (int l = 0; l < L; ++l) a.v[l] *= b.v[l]; return a; }
+    friend lanes_of abs(lanes_of a) { using std::abs; for (int l = 0; l < L; ++l) a.v[l] = abs(a.v[l]); return a; }
+    Real operator[](int l) const { return v[l]; }
+};
+
+#if defined(__GNUC__)
+template <class Real, int L>
+    requires std::is_floating_point_v<Real>
+struct lanes_of<Real, L> {
+    typedef Real type __attribute__((vector_size(L * sizeof(Real))));
+    type v{};
+    static lanes_of load(const Real* p) { lanes_of r; std::memcpy(&r.v, p, sizeof r.v); return r; }
+    friend lanes_of operator+(lanes_of a, const lanes_of& b) { a.v += b.v; return a; }
+    friend lanes_of operator-(lanes_of a, const lanes_of& b) { a.v -= b.v; return a; }
+    friend lanes_of operator*(lanes_of a, const lanes_of& b) { a.v *= b.v; return a; }
+    friend lanes_of abs(lanes_of a) { a.v = a.v < 0 ? -a.v : a.v; return a; }
+    Real operator[](int l) const { return v[l]; }
+};
+#endif
+
+template <class Real, int L, class Rule>
+lane_sums<Real, L> lane_reduce(const Rule& rule, const Real* fv, int n) {
+    using V = lanes_of<Real, L>;
+    V ks, kc, gs, ra;
+    for (int i = 0; i < n; i += L) {
+        const V f = V::load(fv + i);
+        const V t = V::load(rule.kronrod_weight.data() + i) * f;
+        // two-sum per lane: ks + (error accumulated in kc) = the exact running sum
+        const V s = ks + t, bp = s - ks;
+        kc = kc + ((ks - (s - bp)) + (t - bp));
+        ks = s;
+        gs = gs + V::load(rule.gauss_weight.data() + i) * f;
+        ra = ra + V::load(rule.kronrod_weight.data() + i) * abs(f);
+    }
+    Real ksum = ks[0], kcomp = kc[0], gauss = gs[0], resabs = ra[0];
+    for (int l = 1; l < L; ++l) {
+        kcomp += kc[l];
+        two_sum(ksum, kcomp, ks[l]);
+        gauss += gs[l];
+        resabs += ra[l];
+    }
+    return {ksum + kcomp, gauss, resabs};
+}
+
+template <class Real, int L, class Rule>
+Real lane_resasc(const Rule& rule, const Real* fv, int n, const Real& mean) {
+    using V = lanes_of<Real, L>;
+    V rs, m;
+    for (int l = 0; l < L; ++l) { Real mm[L]; for (int k = 0; k < L; ++k) mm[k] = mean; m = V::load(mm); }
+    for (int i = 0; i < n; i += L) rs = rs + V::load(rule.kronrod_weight.data() + i) * abs(V::load(fv + i) - m);
+    Real r = rs[0];
+    for (int l = 1; l < L; ++l) r += rs[l];
+    return r;
+}
+
+// One application of the pair on [a, b], with QUADPACK's estimate and the roundoff floor.
+// Every loop runs over plain arrays in `lanes` independent accumulators (a fixed order, so the
+// result does not depend on the compiler's vectorization); the Kronrod sum is compensated
+// (two_sum per lane, then across lanes), so that its rounding error stays near one ulp.
+template <int Points, class Real, class F>
+gauss_kronrod_interval<Real> gauss_kronrod_rule(F& f, const Real& a, const Real& b) {
     using std::abs;
     using std::sqrt;
-    const auto& rule = gauss_kronrod_15<Real>::get();
+    using pair_rule = gauss_kronrod_pair<Real, Points>;
+    constexpr int L = pair_rule::lanes, N = pair_rule::padded;
+    const auto& rule = pair_rule::get();
     const Real centre = (a + b) / Real(2), half = (b - a) / Real(2);
-    // All abscissae first, then the integrand in one loop: independent evaluations that the
-    // compiler can vectorize when f inlines (the speed of a cubic does).
-    Real x[15], fv[15];
-    x[0] = centre;
-    for (int j = 1; j < 8; ++j) {
-        const Real dx = half * rule.node[j];
-        x[2 * j - 1] = centre - dx;
-        x[2 * j] = centre + dx;
-    }
-    for (int i = 0; i < 15; ++i) fv[i] = f(x[i]);
-    Real kronrod = rule.kronrod_weight[0] * fv[0];
-    Real gauss = rule.gauss_weight[0] * fv[0];
-    Real resabs = abs(kronrod);
-    for (int j = 1; j < 8; ++j) {
-        const Real pair = fv[2 * j - 1] + fv[2 * j];
-        kronrod += rule.kronrod_weight[j] * pair;
-        resabs += rule.kronrod_weight[j] * (abs(fv[2 * j - 1]) + abs(fv[2 * j]));
-        if (j % 2 == 0) gauss += rule.gauss_weight[j / 2] * pair;
-    }
+    Real x[N], fv[N];
+    for (int i = 0; i < N; ++i) x[i] = centre + half * rule.offset[i];
+    if constexpr (requires { f(x, fv, Points); })
+        f(x, fv, Points);  // many at once: one vectorized loop (speed_function)
+    else
+        for (int i = 0; i < Points; ++i) fv[i] = f(x[i]);
+    for (int i = Points; i < N; ++i) fv[i] = Real(0);
+
+    lane_sums<Real, L> sums = lane_reduce<Real, L>(rule, fv, N);
+    const Real kronrod = sums.kronrod, gauss = sums.gauss;
+    Real resabs = sums.resabs;
     const Real mean = kronrod / Real(2);
-    Real resasc = rule.kronrod_weight[0] * abs(fv[0] - mean);
-    for (int j = 1; j < 8; ++j)
-        resasc += rule.kronrod_weight[j] * (abs(fv[2 * j - 1] - mean) + abs(fv[2 * j] - mean));
+    Real resasc = lane_resasc<Real, L>(rule, fv, N, mean);
 
     const Real width = abs(half);
     gauss_kronrod_interval<Real> r;
@@ -133,7 +225,7 @@ gauss_kronrod_interval<Real> gauss_kronrod_15_rule(F& f, const Real& a, const Re
 }
 
 // Adaptive integration of f over [a, b], split first at `breakpoints` (count entries).
-template <class Real, class F>
+template <int Points = 15, class Real, class F>
 quadrature_result<Real> adaptive_gauss_kronrod(F&& f, const Real& a, const Real& b, const tolerance<Real>& tol,
                                                const Real* breakpoints = nullptr, int count = 0,
                                                int max_depth = default_max_depth) {
@@ -151,10 +243,10 @@ quadrature_result<Real> adaptive_gauss_kronrod(F&& f, const Real& a, const Real&
         const Real lo = k == 0 ? a : breakpoints[k - 1];
         const Real hi = k == count ? b : breakpoints[k];
         if (!(hi > lo)) continue;
-        stack[top] = gauss_kronrod_15_rule(f, lo, hi);
+        stack[top] = gauss_kronrod_rule<Points>(f, lo, hi);
         first_estimate += stack[top].value;
         ++top;
-        result.evaluations += 15;
+        result.evaluations += Points;
     }
 
     const Real total_tol = std::max(tol.absolute, tol.relative * abs(first_estimate));
@@ -177,12 +269,12 @@ quadrature_result<Real> adaptive_gauss_kronrod(F&& f, const Real& a, const Real&
             unvisited -= width;
             continue;
         }
-        auto left = gauss_kronrod_15_rule(f, iv.a, mid);
-        auto right = gauss_kronrod_15_rule(f, mid, iv.b);
+        auto left = gauss_kronrod_rule<Points>(f, iv.a, mid);
+        auto right = gauss_kronrod_rule<Points>(f, mid, iv.b);
         left.depth = right.depth = iv.depth + 1;
         stack[top++] = right;
         stack[top++] = left;
-        result.evaluations += 30;
+        result.evaluations += 2 * Points;
         ++result.subdivisions;
     }
     result.value = sum.value();

@@ -6,7 +6,7 @@
 //   simpson           composite Simpson on |Q'(u)| from the derivative (simpson.hpp)
 //   simpson_quartic   composite Simpson on the seed's sqrt(quartic), clamped at 0 (the expanded
 //                     quartic can round below zero near a cusp; sqrt of that would be NaN)
-//   gauss             adaptive Gauss-Kronrod (7, 15), split at the speed minima
+//   gauss             adaptive Gauss-Kronrod (pairs from (7, 15) to (30, 61)), split at the speed minima
 //                     (adaptive_gauss_kronrod.hpp, speed_minima.hpp)
 //   chord             chord sum; chord_richardson, its extrapolation (chord_sum.hpp)
 // The 50-digit reference is in reference.hpp.
@@ -67,6 +67,10 @@ struct arclength_options {
     int n = 64;
     tolerance<Real> tol{Real(1e-12), Real(0)};
     int max_depth = default_max_depth;
+    // gauss: the Kronrod point count of the pair (15, 21, 31, 41, 51 or 61).  61 by default: on
+    // the benchmark sets the higher-order pair needs fewer evaluations and less bookkeeping per
+    // evaluation (README, "Performance", the rule rows of arclength/method:gauss).
+    int rule_points = 61;
     // gauss: split at an interior speed minimum u0 only when its nearest complex singularity,
     // at distance |Q'(u0)| / |Q''(u0)| from the real axis, is closer than split_ratio times the
     // interval's width; farther ones cost the Gauss rule little, and splitting would cost a rule
@@ -132,8 +136,16 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
             for (int i = 0; i < nm; ++i)
                 if (s.speed(minima[i]) < opt.split_ratio * (b - a) * norm(s.acceleration(minima[i]))) breaks[nb++] = minima[i];
             tolerance<Real> t{opt.tol.relative, ldexp(opt.tol.absolute, -e)};
-            r = adaptive_gauss_kronrod([&](const Real& u) { return s.speed(u); }, a, b, t, breaks.data(), nb,
-                                       opt.max_depth);
+            const speed_function<Real, Dim> f(s);
+            switch (opt.rule_points) {
+                case 15: r = adaptive_gauss_kronrod<15>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
+                case 21: r = adaptive_gauss_kronrod<21>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
+                case 31: r = adaptive_gauss_kronrod<31>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
+                case 41: r = adaptive_gauss_kronrod<41>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
+                case 51: r = adaptive_gauss_kronrod<51>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
+                case 61: r = adaptive_gauss_kronrod<61>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
+                default: throw std::invalid_argument("gauss rule_points must be 15, 21, 31, 41, 51 or 61");
+            }
             break;
         }
         case arclength_method::chord:

@@ -123,4 +123,33 @@ struct cubic {
     friend bool operator==(const cubic& a, const cubic& b) { return a.p == b.p; }
 };
 
+// The speed |Q'(u)| in a form for many parameters at once: the derivative's coefficients
+// p1, 2 p2 and 3 p3, coordinate by coordinate, so that evaluating a rule's nodes is one loop over
+// plain arrays, which the compiler vectorizes (square roots included, under -fno-math-errno).
+// Every value is the same bits as cubic::speed(u): the same operations in the same order.
+template <class Real, int Dim>
+struct speed_function {
+    Real d1[Dim], d2[Dim], d3[Dim];
+
+    explicit speed_function(const cubic<Real, Dim>& c) {
+        for (int i = 0; i < Dim; ++i) d1[i] = c.p[1][i], d2[i] = Real(2) * c.p[2][i], d3[i] = Real(3) * c.p[3][i];
+    }
+
+    Real operator()(const Real& u) const {
+        using std::sqrt;
+        Real v = d1[0] + u * (d2[0] + u * d3[0]);
+        Real s = v * v;
+        for (int i = 1; i < Dim; ++i) {
+            v = d1[i] + u * (d2[i] + u * d3[i]);
+            s += v * v;
+        }
+        return sqrt(s);
+    }
+
+    // out[k] = speed at u[k], k < n.
+    void operator()(const Real* u, Real* out, int n) const {
+        for (int k = 0; k < n; ++k) out[k] = (*this)(u[k]);
+    }
+};
+
 }  // namespace arcbench

@@ -234,6 +234,7 @@ private:
     static quadrature_result<Real> integrate(const cubic<Real, Dim>& c, const Real& a, const Real& b, const tolerance<Real>& t) {
         arclength_options<Real> o;
         o.method = arclength_method::gauss;
+        o.rule_points = 15;  // short pieces: the lowest-order pair costs least (benchmarks, invert)
         o.tol = t;
         return segment_arclength(c, a, b, o);
     }

@@ -54,27 +54,36 @@ int quadratic_roots_in(const Real& a, const Real& b, const Real& c, const Real& 
 }
 
 // Root of f in [lo, hi] with f(lo) < 0 < f(hi), by Newton steps kept inside the bracket and
-// bisection whenever a step would leave it or the derivative is not positive.  fdf(x) returns
-// {f(x), f'(x)}.  Terminates: the bracket shrinks at least by half every two iterations, and the
-// loop ends when it is a few ulps wide or after 200 iterations.
+// bisection whenever a step would leave it, the derivative is not positive, or the step is not
+// at most half the step before the last one (the safeguard of rtsafe: Press, Teukolsky,
+// Vetterling and Flannery, Numerical Recipes, 3rd ed., 2007, section 9.4).  fdf(x) returns
+// {f(x), f'(x)}.  Newton converges quadratically, so once a Newton step is below sqrt(eps)
+// relative, the next one lands within roundoff of the root: it is taken and the loop ends.  It
+// also ends when the bracket is 4 ulps wide or after 200 iterations, and it terminates because
+// every step either bisects or is at most half of an earlier step.
 template <class Real, class FdF>
 Real safeguarded_root(FdF&& fdf, Real lo, Real hi) {
     using std::abs;
+    using std::sqrt;
     const Real eps = std::numeric_limits<Real>::epsilon();
+    const Real small = sqrt(eps);
     Real x = (lo + hi) / Real(2);
-    Real last_width = hi - lo;
+    Real step_before = hi - lo, step = step_before;
+    bool last = false;
     for (int it = 0; it < 200; ++it) {
         auto [fx, dfx] = fdf(x);
         if (fx == Real(0)) return x;
         if (fx < Real(0)) lo = x; else hi = x;
         if (hi - lo <= Real(4) * eps * std::max(abs(lo), abs(hi))) break;
         Real next = dfx > Real(0) ? x - fx / dfx : lo;  // lo forces the bisection below
-        const bool inside = next > lo && next < hi;
-        // Bisect if Newton leaves the bracket or has not halved it over the last step.
-        if (!inside || (hi - lo) > last_width / Real(2)) next = (lo + hi) / Real(2);
-        last_width = hi - lo;
+        const bool newton = next > lo && next < hi && abs(next - x) <= step_before / Real(2);
+        if (!newton) next = (lo + hi) / Real(2);
+        step_before = step;
+        step = abs(next - x);
         if (next == x) break;
         x = next;
+        if (last) break;
+        last = newton && step <= small * std::max(abs(x), hi - lo);
     }
     return x;
 }
@@ -98,10 +107,12 @@ int speed_minima(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::a
     for (int k = 0; k + 1 < nk; ++k) {
         const Real g_hi = g(knots[k + 1]);
         if (g_lo < Real(0) && g_hi > Real(0) && n < 2) {
+            // Newton on 2g = q'(u) in the quartic's coefficients: cheaper than Q' and Q'' per
+            // step, and accurate enough for the root (its error is eps |q'| / |q''|, small
+            // unless the minimum is degenerate, where no form locates it better).
             const Real root = safeguarded_root(
                 [&](const Real& u) {
-                    const auto j = c.evaluate(u, 3);
-                    return std::array<Real, 2>{dot(j.first, j.second), dot(j.second, j.second) + dot(j.first, j.third)};
+                    return std::array<Real, 2>{q.derivative(u), (Real(12) * q.A * u + Real(6) * q.B) * u + Real(2) * q.C};
                 },
                 knots[k], knots[k + 1]);
             if (root > a && root < b) out[n++] = root;
