@@ -107,12 +107,13 @@ int speed_minima(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::a
     for (int k = 0; k + 1 < nk; ++k) {
         const Real g_hi = g(knots[k + 1]);
         if (g_lo < Real(0) && g_hi > Real(0) && n < 2) {
-            // Newton on 2g = q'(u) in the quartic's coefficients: cheaper than Q' and Q'' per
-            // step, and accurate enough for the root (its error is eps |q'| / |q''|, small
-            // unless the minimum is degenerate, where no form locates it better).
+            // g and g' from Q', Q'' and Q''' (not the quartic's expanded derivative, which is
+            // cheaper per step but cancels: with it, the 50-digit reference misplaced cusps
+            // enough to recurse to its maximum depth around them).
             const Real root = safeguarded_root(
                 [&](const Real& u) {
-                    return std::array<Real, 2>{q.derivative(u), (Real(12) * q.A * u + Real(6) * q.B) * u + Real(2) * q.C};
+                    const auto j = c.evaluate(u, 3);
+                    return std::array<Real, 2>{dot(j.first, j.second), dot(j.second, j.second) + dot(j.first, j.third)};
                 },
                 knots[k], knots[k + 1]);
             if (root > a && root < b) out[n++] = root;
