@@ -14,7 +14,7 @@ function(arcbench_shader name source)
     COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_dir}
     COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 ${ARGN} -o ${spv} ${PROJECT_SOURCE_DIR}/shaders/${source}
     COMMAND ${SPIRV_VAL} --target-env vulkan1.1 ${spv}
-    DEPENDS ${PROJECT_SOURCE_DIR}/shaders/${source}
+    DEPENDS ${PROJECT_SOURCE_DIR}/shaders/${source} ${PROJECT_SOURCE_DIR}/shaders/cubic.glsl ${PROJECT_SOURCE_DIR}/shaders/quadrature.glsl
     COMMENT "Compiling and validating shader ${name}")
   set(names ${names} ${name} PARENT_SCOPE)
   set(files ${files} ${spv} PARENT_SCOPE)
@@ -22,6 +22,10 @@ endfunction()
 
 arcbench_shader(evaluate_f32 evaluate.comp)
 arcbench_shader(evaluate_f64 evaluate.comp -DARCBENCH_DOUBLE)
+arcbench_shader(arclength_f32 arclength.comp)
+arcbench_shader(arclength_f64 arclength.comp -DARCBENCH_DOUBLE)
+arcbench_shader(inverse_f32 inverse.comp)
+arcbench_shader(inverse_f64 inverse.comp -DARCBENCH_DOUBLE)
 
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 string(REPLACE ";" "," name_list "${names}")

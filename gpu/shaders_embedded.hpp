@@ -13,5 +13,9 @@ struct spirv {
 
 extern const spirv evaluate_f32;
 extern const spirv evaluate_f64;
+extern const spirv arclength_f32;
+extern const spirv arclength_f64;
+extern const spirv inverse_f32;
+extern const spirv inverse_f64;
 
 }  // namespace arcbench::gpu::shaders

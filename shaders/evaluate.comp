@@ -9,19 +9,12 @@
 // is specialization constant 0.  Every operation is `precise`, so no multiply-add is fused, as on
 // the CPU (-ffp-contract=off): results are the same bits.
 #version 450
-#ifdef ARCBENCH_DOUBLE
-#extension GL_ARB_gpu_shader_fp64 : require
-#define REAL double
-#define VEC4 dvec4
-#else
-#define REAL float
-#define VEC4 vec4
-#endif
+#extension GL_GOOGLE_include_directive : require
+#include "cubic.glsl"
 
 layout(local_size_x = 64) in;
 layout(constant_id = 0) const int ORDER = 0;
 
-struct curve_record { VEC4 p[4]; };
 layout(std430, binding = 0) readonly buffer Curves { curve_record curves[]; };
 layout(std430, binding = 1) readonly buffer Indices { uint indices[]; };
 layout(std430, binding = 2) readonly buffer Params { REAL params[]; };

@@ -106,3 +106,166 @@ TEST(gpu_test, float64_without_support_is_a_clear_error) {
         EXPECT_NE(std::string(e.what()).find("no float64 support"), std::string::npos) << e.what();
     }
 }
+
+namespace {
+// The test set of the arclength and inversion comparisons: random Beziers, the hard curves, a
+// single point and a curve with a NaN coefficient.
+template <class Real>
+std::vector<curve_record<Real>> comparison_records(bool with_invalid) {
+    std::vector<cubic<Real, 3>> curves;
+    for (const auto& c : random_beziers(11, 61)) curves.push_back(c.cast<Real>());
+    for (const auto& h : hard_curves()) curves.push_back(h.curve.segments[0].cast<Real>());
+    curves.push_back(cubic<Real, 3>{});  // a point: length exactly 0
+    if (with_invalid) {
+        cubic<Real, 3> bad = curves.front();
+        bad.p[2][1] = std::numeric_limits<Real>::quiet_NaN();
+        curves.push_back(bad);
+    }
+    return to_records(curves);
+}
+
+template <class Real>
+bool same_bits(const scalar_result<Real>& a, const scalar_result<Real>& b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// GPU lengths against the CPU's, bitwise (see evaluation above: the shader repeats the CPU's
+// operations in order, `precise`, and lavapipe rounds like the CPU).
+template <class Real>
+void compare_arclength(gpu::vulkan_context& ctx, arclength_method method, int n, Real tol, int rule, std::size_t max_chunk = 0) {
+    const auto records = comparison_records<Real>(true);
+    arclength_options<Real> o;
+    o.method = method;
+    o.n = n;
+    o.tol = {tol, Real(0)};
+    o.rule_points = rule;
+    std::vector<scalar_result<Real>> cpu(records.size()), gpu(records.size());
+    batch_arclength<Real>(records, o, cpu, 2);
+    gpu::gpu_batch batch(ctx, max_chunk);
+    const auto t = batch.arclength<Real>(records, o, gpu);
+    EXPECT_GT(t.wall_seconds, 0.0);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < records.size(); ++i)
+        if (!same_bits(cpu[i], gpu[i]) && !(std::isnan(cpu[i].value) && std::isnan(gpu[i].value) && cpu[i].status == gpu[i].status)) {
+            if (differ++ == 0)
+                ADD_FAILURE() << to_string(method) << " curve " << i << ": cpu " << cpu[i].value << " (" << cpu[i].evaluations
+                              << " evals, status " << cpu[i].status << ") gpu " << gpu[i].value << " (" << gpu[i].evaluations
+                              << " evals, status " << gpu[i].status << ")";
+        }
+    EXPECT_EQ(differ, 0u) << to_string(method);
+    EXPECT_EQ(gpu.back().status, Real(2)) << "the NaN curve is flagged";
+    EXPECT_EQ(gpu[records.size() - 2].value, Real(0)) << "the point has length 0";
+}
+
+template <class Real>
+void compare_inversion(gpu::vulkan_context& ctx, inversion_method method, Real tol) {
+    const auto records = comparison_records<Real>(false);
+    inversion_options<Real> o;
+    o.method = method;
+    o.tol = {tol, Real(0)};
+    const batch_inverse<Real> inv(records, o, 2);
+    std::vector<std::uint32_t> index;
+    std::vector<Real> s;
+    for (std::uint32_t c = 0; c < inv.size(); ++c)
+        for (int k = -1; k <= 21; ++k) {  // includes s < 0 and s > L (clamped) and both ends
+            index.push_back(c);
+            s.push_back(inv.curve(c).length() * Real(k) / Real(20));
+        }
+    std::vector<scalar_result<Real>> cpu(s.size()), gpu(s.size());
+    inv.invert(index, s, cpu, method);
+    gpu::gpu_batch batch(ctx);
+    batch.invert<Real>(inv, index, s, method, gpu);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        if (!same_bits(cpu[i], gpu[i]) && differ++ == 0)
+            ADD_FAILURE() << to_string(method) << " query " << i << " (curve " << index[i] << ", s " << s[i] << "): cpu U "
+                          << cpu[i].value << " residual " << cpu[i].error_estimate << " evals " << cpu[i].evaluations << "; gpu U "
+                          << gpu[i].value << " residual " << gpu[i].error_estimate << " evals " << gpu[i].evaluations;
+    EXPECT_EQ(differ, 0u) << to_string(method);
+}
+}  // namespace
+
+TEST(gpu_test, arclength_equals_cpu_bitwise_double) {
+    REQUIRE_DEVICE(ctx);
+    if (!ctx->info().float64) GTEST_SKIP() << ctx->info().name << " has no float64";
+    compare_arclength<double>(*ctx, arclength_method::simpson, 16, 0, 61);
+    compare_arclength<double>(*ctx, arclength_method::simpson, 66, 0, 61);
+    compare_arclength<double>(*ctx, arclength_method::simpson_quartic, 64, 0, 61);
+    compare_arclength<double>(*ctx, arclength_method::chord, 33, 0, 61);
+    compare_arclength<double>(*ctx, arclength_method::chord_richardson, 64, 0, 61);
+    compare_arclength<double>(*ctx, arclength_method::chord_richardson, 30, 0, 61);
+    for (int rule : {15, 31, 61}) compare_arclength<double>(*ctx, arclength_method::gauss, 0, 1e-12, rule);
+    compare_arclength<double>(*ctx, arclength_method::gauss, 0, 1e-6, 61, 7);  // chunked
+    EXPECT_EQ(ctx->validation_messages(), 0u);
+}
+
+TEST(gpu_test, arclength_equals_cpu_bitwise_float) {
+    REQUIRE_DEVICE(ctx);
+    compare_arclength<float>(*ctx, arclength_method::simpson, 32, 0, 61);
+    compare_arclength<float>(*ctx, arclength_method::chord_richardson, 32, 0, 61);
+    compare_arclength<float>(*ctx, arclength_method::gauss, 0, 1e-5f, 15);
+    compare_arclength<float>(*ctx, arclength_method::gauss, 0, 1e-6f, 61);
+    EXPECT_EQ(ctx->validation_messages(), 0u);
+}
+
+TEST(gpu_test, inversion_equals_cpu_bitwise) {
+    REQUIRE_DEVICE(ctx);
+    if (ctx->info().float64)
+        for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table})
+            compare_inversion<double>(*ctx, m, m == inversion_method::table ? 1e-8 : 1e-12);
+    compare_inversion<float>(*ctx, inversion_method::newton, 1e-5f);
+    EXPECT_EQ(ctx->validation_messages(), 0u);
+}
+
+TEST(gpu_test, bad_options_are_rejected_like_the_cpu) {
+    REQUIRE_DEVICE(ctx);
+    gpu::gpu_batch batch(*ctx);
+    const auto records = comparison_records<float>(false);
+    std::vector<scalar_result<float>> out(records.size());
+    arclength_options<float> o;
+    o.method = arclength_method::simpson;
+    o.n = 7;
+    EXPECT_THROW(batch.arclength<float>(records, o, out), std::invalid_argument);
+    o.method = arclength_method::gauss;
+    o.rule_points = 17;
+    EXPECT_THROW(batch.arclength<float>(records, o, out), std::invalid_argument);
+}
+
+// A batch larger than one storage-buffer binding: 2^22 + 2^20 double points are 160 MiB of
+// output, more than lavapipe's 128 MiB maxStorageBufferRange, so they go in several chunks.
+TEST(gpu_test, batch_larger_than_one_binding_equals_cpu) {
+    REQUIRE_DEVICE(ctx);
+    const bool dbl = ctx->info().float64;
+    const std::size_t n = (std::size_t(1) << 22) + (std::size_t(1) << 20);
+    const auto records = comparison_records<double>(false);
+    std::vector<std::uint32_t> index(n);
+    std::vector<double> u(n);
+    for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % records.size()), u[i] = double(i % 4099) / 4098.0;
+    if (!dbl) GTEST_SKIP() << ctx->info().name << " has no float64";
+    ASSERT_GT(n * sizeof(point_record<double>), std::size_t(ctx->info().max_storage_buffer_range))
+        << "this device's binding limit is larger than the test batch";
+    std::vector<point_record<double>> cpu(n), gpu(n);
+    batch_evaluate<double>(records, index, u, 0, cpu, 2);
+    gpu::gpu_batch batch(*ctx);
+    const auto t = batch.evaluate<double>(records, index, u, 0, gpu);
+    EXPECT_GE(t.chunks, 2u);
+    EXPECT_EQ(std::memcmp(cpu.data(), gpu.data(), n * sizeof(point_record<double>)), 0);
+    EXPECT_EQ(ctx->validation_messages(), 0u);
+}
+
+// A lost device and an exhausted one (simulated at submission) are clear errors, not crashes.
+TEST(gpu_test, lost_or_exhausted_device_is_a_clear_error) {
+    REQUIRE_DEVICE(ctx);
+    const auto records = comparison_records<float>(false);
+    std::vector<scalar_result<float>> out(records.size());
+    for (auto [result, words] : {std::pair{VK_ERROR_DEVICE_LOST, "the device was lost"}, std::pair{VK_ERROR_OUT_OF_DEVICE_MEMORY, "out of memory"}}) {
+        gpu::gpu_batch batch(*ctx);
+        batch.inject_failure(result);
+        try {
+            batch.arclength<float>(records, arclength_options<float>{}, out);
+            ADD_FAILURE() << "no error";
+        } catch (const gpu::gpu_error& e) {
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
+    }
+}

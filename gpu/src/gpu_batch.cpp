@@ -3,7 +3,11 @@
 
 #include <chrono>
 #include <cstring>
+#include <array>
+#include <limits>
 #include <map>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "shaders_embedded.hpp"
@@ -42,13 +46,63 @@ struct buffer {
     buffer& operator=(const buffer&) = delete;
 };
 
+// The push constants of every shader (the `Push` block of shaders/*.comp).
+template <class Real>
 struct push_constants {
     std::uint32_t count, first;
+    std::int32_t n, max_depth;
+    Real rel, abs_tol, split_ratio;
 };
+
+// One per curve of an inversion batch, the `inverse_info` of shaders/inverse.comp (std430).
+template <class Real>
+struct alignas(4 * sizeof(Real)) inverse_info {
+    Real t[4];           // T, piece tolerance, L, table bound (all rescaled)
+    std::int32_t i[4];   // scale, first node, M, max iterations
+    std::int32_t j[4];   // out of range is an error?
+};
+static_assert(sizeof(inverse_info<double>) == 64 && sizeof(inverse_info<float>) == 48, "std430 inverse_info");
+
+constexpr std::uint32_t binding_count = 8;
+constexpr std::uint32_t workgroup = 64;
+
+enum class shader { evaluate, arclength, inverse };
+
+const shaders::spirv& code_of(shader s, bool dbl) {
+    switch (s) {
+        case shader::evaluate: return dbl ? shaders::evaluate_f64 : shaders::evaluate_f32;
+        case shader::arclength: return dbl ? shaders::arclength_f64 : shaders::arclength_f32;
+        default: return dbl ? shaders::inverse_f64 : shaders::inverse_f32;
+    }
+}
+
+// The Gauss-Kronrod pair as quadrature.glsl reads it: offsets, Kronrod weights, Gauss weights.
+template <class Real, int Points>
+std::vector<Real> rule_table() {
+    const auto& r = gauss_kronrod_pair<Real, Points>::get();
+    const std::size_t n = r.offset.size();
+    std::vector<Real> t(3 * n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = r.offset[i], t[n + i] = r.kronrod_weight[i], t[2 * n + i] = r.gauss_weight[i];
+    return t;
+}
+
+template <class Real>
+std::vector<Real> rule_table(int points) {
+    switch (points) {
+        case 15: return rule_table<Real, 15>();
+        case 21: return rule_table<Real, 21>();
+        case 31: return rule_table<Real, 31>();
+        case 41: return rule_table<Real, 41>();
+        case 51: return rule_table<Real, 51>();
+        case 61: return rule_table<Real, 61>();
+        default: throw std::invalid_argument("gauss rule_points must be 15, 21, 31, 41, 51 or 61");
+    }
+}
 
 }  // namespace
 
 struct gpu_batch::impl {
+    const vulkan_context& ctx;
     VkDevice device;
     VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -58,29 +112,31 @@ struct gpu_batch::impl {
     VkCommandBuffer command = VK_NULL_HANDLE;
     VkFence fence = VK_NULL_HANDLE;
     VkQueryPool queries = VK_NULL_HANDLE;
-    std::map<std::pair<int, int>, VkPipeline> pipelines;  // (double?, order)
+    std::map<std::pair<int, std::vector<std::int32_t>>, VkPipeline> pipelines;  // (shader, precision; constants)
     std::map<int, VkShaderModule> modules;
+    std::unique_ptr<buffer> dummy;
+    VkResult injected = VK_SUCCESS;
 
-    explicit impl(const vulkan_context& ctx) : device(ctx.device()) {
-        VkDescriptorSetLayoutBinding b[4]{};
-        for (std::uint32_t i = 0; i < 4; ++i) {
+    explicit impl(const vulkan_context& c) : ctx(c), device(c.device()) {
+        VkDescriptorSetLayoutBinding b[binding_count]{};
+        for (std::uint32_t i = 0; i < binding_count; ++i) {
             b[i].binding = i;
             b[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
             b[i].descriptorCount = 1;
             b[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
         }
         VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-        li.bindingCount = 4;
+        li.bindingCount = binding_count;
         li.pBindings = b;
         check(vkCreateDescriptorSetLayout(device, &li, nullptr, &set_layout), "creating a descriptor set layout");
-        VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push_constants)};
+        VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push_constants<double>)};
         VkPipelineLayoutCreateInfo pi{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
         pi.setLayoutCount = 1;
         pi.pSetLayouts = &set_layout;
         pi.pushConstantRangeCount = 1;
         pi.pPushConstantRanges = &range;
         check(vkCreatePipelineLayout(device, &pi, nullptr, &layout), "creating a pipeline layout");
-        VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
+        VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, binding_count};
         VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         dp.maxSets = 1;
         dp.poolSizeCount = 1;
@@ -93,7 +149,7 @@ struct gpu_batch::impl {
         check(vkAllocateDescriptorSets(device, &da, &set), "allocating a descriptor set");
         VkCommandPoolCreateInfo cp{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         cp.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        cp.queueFamilyIndex = ctx.queue_family();
+        cp.queueFamilyIndex = c.queue_family();
         check(vkCreateCommandPool(device, &cp, nullptr, &command_pool), "creating a command pool");
         VkCommandBufferAllocateInfo ca{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         ca.commandPool = command_pool;
@@ -106,9 +162,11 @@ struct gpu_batch::impl {
         qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
         qi.queryCount = 2;
         check(vkCreateQueryPool(device, &qi, nullptr, &queries), "creating a timestamp query pool");
+        dummy = std::make_unique<buffer>(c, 16);
     }
 
     ~impl() {
+        dummy.reset();
         for (auto& [k, p] : pipelines) vkDestroyPipeline(device, p, nullptr);
         for (auto& [k, m] : modules) vkDestroyShaderModule(device, m, nullptr);
         if (queries) vkDestroyQueryPool(device, queries, nullptr);
@@ -119,27 +177,77 @@ struct gpu_batch::impl {
         if (set_layout) vkDestroyDescriptorSetLayout(device, set_layout, nullptr);
     }
 
-    VkPipeline pipeline(bool dbl, int order) {
-        const auto key = std::make_pair(int(dbl), order);
+    // The pipeline of `s` in the given precision, with specialization constants 0, 1, ... = values.
+    VkPipeline pipeline(shader s, bool dbl, const std::vector<std::int32_t>& values) {
+        const int id = int(s) * 2 + int(dbl);
+        const auto key = std::make_pair(id, values);
         if (auto it = pipelines.find(key); it != pipelines.end()) return it->second;
-        VkShaderModule& module = modules[int(dbl)];
+        VkShaderModule& module = modules[id];
         if (!module) {
-            const auto& spv = dbl ? shaders::evaluate_f64 : shaders::evaluate_f32;
+            const auto& spv = code_of(s, dbl);
             VkShaderModuleCreateInfo si{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
             si.codeSize = spv.size;
             si.pCode = reinterpret_cast<const std::uint32_t*>(spv.data);
-            check(vkCreateShaderModule(device, &si, nullptr, &module), "creating the evaluate shader module");
+            check(vkCreateShaderModule(device, &si, nullptr, &module), "creating a shader module");
         }
-        const std::int32_t value = order;
-        VkSpecializationMapEntry entry{0, 0, sizeof(value)};
-        VkSpecializationInfo spec{1, &entry, sizeof(value), &value};
+        std::vector<VkSpecializationMapEntry> entries;
+        for (std::uint32_t i = 0; i < values.size(); ++i)
+            entries.push_back({i, std::uint32_t(i * sizeof(std::int32_t)), sizeof(std::int32_t)});
+        VkSpecializationInfo spec{std::uint32_t(entries.size()), entries.data(), values.size() * sizeof(std::int32_t), values.data()};
         VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
         ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", &spec};
         ci.layout = layout;
         VkPipeline p = VK_NULL_HANDLE;
-        check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "creating the evaluate pipeline");
+        check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, &p), "creating a compute pipeline");
         pipelines[key] = p;
         return p;
+    }
+
+    // Points the bindings at these buffers (null: a dummy buffer, for bindings a shader ignores).
+    void bind(const std::array<const buffer*, binding_count>& buffers) {
+        VkDescriptorBufferInfo bi[binding_count];
+        VkWriteDescriptorSet w[binding_count]{};
+        for (std::uint32_t i = 0; i < binding_count; ++i) {
+            bi[i] = {(buffers[i] ? buffers[i] : dummy.get())->handle, 0, VK_WHOLE_SIZE};
+            w[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            w[i].dstSet = set;
+            w[i].dstBinding = i;
+            w[i].descriptorCount = 1;
+            w[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            w[i].pBufferInfo = &bi[i];
+        }
+        vkUpdateDescriptorSets(device, binding_count, w, 0, nullptr);
+    }
+
+    // Records, submits and waits for one dispatch of `items` invocations; returns its kernel time.
+    double dispatch(VkPipeline pipe, const void* push, std::uint32_t push_size, std::size_t items) {
+        VkCommandBuffer cb = command;
+        check(vkResetCommandBuffer(cb, 0), "resetting a command buffer");
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        check(vkBeginCommandBuffer(cb, &begin), "recording commands");
+        vkCmdResetQueryPool(cb, queries, 0, 2);
+        vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipe);
+        vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+        vkCmdPushConstants(cb, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_size, push);
+        vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries, 0);
+        vkCmdDispatch(cb, std::uint32_t((items + workgroup - 1) / workgroup), 1, 1);
+        vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
+        VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT};
+        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+        check(vkEndCommandBuffer(cb), "recording commands");
+        VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+        si.commandBufferCount = 1;
+        si.pCommandBuffers = &cb;
+        check(vkResetFences(device, 1, &fence), "resetting a fence");
+        check(injected != VK_SUCCESS ? injected : vkQueueSubmit(ctx.queue(), 1, &si, fence), "submitting work");
+        // A bounded wait (60 s), so that a hung device becomes an error, not a hang.
+        check(vkWaitForFences(device, 1, &fence, VK_TRUE, 60ull * 1000 * 1000 * 1000), "waiting for the device");
+        std::uint64_t stamps[2] = {0, 0};
+        if (vkGetQueryPoolResults(device, queries, 0, 2, sizeof stamps, stamps, sizeof(std::uint64_t),
+                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) == VK_SUCCESS)
+            return double(stamps[1] - stamps[0]) * ctx.info().timestamp_period_ns * 1e-9;
+        return 0;
     }
 };
 
@@ -148,73 +256,53 @@ gpu_batch::gpu_batch(vulkan_context& context, std::size_t max_chunk_items)
 
 gpu_batch::~gpu_batch() = default;
 
+void gpu_batch::inject_failure(VkResult r) { impl_->injected = r; }
+
+template <class Real>
+void gpu_batch::require_precision() const {
+    if (std::is_same_v<Real, double> && !float64_)
+        throw gpu_error(context_.info().name + ": the device has no float64 support (shaderFloat64); use --precision float");
+}
+
+// Items per chunk: every per-item binding within maxStorageBufferRange, the workgroup count
+// within its limit, and within max_chunk_items (tests).
+std::size_t gpu_batch::chunk_items(std::size_t n, std::size_t largest_item_bytes) const {
+    const auto& info = context_.info();
+    std::size_t chunk = std::min<std::size_t>(info.max_storage_buffer_range / largest_item_bytes,
+                                              std::size_t(info.max_workgroup_count_x) * workgroup);
+    if (max_chunk_items_) chunk = std::min(chunk, max_chunk_items_);
+    return std::max<std::size_t>(1, std::min(chunk, n));
+}
+
+namespace {
+void require_one_binding(std::size_t bytes, const device_info& info, const char* what) {
+    if (bytes > info.max_storage_buffer_range)
+        throw gpu_error(std::string(what) + " (" + std::to_string(bytes) + " bytes) exceeds one storage-buffer binding (" +
+                        std::to_string(info.max_storage_buffer_range) + " bytes)");
+}
+}  // namespace
+
 template <class Real>
 gpu_timing gpu_batch::evaluate(std::span<const curve_record<Real>> curves, std::span<const std::uint32_t> index,
                                std::span<const Real> u, int order, std::span<point_record<Real>> out) {
-    constexpr bool dbl = std::is_same_v<Real, double>;
-    if (dbl && !float64_)
-        throw gpu_error(context_.info().name + ": the device has no float64 support (shaderFloat64); use --precision float");
+    require_precision<Real>();
     const auto t0 = std::chrono::steady_clock::now();
     gpu_timing timing;
     const std::size_t n = u.size();
     if (n == 0) return timing;
-    const auto& info = context_.info();
-    if (curves.size_bytes() > info.max_storage_buffer_range)
-        throw gpu_error("the curve table (" + std::to_string(curves.size_bytes()) + " bytes) exceeds one storage-buffer binding");
-    // Items per chunk: every binding within maxStorageBufferRange, the workgroup count within its limit.
-    std::size_t chunk = std::min<std::size_t>(info.max_storage_buffer_range / sizeof(point_record<Real>),
-                                              std::size_t(info.max_workgroup_count_x) * 64);
-    if (max_chunk_items_) chunk = std::min(chunk, max_chunk_items_);
-    chunk = std::min(chunk, n);
-
+    require_one_binding(curves.size_bytes(), context_.info(), "the curve table");
+    const std::size_t chunk = chunk_items(n, sizeof(point_record<Real>));
     buffer curve_buf(context_, curves.size_bytes()), index_buf(context_, chunk * sizeof(std::uint32_t)),
         param_buf(context_, chunk * sizeof(Real)), out_buf(context_, chunk * sizeof(point_record<Real>));
     std::memcpy(curve_buf.mapped, curves.data(), curves.size_bytes());
-    VkDescriptorBufferInfo bi[4] = {{curve_buf.handle, 0, VK_WHOLE_SIZE}, {index_buf.handle, 0, VK_WHOLE_SIZE},
-                                    {param_buf.handle, 0, VK_WHOLE_SIZE}, {out_buf.handle, 0, VK_WHOLE_SIZE}};
-    VkWriteDescriptorSet w[4]{};
-    for (std::uint32_t i = 0; i < 4; ++i) {
-        w[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w[i].dstSet = impl_->set;
-        w[i].dstBinding = i;
-        w[i].descriptorCount = 1;
-        w[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        w[i].pBufferInfo = &bi[i];
-    }
-    vkUpdateDescriptorSets(impl_->device, 4, w, 0, nullptr);
-    const VkPipeline pipe = impl_->pipeline(dbl, order);
-
+    impl_->bind({&curve_buf, &index_buf, &param_buf, &out_buf, nullptr, nullptr, nullptr, nullptr});
+    const VkPipeline pipe = impl_->pipeline(shader::evaluate, std::is_same_v<Real, double>, {order});
     for (std::size_t first = 0; first < n; first += chunk) {
         const std::size_t m = std::min(chunk, n - first);
         std::memcpy(index_buf.mapped, index.data() + first, m * sizeof(std::uint32_t));
         std::memcpy(param_buf.mapped, u.data() + first, m * sizeof(Real));
-        VkCommandBuffer cb = impl_->command;
-        check(vkResetCommandBuffer(cb, 0), "resetting a command buffer");
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        check(vkBeginCommandBuffer(cb, &begin), "recording commands");
-        vkCmdResetQueryPool(cb, impl_->queries, 0, 2);
-        vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipe);
-        vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, impl_->layout, 0, 1, &impl_->set, 0, nullptr);
-        const push_constants pc{std::uint32_t(m), 0};
-        vkCmdPushConstants(cb, impl_->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
-        vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, impl_->queries, 0);
-        vkCmdDispatch(cb, std::uint32_t((m + 63) / 64), 1, 1);
-        vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, impl_->queries, 1);
-        VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT};
-        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
-        check(vkEndCommandBuffer(cb), "recording commands");
-        VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-        si.commandBufferCount = 1;
-        si.pCommandBuffers = &cb;
-        check(vkResetFences(impl_->device, 1, &impl_->fence), "resetting a fence");
-        check(vkQueueSubmit(context_.queue(), 1, &si, impl_->fence), "submitting work");
-        // A bounded wait (60 s), so that a hung device becomes an error, not a hang.
-        check(vkWaitForFences(impl_->device, 1, &impl_->fence, VK_TRUE, 60ull * 1000 * 1000 * 1000), "waiting for the device");
-        std::uint64_t stamps[2] = {0, 0};
-        if (vkGetQueryPoolResults(impl_->device, impl_->queries, 0, 2, sizeof stamps, stamps, sizeof(std::uint64_t),
-                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) == VK_SUCCESS)
-            timing.kernel_seconds += double(stamps[1] - stamps[0]) * info.timestamp_period_ns * 1e-9;
+        const push_constants<Real> pc{std::uint32_t(m), 0, 0, 0, Real(0), Real(0), Real(0)};
+        timing.kernel_seconds += impl_->dispatch(pipe, &pc, sizeof pc, m);
         std::memcpy(out.data() + first, out_buf.mapped, m * sizeof(point_record<Real>));
         ++timing.chunks;
     }
@@ -222,9 +310,111 @@ gpu_timing gpu_batch::evaluate(std::span<const curve_record<Real>> curves, std::
     return timing;
 }
 
-template gpu_timing gpu_batch::evaluate<float>(std::span<const curve_record<float>>, std::span<const std::uint32_t>,
-                                               std::span<const float>, int, std::span<point_record<float>>);
-template gpu_timing gpu_batch::evaluate<double>(std::span<const curve_record<double>>, std::span<const std::uint32_t>,
-                                                std::span<const double>, int, std::span<point_record<double>>);
+template <class Real>
+gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
+                                std::span<scalar_result<Real>> out) {
+    require_precision<Real>();
+    using m = arclength_method;
+    if ((opt.method == m::simpson || opt.method == m::simpson_quartic) && (opt.n <= 0 || opt.n % 2 != 0))
+        throw std::invalid_argument("Simpson's rule needs an even, positive number of intervals");
+    if ((opt.method == m::chord || opt.method == m::chord_richardson) && opt.n <= 0)
+        throw std::invalid_argument("a chord sum needs a positive number of chords");
+    if (opt.method == m::chord_richardson && opt.n % 2 != 0)
+        throw std::invalid_argument("the extrapolated chord sum needs an even number of chords");
+    const int points = opt.method == m::gauss ? opt.rule_points : 15;
+    const std::vector<Real> rule = rule_table<Real>(points);
+    const auto t0 = std::chrono::steady_clock::now();
+    gpu_timing timing;
+    const std::size_t n = curves.size();
+    if (n == 0) return timing;
+    const std::size_t chunk = chunk_items(n, sizeof(curve_record<Real>));
+    buffer curve_buf(context_, chunk * sizeof(curve_record<Real>)), rule_buf(context_, rule.size() * sizeof(Real)),
+        out_buf(context_, chunk * sizeof(scalar_result<Real>));
+    std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
+    impl_->bind({&curve_buf, &rule_buf, nullptr, nullptr, nullptr, nullptr, nullptr, &out_buf});
+    const VkPipeline pipe = impl_->pipeline(shader::arclength, std::is_same_v<Real, double>,
+                                            {int(opt.method), points, int(rule.size() / 3)});
+    for (std::size_t first = 0; first < n; first += chunk) {
+        const std::size_t k = std::min(chunk, n - first);
+        std::memcpy(curve_buf.mapped, curves.data() + first, k * sizeof(curve_record<Real>));
+        const push_constants<Real> pc{std::uint32_t(k), 0, opt.n, opt.max_depth, opt.tol.relative, opt.tol.absolute, opt.split_ratio};
+        timing.kernel_seconds += impl_->dispatch(pipe, &pc, sizeof pc, k);
+        std::memcpy(out.data() + first, out_buf.mapped, k * sizeof(scalar_result<Real>));
+        ++timing.chunks;
+    }
+    timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return timing;
+}
+
+template <class Real>
+gpu_timing gpu_batch::invert(const batch_inverse<Real>& inverse, std::span<const std::uint32_t> index, std::span<const Real> s,
+                             inversion_method method, std::span<scalar_result<Real>> out) {
+    require_precision<Real>();
+    const auto t0 = std::chrono::steady_clock::now();
+    gpu_timing timing;
+    const std::size_t n = s.size();
+    if (n == 0) return timing;
+    // The CPU's set-up, as it is: rescaled curves, their tolerances and node tables.
+    std::vector<curve_record<Real>> curves;
+    std::vector<inverse_info<Real>> infos;
+    std::vector<Real> nodes;
+    for (std::size_t i = 0; i < inverse.size(); ++i) {
+        const auto st = inverse.curve(i).scaled();
+        curves.push_back(curve_record<Real>::from(st.curve.segments[0]));
+        inverse_info<Real> info{};
+        info.t[0] = st.tolerance;
+        info.t[1] = st.piece_tolerance;
+        info.t[2] = st.length;
+        info.t[3] = st.interpolation_bound;
+        info.i[0] = st.scale;
+        info.i[1] = std::int32_t(nodes.size());
+        info.i[2] = st.table_size;
+        info.i[3] = st.max_iterations;
+        info.j[0] = st.out_of_range_is_error ? 1 : 0;
+        if (nodes.size() + st.nodes.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+            throw gpu_error("the inversion tables are too large for one dispatch");
+        nodes.insert(nodes.end(), st.nodes.begin(), st.nodes.end());
+        infos.push_back(info);
+    }
+    const auto& dev = context_.info();
+    require_one_binding(curves.size() * sizeof(curve_record<Real>), dev, "the curve table");
+    require_one_binding(nodes.size() * sizeof(Real), dev, "the inversion node tables");
+    const std::vector<Real> rule = rule_table<Real>(15);
+    const std::size_t chunk = chunk_items(n, sizeof(scalar_result<Real>));
+    buffer curve_buf(context_, curves.size() * sizeof(curve_record<Real>)), rule_buf(context_, rule.size() * sizeof(Real)),
+        info_buf(context_, infos.size() * sizeof(inverse_info<Real>)), node_buf(context_, nodes.size() * sizeof(Real)),
+        index_buf(context_, chunk * sizeof(std::uint32_t)), s_buf(context_, chunk * sizeof(Real)),
+        out_buf(context_, chunk * sizeof(scalar_result<Real>));
+    std::memcpy(curve_buf.mapped, curves.data(), curves.size() * sizeof(curve_record<Real>));
+    std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
+    std::memcpy(info_buf.mapped, infos.data(), infos.size() * sizeof(inverse_info<Real>));
+    std::memcpy(node_buf.mapped, nodes.data(), nodes.size() * sizeof(Real));
+    impl_->bind({&curve_buf, &rule_buf, &info_buf, &node_buf, &index_buf, &s_buf, nullptr, &out_buf});
+    const VkPipeline pipe = impl_->pipeline(shader::inverse, std::is_same_v<Real, double>, {int(method), 15, int(rule.size() / 3)});
+    const arclength_options<Real> piece_options;  // the pieces' depth and split ratio, as on the CPU
+    for (std::size_t first = 0; first < n; first += chunk) {
+        const std::size_t k = std::min(chunk, n - first);
+        for (std::size_t q = 0; q < k; ++q)
+            if (index[first + q] >= inverse.size()) throw std::out_of_range("a query names curve " + std::to_string(index[first + q]) + " of " + std::to_string(inverse.size()));
+        std::memcpy(index_buf.mapped, index.data() + first, k * sizeof(std::uint32_t));
+        std::memcpy(s_buf.mapped, s.data() + first, k * sizeof(Real));
+        const push_constants<Real> pc{std::uint32_t(k), 0, 0, piece_options.max_depth, Real(0), Real(0), piece_options.split_ratio};
+        timing.kernel_seconds += impl_->dispatch(pipe, &pc, sizeof pc, k);
+        std::memcpy(out.data() + first, out_buf.mapped, k * sizeof(scalar_result<Real>));
+        ++timing.chunks;
+    }
+    timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return timing;
+}
+
+#define ARCBENCH_GPU_INSTANTIATE(Real)                                                                                     \
+    template gpu_timing gpu_batch::evaluate<Real>(std::span<const curve_record<Real>>, std::span<const std::uint32_t>,     \
+                                                  std::span<const Real>, int, std::span<point_record<Real>>);              \
+    template gpu_timing gpu_batch::arclength<Real>(std::span<const curve_record<Real>>, const arclength_options<Real>&,    \
+                                                   std::span<scalar_result<Real>>);                                        \
+    template gpu_timing gpu_batch::invert<Real>(const batch_inverse<Real>&, std::span<const std::uint32_t>,                \
+                                                std::span<const Real>, inversion_method, std::span<scalar_result<Real>>);
+ARCBENCH_GPU_INSTANTIATE(float)
+ARCBENCH_GPU_INSTANTIATE(double)
 
 }  // namespace arcbench::gpu

@@ -155,6 +155,21 @@ public:
     int table_size() const { return table_size_; }
     const spline<Real, Dim>& curve() const { return original_; }
 
+    // The set-up in its rescaled form, everything a per-query solver needs: what the GPU twin of
+    // invert (shaders/inverse.comp) uploads, so that both answer from the same tables.
+    struct scaled_state {
+        const spline<Real, Dim>& curve;  // rescaled by 2^-scale
+        int scale;
+        Real tolerance, piece_tolerance, length, interpolation_bound;
+        const std::vector<Real>& nodes;  // s at u = j / table_size, per segment, cumulative
+        int table_size, max_iterations;
+        bool out_of_range_is_error;
+    };
+    scaled_state scaled() const {
+        return {curve_, scale_, tolerance_, piece_tol_.absolute, length_, interpolation_bound_, nodes_, table_size_,
+                options_.max_iterations, options_.out_of_range == out_of_range_policy::error};
+    }
+
     // Cumulative length at key i (0 <= i <= n).
     Real cumulative(std::size_t key) const { return unscale(nodes_[key * static_cast<std::size_t>(table_size_)]); }
 

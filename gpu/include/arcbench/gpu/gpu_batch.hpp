@@ -1,5 +1,9 @@
 // gpu_batch.hpp: batch operations on the Vulkan device, in the layout of cpu/batch.hpp.
 //
+// Operations: evaluate (shaders/evaluate.comp), arclength by every method (arclength.comp) and
+// inversion by bisection, Newton or table (inverse.comp), each the twin of the CPU batch
+// operation of the same name, in the same order of operations.
+//
 // Layers: vulkan_context (device), storage buffers (host-visible and coherent: lavapipe has
 // only such memory; on a discrete GPU this trades bandwidth for simplicity, a known limit),
 // compute pipelines from the SPIR-V embedded at build time (shaders/), one submission per chunk.
@@ -37,8 +41,24 @@ public:
     gpu_timing evaluate(std::span<const curve_record<Real>> curves, std::span<const std::uint32_t> index,
                         std::span<const Real> u, int order, std::span<point_record<Real>> out);
 
+    // out[i] = the length of curves[i] by the method of `opt`; the GPU twin of batch_arclength.
+    // Throws std::invalid_argument for options the CPU rejects (odd Simpson n, ...).
+    template <class Real>
+    gpu_timing arclength(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
+                         std::span<scalar_result<Real>> out);
+
+    // out[i] = U with s(U) = s[i] on curve index[i] of `inverse` (whose tables the CPU built);
+    // the GPU twin of batch_inverse::invert.  A NaN s, or one out of range under the error
+    // policy, gets status 2 and a NaN U.
+    template <class Real>
+    gpu_timing invert(const batch_inverse<Real>& inverse, std::span<const std::uint32_t> index, std::span<const Real> s,
+                      inversion_method method, std::span<scalar_result<Real>> out);
+
     // For tests: behave as if the device had no float64 support.
     void pretend_no_float64() { float64_ = false; }
+    // For tests: the next submissions fail with `r` (VK_ERROR_DEVICE_LOST, ...), as a lost or
+    // exhausted device would make them.
+    void inject_failure(VkResult r);
 
 private:
     struct impl;
@@ -46,6 +66,10 @@ private:
     vulkan_context& context_;
     std::size_t max_chunk_items_;
     bool float64_;
+
+    template <class Real>
+    void require_precision() const;
+    std::size_t chunk_items(std::size_t n, std::size_t largest_item_bytes) const;
 };
 
 }  // namespace arcbench::gpu

@@ -1,0 +1,31 @@
+// arclength.comp: the length of every curve of a batch, the GPU twin of batch_arclength
+// (cpu/batch.hpp).  One invocation per curve; the method is specialization constant 0.
+//   binding 0: curves   curve_record (std430, shared with batch.hpp)
+//   binding 1: rule     the Gauss-Kronrod pair (quadrature.glsl)
+//   binding 7: out      scalar_result (value, error estimate, evaluations, status)
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "cubic.glsl"
+#include "quadrature.glsl"
+
+layout(local_size_x = 64) in;
+layout(constant_id = 0) const int METHOD = METHOD_GAUSS;
+
+layout(std430, binding = 0) readonly buffer Curves { curve_record curves[]; };
+layout(std430, binding = 7) writeonly buffer Out { VEC4 results[]; };
+layout(push_constant) uniform Push { uint count; uint first; int n; int max_depth; REAL rel; REAL abs_tol; REAL split_ratio; } pc;
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= pc.count) return;
+    i += pc.first;
+    arclength_options o = arclength_options(METHOD, pc.n, pc.rel, pc.abs_tol, pc.max_depth, pc.split_ratio);
+    bool finite;
+    quadrature_result r = segment_arclength(to_cubic(curves[i]), REAL(0), REAL(1), o, finite);
+    if (!finite) {
+        // A NaN or infinite coefficient: no length, flagged (status 2), never a silent NaN.
+        results[i] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2));
+        return;
+    }
+    results[i] = VEC4(r.value, r.error, REAL(r.evaluations), batch_status(r));
+}

@@ -1,0 +1,137 @@
+// inverse.comp: the parameter at many distances, the GPU twin of batch_inverse::invert
+// (cpu/batch.hpp, cpu/inversion.hpp).  The per-curve set-up (rescaling, the length, the node
+// table, the tolerances) is the CPU's arclength_inverse, uploaded as it is; each query is then
+// answered here by the same steps: rescale s, clamp, binary search of the node table, and
+// bisection, Newton (bracketed, falling back to bisection) or the table's interpolation, each
+// piece integrated by segment_arclength with the (7, 15) pair.  One invocation per query.
+//   binding 0: curves    the rescaled curves (curve_record)
+//   binding 1: rule      the (7, 15) pair
+//   binding 2: info      per curve: (T, piece tolerance, L, table bound), (scale, first node, M,
+//                        max iterations), (out-of-range is an error?, 0, 0, 0), all rescaled
+//   binding 3: nodes     the node tables, back to back: s at u = j / M
+//   binding 4: indices   uint curve index per query;  binding 5: s per query
+//   binding 7: out       scalar_result (U, residual, evaluations, status)
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "cubic.glsl"
+#include "quadrature.glsl"
+
+layout(local_size_x = 64) in;
+layout(constant_id = 0) const int INVERSION = 1;  // 0 bisection, 1 newton, 2 table
+const int BISECTION = 0, NEWTON = 1, TABLE = 2;
+
+struct inverse_info { VEC4 t; ivec4 i; ivec4 j; };
+layout(std430, binding = 0) readonly buffer Curves { curve_record curves[]; };
+layout(std430, binding = 2) readonly buffer Info { inverse_info infos[]; };
+layout(std430, binding = 3) readonly buffer Nodes { REAL nodes[]; };
+layout(std430, binding = 4) readonly buffer Indices { uint indices[]; };
+layout(std430, binding = 5) readonly buffer Distances { REAL distances[]; };
+layout(std430, binding = 7) writeonly buffer Out { VEC4 results[]; };
+layout(push_constant) uniform Push { uint count; uint first; int n; int max_depth; REAL rel; REAL abs_tol; REAL split_ratio; } pc;
+
+REAL node_u(int j, int M) { return j == M ? REAL(1) : REAL(j) / REAL(M); }
+
+quadrature_result integrate(cubic c, REAL a, REAL b, REAL tol) {
+    arclength_options o = arclength_options(METHOD_GAUSS, 0, REAL(0), tol, pc.max_depth, pc.split_ratio);
+    bool finite;
+    return segment_arclength(c, a, b, o, finite);
+}
+
+REAL interpolate(REAL lo, REAL hi, REAL s_lo, REAL s_hi, REAL s) {
+    precise REAL ds = s_hi - s_lo;
+    if (!(ds > REAL(0))) return lo;
+    precise REAL u = lo + (hi - lo) * ((s - s_lo) / ds);
+    return clamp(u, lo, hi);
+}
+
+void main() {
+    uint q = gl_GlobalInvocationID.x;
+    if (q >= pc.count) return;
+    q += pc.first;
+    const uint ci = indices[q];
+    const inverse_info info = infos[ci];
+    const cubic c = to_cubic(curves[ci]);
+    const REAL T = info.t.x, piece_tol = info.t.y, L = info.t.z, bound = info.t.w;
+    const int scale = info.i.x, first_node = info.i.y, M = info.i.z, max_iterations = info.i.w;
+    REAL s = ldexp(distances[q], -scale);
+    if (isnan(s)) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2)); return; }
+    bool clamped = false;
+    if (s < REAL(0) || s > L) {
+        if (info.j.x != 0) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2)); return; }
+        clamped = true;
+        s = s < REAL(0) ? REAL(0) : L;
+    }
+    REAL U = REAL(0), residual = REAL(0);
+    uint evaluations = 0u;
+    bool met = true;
+    if (s <= REAL(0)) {
+        U = REAL(0);
+    } else if (s >= L) {
+        U = REAL(1);
+    } else {
+        // upper_bound on nodes[first_node .. first_node + M], minus one
+        int lo_i = 0, count = M + 1;
+        while (count > 0) {
+            int step = count / 2;
+            if (!(s < nodes[first_node + lo_i + step])) { lo_i += step + 1; count -= step + 1; }
+            else count = step;
+        }
+        const int k = lo_i - 1;
+        REAL b_lo = node_u(k, M), b_hi = node_u(k + 1, M);
+        REAL s_lo = nodes[first_node + k], s_hi = nodes[first_node + k + 1];
+        int iterations = 0;
+        if (INVERSION == TABLE) {
+            U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
+            residual = bound;
+            met = bound <= T / REAL(2);
+        } else if (INVERSION == BISECTION) {
+            const REAL target_width = T / REAL(2);
+            while (s_hi - s_lo > target_width && iterations < max_iterations) {
+                precise REAL mid = (b_lo + b_hi) / REAL(2);
+                if (!(mid > b_lo && mid < b_hi)) break;
+                ++iterations;
+                quadrature_result piece = integrate(c, b_lo, mid, piece_tol);
+                evaluations += piece.evaluations;
+                precise REAL s_mid = s_lo + piece.value;
+                if (s_mid < s) { b_lo = mid; s_lo = s_mid; }
+                else { b_hi = mid; s_hi = s_mid; }
+            }
+            U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
+            quadrature_result piece = integrate(c, b_lo, U, piece_tol);
+            evaluations += piece.evaluations;
+            precise REAL res = abs(s_lo + piece.value - s);
+            residual = res;
+            met = residual <= target_width;
+        } else {
+            const REAL target = T / REAL(2);
+            REAL u = interpolate(b_lo, b_hi, s_lo, s_hi, s);
+            quadrature_result first = integrate(c, b_lo, u, piece_tol);
+            evaluations += first.evaluations;
+            precise REAL su = s_lo + first.value;
+            for (;;) {
+                precise REAL f = su - s;
+                if (abs(f) <= target) break;
+                if (f < REAL(0)) { b_lo = u; s_lo = su; }
+                else { b_hi = u; s_hi = su; }
+                if (iterations >= max_iterations) break;
+                const REAL sp = speed(c, u);
+                ++evaluations;
+                precise REAL next = sp > REAL(0) ? u - f / sp : b_lo;
+                if (!(next > b_lo && next < b_hi)) next = (b_lo + b_hi) / REAL(2);
+                if (!(next > b_lo && next < b_hi)) break;
+                ++iterations;
+                quadrature_result piece = next > u ? integrate(c, u, next, piece_tol) : integrate(c, next, u, piece_tol);
+                evaluations += piece.evaluations;
+                precise REAL nsu = next > u ? su + piece.value : su - piece.value;
+                su = nsu;
+                u = next;
+            }
+            U = u;
+            precise REAL res = abs(su - s);
+            residual = res;
+            met = residual <= target;
+        }
+        if (U > REAL(1)) U = REAL(1);
+    }
+    results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && !clamped) ? REAL(0) : REAL(1));
+}

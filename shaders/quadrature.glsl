@@ -1,0 +1,358 @@
+// quadrature.glsl: the arclength of a cubic segment by every method of arclength.hpp, the GLSL
+// twin of simpson.hpp, chord_sum.hpp, speed_minima.hpp, adaptive_gauss_kronrod.hpp and
+// segment_arclength, in the same order of operations (so that on a device that rounds like the
+// CPU, lavapipe, the results are the same bits; gpu_test checks it).  Needs cubic.glsl, and the
+// Gauss-Kronrod pair in binding 1 (gpu_batch.cpp uploads the CPU's tables):
+//   rule[0, N)    offsets (centre, then -node[j], then +node[j]), zero-padded to N
+//   rule[N, 2N)   Kronrod weights;  rule[2N, 3N) Gauss weights (zero at Kronrod-only nodes)
+// with RULE_POINTS Kronrod points and N = RULE_PADDED (a multiple of 4), specialization constants.
+layout(constant_id = 1) const int RULE_POINTS = 61;
+layout(constant_id = 2) const int RULE_PADDED = 64;
+layout(std430, binding = 1) readonly buffer Rule { REAL rule[]; };
+
+const int METHOD_SIMPSON = 0, METHOD_SIMPSON_QUARTIC = 1, METHOD_GAUSS = 2, METHOD_CHORD = 3, METHOD_CHORD_RICHARDSON = 4;
+const int STATUS_CONVERGED = 0, STATUS_ROUNDOFF = 1, STATUS_MAX_DEPTH = 2, STATUS_NOT_ADAPTIVE = 3;
+const int ROUNDOFF_FLOOR_ULPS = 8, QUADPACK_SCALE = 200, STACK_SIZE = 64;
+
+struct quadrature_result { REAL value; REAL error; uint evaluations; int status; };
+
+struct arclength_options { int method; int n; REAL rel; REAL abs_tol; int max_depth; REAL split_ratio; };
+
+// The integrand: |Q'| from the derivative, or the seed's sqrt(quartic) clamped at 0.
+struct quartic { REAL A, B, C, D, E; };
+quartic quartic_of(cubic c) {
+    precise quartic q;
+    q.A = REAL(9) * dot3(c.p3, c.p3);
+    q.B = REAL(12) * dot3(c.p3, c.p2);
+    q.C = REAL(6) * dot3(c.p3, c.p1) + REAL(4) * dot3(c.p2, c.p2);
+    q.D = REAL(4) * dot3(c.p2, c.p1);
+    q.E = dot3(c.p1, c.p1);
+    return q;
+}
+REAL integrand(cubic c, quartic q, bool use_quartic, REAL u) {
+    if (!use_quartic) return speed(c, u);
+    precise REAL v = (((q.A * u + q.B) * u + q.C) * u + q.D) * u + q.E;
+    return v > REAL(0) ? sqrt(v) : REAL(0);
+}
+
+quadrature_result simpson(cubic c, bool use_quartic, REAL a, REAL b, int n) {
+    quartic q = quartic_of(c);
+    precise REAL h = (b - a) / REAL(n);
+    precise REAL ends = integrand(c, q, use_quartic, a) + integrand(c, q, use_quartic, b);
+    compensated odd = compensated(0, 0), even2 = compensated(0, 0), even4 = compensated(0, 0);
+    for (int i = 1; i < n; ++i) {
+        precise REAL x = a + h * REAL(i);
+        REAL fi = integrand(c, q, use_quartic, x);
+        if (i % 2 == 1) add(odd, fi);
+        else if (i % 4 == 2) add(even2, fi);
+        else add(even4, fi);
+    }
+    precise REAL s_odd = value_of(odd), s_even = value_of(even2) + value_of(even4);
+    quadrature_result r;
+    precise REAL v = h / REAL(3) * (ends + REAL(4) * s_odd + REAL(2) * s_even);
+    r.value = v;
+    if (n % 4 == 0) {
+        precise REAL half_rule = (REAL(2) * h) / REAL(3) * (ends + REAL(4) * value_of(even2) + REAL(2) * value_of(even4));
+        precise REAL e = abs(v - half_rule) / REAL(15);
+        r.error = e;
+    } else {
+        precise REAL trapezoid = h * (ends / REAL(2) + s_odd + s_even);
+        precise REAL e = abs(v - trapezoid);
+        r.error = e;
+    }
+    r.evaluations = uint(n) + 1u;
+    r.status = STATUS_NOT_ADAPTIVE;
+    return r;
+}
+
+quadrature_result chord_sum(cubic c, REAL a, REAL b, int n, bool richardson) {
+    precise REAL h = (b - a) / REAL(n);
+    compensated fine = compensated(0, 0), coarse = compensated(0, 0), quarter = compensated(0, 0);
+    VEC3 prev = position(c, a);
+    VEC3 prev2 = prev, prev4 = prev;
+    for (int j = 1; j <= n; ++j) {
+        precise REAL x = a + h * REAL(j);
+        VEC3 q = position(c, j == n ? b : x);
+        precise VEC3 d = q - prev;
+        add(fine, norm3(d));
+        prev = q;
+        if (j % 2 == 0) {
+            precise VEC3 d2 = q - prev2;
+            add(coarse, norm3(d2));
+            prev2 = q;
+        }
+        if (j % 4 == 0) {
+            precise VEC3 d4 = q - prev4;
+            add(quarter, norm3(d4));
+            prev4 = q;
+        }
+    }
+    quadrature_result r;
+    r.evaluations = uint(n) + 1u;
+    r.status = STATUS_NOT_ADAPTIVE;
+    precise REAL cn = value_of(fine);
+    if (!richardson) {
+        r.value = cn;
+        precise REAL e = n % 2 == 0 ? abs(cn - value_of(coarse)) / REAL(3) : REAL(0);
+        r.error = e;
+        return r;
+    }
+    precise REAL rn = (REAL(4) * cn - value_of(coarse)) / REAL(3);
+    r.value = rn;
+    if (n % 4 == 0) {
+        precise REAL rhalf = (REAL(4) * value_of(coarse) - value_of(quarter)) / REAL(3);
+        precise REAL e = abs(rn - rhalf) / REAL(15);
+        r.error = e;
+    } else {
+        precise REAL e = abs(rn - cn);
+        r.error = e;
+    }
+    return r;
+}
+
+// speed_minima.hpp: quadratic_roots_in, safeguarded_root, speed_minima.
+int quadratic_roots_in(REAL a, REAL b, REAL c, REAL lo, REAL hi, out REAL r0, out REAL r1) {
+    int n = 0;
+    r0 = REAL(0);
+    r1 = REAL(0);
+    REAL found[2] = REAL[2](REAL(0), REAL(0));
+    if (a == REAL(0)) {
+        if (b != REAL(0)) {
+            precise REAL r = -c / b;
+            if (r > lo && r < hi) found[n++] = r;
+        }
+        r0 = found[0];
+        return n;
+    }
+    precise REAL disc = b * b - REAL(4) * a * c;
+    if (disc < REAL(0)) return 0;
+    precise REAL q = -(b + (b < REAL(0) ? -sqrt(disc) : sqrt(disc))) / REAL(2);
+    if (q != REAL(0)) {
+        precise REAL x0 = q / a, x1 = c / q;
+        if (x0 > lo && x0 < hi) found[n++] = x0;
+        if (x1 > lo && x1 < hi) found[n++] = x1;
+    } else if (REAL(0) > lo && REAL(0) < hi) {
+        found[n++] = REAL(0);
+    }
+    if (n == 2 && found[1] < found[0]) { REAL t = found[0]; found[0] = found[1]; found[1] = t; }
+    if (n == 2 && found[0] == found[1]) n = 1;
+    r0 = found[0];
+    r1 = found[1];
+    return n;
+}
+
+REAL g_of(cubic c, REAL u) { return dot3(velocity(c, u), acceleration(c, u)); }
+
+REAL minimum_root(cubic c, REAL lo, REAL hi) {
+    const REAL eps = EPSILON;
+    const REAL small_step = sqrt(eps);
+    precise REAL x = (lo + hi) / REAL(2);
+    precise REAL step_before = hi - lo, step = step_before;
+    bool last = false;
+    for (int it = 0; it < 200; ++it) {
+        VEC3 v = velocity(c, x), acc = acceleration(c, x);
+        precise REAL fx = dot3(v, acc);
+        precise REAL dfx = dot3(acc, acc) + dot3(v, third(c));
+        if (fx == REAL(0)) return x;
+        if (fx < REAL(0)) lo = x; else hi = x;
+        precise REAL width = hi - lo;
+        if (width <= REAL(4) * eps * max(abs(lo), abs(hi))) break;
+        precise REAL next = dfx > REAL(0) ? x - fx / dfx : lo;
+        precise REAL newton_step = abs(next - x);
+        bool newton = next > lo && next < hi && newton_step <= step_before / REAL(2);
+        if (!newton) next = (lo + hi) / REAL(2);
+        step_before = step;
+        step = abs(next - x);
+        if (next == x) break;
+        x = next;
+        if (last) break;
+        last = newton && step <= small_step * max(abs(x), hi - lo);
+    }
+    return x;
+}
+
+int speed_minima(cubic c, REAL a, REAL b, out REAL m0, out REAL m1) {
+    quartic q = quartic_of(c);
+    REAL t0, t1;
+    const int nt = quadratic_roots_in(REAL(12) * q.A, REAL(6) * q.B, REAL(2) * q.C, a, b, t0, t1);
+    REAL knots[4] = REAL[4](a, t0, t1, b);
+    int nk = nt + 2;
+    knots[nk - 1] = b;
+    REAL out_[2] = REAL[2](REAL(0), REAL(0));
+    int n = 0;
+    REAL g_lo = g_of(c, knots[0]);
+    for (int k = 0; k + 1 < nk; ++k) {
+        REAL g_hi = g_of(c, knots[k + 1]);
+        if (g_lo < REAL(0) && g_hi > REAL(0) && n < 2) {
+            REAL root = minimum_root(c, knots[k], knots[k + 1]);
+            if (root > a && root < b) out_[n++] = root;
+        } else if (g_hi == REAL(0) && k + 2 < nk && g_lo < REAL(0)) {
+            if (n < 2) out_[n++] = knots[k + 1];
+        }
+        g_lo = g_hi;
+    }
+    m0 = out_[0];
+    m1 = out_[1];
+    return n;
+}
+
+// adaptive_gauss_kronrod.hpp: one rule application, and the adaptive driver.  (The driver has
+// no `precise`: it has no product feeding a sum, so nothing to contract, and glslang's precise
+// propagation does not finish on it.)
+struct interval { REAL a, b, value, error, floor_; int depth; };
+
+void two_sum(inout REAL s, inout REAL e, REAL b) {
+    precise REAL a = s;
+    precise REAL t = a + b;
+    precise REAL bp = t - a;
+    precise REAL ne = e + ((a - (t - bp)) + (b - bp));
+    s = t;
+    e = ne;
+}
+
+interval gauss_kronrod_rule(cubic c, REAL a, REAL b) {
+    const int N = RULE_PADDED;
+    precise REAL centre = (a + b) / REAL(2), half_width = (b - a) / REAL(2);
+    REAL fv[RULE_PADDED];
+    for (int i = 0; i < N; ++i) {
+        precise REAL x = centre + half_width * rule[i];
+        fv[i] = i < RULE_POINTS ? speed(c, x) : REAL(0);
+    }
+    precise VEC4 ks = VEC4(0), kc = VEC4(0), gs = VEC4(0), ra = VEC4(0);
+    for (int i = 0; i < N; i += 4) {
+        VEC4 f = VEC4(fv[i], fv[i + 1], fv[i + 2], fv[i + 3]);
+        VEC4 wk = VEC4(rule[N + i], rule[N + i + 1], rule[N + i + 2], rule[N + i + 3]);
+        VEC4 wg = VEC4(rule[2 * N + i], rule[2 * N + i + 1], rule[2 * N + i + 2], rule[2 * N + i + 3]);
+        precise VEC4 t = wk * f;
+        precise VEC4 s = ks + t;
+        precise VEC4 bp = s - ks;
+        kc = kc + ((ks - (s - bp)) + (t - bp));
+        ks = s;
+        gs = gs + wg * f;
+        ra = ra + wk * abs(f);
+    }
+    precise REAL ksum = ks[0], kcomp = kc[0], gauss = gs[0], resabs = ra[0];
+    for (int l = 1; l < 4; ++l) {
+        kcomp = kcomp + kc[l];
+        two_sum(ksum, kcomp, ks[l]);
+        gauss = gauss + gs[l];
+        resabs = resabs + ra[l];
+    }
+    precise REAL kronrod = ksum + kcomp;
+    precise REAL mean = kronrod / REAL(2);
+    precise VEC4 rs = VEC4(0);
+    for (int i = 0; i < N; i += 4) {
+        VEC4 f = VEC4(fv[i], fv[i + 1], fv[i + 2], fv[i + 3]);
+        VEC4 wk = VEC4(rule[N + i], rule[N + i + 1], rule[N + i + 2], rule[N + i + 3]);
+        rs = rs + wk * abs(f - VEC4(mean));
+    }
+    precise REAL resasc = rs[0];
+    for (int l = 1; l < 4; ++l) resasc = resasc + rs[l];
+
+    precise REAL width = abs(half_width);
+    interval r;
+    r.depth = 0;
+    r.a = a;
+    r.b = b;
+    precise REAL value = kronrod * half_width;
+    r.value = value;
+    resabs = resabs * width;
+    resasc = resasc * width;
+    precise REAL err = abs((kronrod - gauss) * half_width);
+    if (resasc != REAL(0) && err != REAL(0)) {
+        precise REAL t = REAL(QUADPACK_SCALE) * err / resasc;
+        precise REAL scaled = resasc * t * sqrt(t);
+        err = t < REAL(1) ? scaled : resasc;
+    }
+    precise REAL fl = REAL(ROUNDOFF_FLOOR_ULPS) * EPSILON * resabs;
+    r.floor_ = fl;
+    r.error = err > fl ? err : fl;
+    return r;
+}
+
+quadrature_result adaptive_gauss_kronrod(cubic c, REAL a, REAL b, REAL rel, REAL abs_tol, REAL breaks[2], int count,
+                                         int max_depth) {
+    quadrature_result result = quadrature_result(REAL(0), REAL(0), 0u, STATUS_CONVERGED);
+    if (!(b > a)) return result;
+    max_depth = clamp(max_depth, 0, STACK_SIZE - 8);
+    interval stack_[STACK_SIZE];
+    int top = 0;
+    REAL first_estimate = REAL(0);
+    for (int k = count; k >= 0; --k) {
+        REAL lo = k == 0 ? a : breaks[k - 1];
+        REAL hi = k == count ? b : breaks[k];
+        if (!(hi > lo)) continue;
+        stack_[top] = gauss_kronrod_rule(c, lo, hi);
+        first_estimate = first_estimate + stack_[top].value;
+        ++top;
+        result.evaluations += uint(RULE_POINTS);
+    }
+    REAL total_tol = max(abs_tol, rel * abs(first_estimate));
+    REAL budget = total_tol;
+    REAL unvisited = b - a;
+    compensated sum = compensated(0, 0), error = compensated(0, 0);
+    bool hit_floor = false, hit_depth = false;
+    while (top > 0) {
+        interval iv = stack_[--top];
+        REAL width = iv.b - iv.a;
+        REAL allowance = unvisited > REAL(0) ? budget * (width / unvisited) : budget;
+        REAL mid = (iv.a + iv.b) / REAL(2);
+        bool at_floor = iv.error <= iv.floor_;
+        bool too_deep = iv.depth >= max_depth || !(mid > iv.a && mid < iv.b);
+        if (iv.error <= allowance || at_floor || too_deep) {
+            if (iv.error > allowance) {
+                if (at_floor) hit_floor = true; else hit_depth = true;
+            }
+            add(sum, iv.value);
+            add(error, iv.error);
+            REAL left_over = budget - iv.error;
+            budget = max(REAL(0), left_over);
+            unvisited = unvisited - width;
+            continue;
+        }
+        interval left = gauss_kronrod_rule(c, iv.a, mid);
+        interval right = gauss_kronrod_rule(c, mid, iv.b);
+        left.depth = iv.depth + 1;
+        right.depth = iv.depth + 1;
+        stack_[top++] = right;
+        stack_[top++] = left;
+        result.evaluations += uint(2 * RULE_POINTS);
+    }
+    result.value = value_of(sum);
+    result.error = value_of(error);
+    if (result.error > total_tol)
+        result.status = hit_depth ? STATUS_MAX_DEPTH : (hit_floor ? STATUS_ROUNDOFF : STATUS_CONVERGED);
+    return result;
+}
+
+// arclength.hpp's segment_arclength: rescale by 2^-e, drop p0, measure, scale back.  `finite`
+// is false for a NaN or infinite coefficient (the CPU throws; the batch reports status 2).
+quadrature_result segment_arclength(cubic c, REAL a, REAL b, arclength_options o, out bool finite) {
+    quadrature_result r = quadrature_result(REAL(0), REAL(0), 0u, o.method == METHOD_GAUSS ? STATUS_CONVERGED : STATUS_NOT_ADAPTIVE);
+    const int e = scale_exponent(c, finite);
+    if (!finite || is_point(c) || !(b > a)) return r;
+    cubic s = times_power_of_two(c, -e);
+    s.p0 = VEC3(0);
+    if (o.method == METHOD_SIMPSON || o.method == METHOD_SIMPSON_QUARTIC) {
+        r = simpson(s, o.method == METHOD_SIMPSON_QUARTIC, a, b, o.n);
+    } else if (o.method == METHOD_GAUSS) {
+        REAL m[2], breaks[2] = REAL[2](REAL(0), REAL(0));
+        const int nm = speed_minima(s, a, b, m[0], m[1]);
+        int nb = 0;
+        for (int i = 0; i < nm; ++i) {
+            precise REAL bound = o.split_ratio * (b - a) * norm3(acceleration(s, m[i]));
+            if (speed(s, m[i]) < bound) breaks[nb++] = m[i];
+        }
+        r = adaptive_gauss_kronrod(s, a, b, o.rel, ldexp(o.abs_tol, -e), breaks, nb, o.max_depth);
+    } else {
+        r = chord_sum(s, a, b, o.n, o.method == METHOD_CHORD_RICHARDSON);
+    }
+    r.value = ldexp(r.value, e);
+    r.error = ldexp(r.error, e);
+    return r;
+}
+
+// batch.hpp's scalar_result status: 0 converged or fixed rule, 1 not met.
+REAL batch_status(quadrature_result r) {
+    return (r.status == STATUS_CONVERGED || r.status == STATUS_NOT_ADAPTIVE) ? REAL(0) : REAL(1);
+}
