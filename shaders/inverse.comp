@@ -4,11 +4,13 @@
 // answered here by the same steps: rescale s, clamp, binary search of the node table, and
 // bisection, Newton (bracketed, falling back to bisection) or the table's interpolation, each
 // piece integrated by segment_arclength with the (7, 15) pair.  One invocation per query.
-//   binding 0: curves    the rescaled curves (curve_record)
+//   binding 0: curves    the rescaled segments (curve_record), each curve's consecutive
 //   binding 1: rule      the (7, 15) pair
 //   binding 2: info      per curve: (T, piece tolerance, L, table bound), (scale, first node, M,
-//                        max iterations), (out-of-range is an error?, 0, 0, 0), all rescaled
-//   binding 3: nodes     the node tables, back to back: s at u = j / M
+//                        max iterations), (out-of-range is an error?, segments n, first
+//                        segment, 0), all rescaled
+//   binding 3: nodes     the node tables, back to back: s at u = j / M of each segment,
+//                        cumulative over the curve's segments (n M + 1 nodes)
 //   binding 4: indices   uint curve index per query;  binding 5: s per query
 //   binding 7: out       scalar_result (U, residual, evaluations, status)
 #version 450
@@ -50,7 +52,7 @@ void main() {
     q += pc.first;
     const uint ci = indices[q];
     const inverse_info info = infos[ci];
-    const cubic c = to_cubic(curves[ci]);
+    const int segments = info.j.y, first_segment = info.j.z;
     const REAL T = info.t.x, piece_tol = info.t.y, L = info.t.z, bound = info.t.w;
     const int scale = info.i.x, first_node = info.i.y, M = info.i.z, max_iterations = info.i.w;
     REAL s = ldexp(distances[q], -scale);
@@ -67,17 +69,20 @@ void main() {
     if (s <= REAL(0)) {
         U = REAL(0);
     } else if (s >= L) {
-        U = REAL(1);
+        U = REAL(segments);
     } else {
-        // upper_bound on nodes[first_node .. first_node + M], minus one
-        int lo_i = 0, count = M + 1;
+        // upper_bound on nodes[first_node .. first_node + n M], minus one
+        int lo_i = 0, count = segments * M + 1;
         while (count > 0) {
             int step = count / 2;
             if (!(s < nodes[first_node + lo_i + step])) { lo_i += step + 1; count -= step + 1; }
             else count = step;
         }
         const int k = lo_i - 1;
-        REAL b_lo = node_u(k, M), b_hi = node_u(k + 1, M);
+        const int segment = min(k / M, segments - 1);
+        const int j = k - segment * M;
+        const cubic c = to_cubic(curves[first_segment + segment]);
+        REAL b_lo = node_u(j, M), b_hi = node_u(j + 1, M);
         REAL s_lo = nodes[first_node + k], s_hi = nodes[first_node + k + 1];
         int iterations = 0;
         if (INVERSION == TABLE) {
@@ -131,7 +136,8 @@ void main() {
             residual = res;
             met = residual <= target;
         }
-        if (U > REAL(1)) U = REAL(1);
+        U = REAL(segment) + U;
+        if (U > REAL(segments)) U = REAL(segments);
     }
     results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && !clamped) ? REAL(0) : REAL(1));
 }

@@ -269,3 +269,30 @@ TEST(gpu_test, lost_or_exhausted_device_is_a_clear_error) {
         }
     }
 }
+
+// Splines of several segments: the global U of the GPU equals the CPU's arclength_inverse.
+TEST(gpu_test, spline_inversion_equals_cpu_bitwise) {
+    REQUIRE_DEVICE(ctx);
+    if (!ctx->info().float64) GTEST_SKIP() << ctx->info().name << " has no float64";
+    std::vector<arclength_inverse<double, 3>> inverses;
+    for (const auto& p : random_paths(4, 6, 7, true)) inverses.emplace_back(p.curve, inversion_options<double>{});
+    std::vector<const arclength_inverse<double, 3>*> views;
+    std::vector<std::uint32_t> index;
+    std::vector<double> s;
+    for (std::uint32_t c = 0; c < inverses.size(); ++c) {
+        views.push_back(&inverses[c]);
+        for (int k = 0; k <= 40; ++k) index.push_back(c), s.push_back(inverses[c].length() * k / 40.0);
+    }
+    std::vector<scalar_result<double>> gpu(s.size());
+    gpu::gpu_batch batch(*ctx);
+    batch.invert<double>(std::span<const arclength_inverse<double, 3>* const>(views), index, s, inversion_method::newton, gpu);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const auto r = inverses[index[i]](s[i]);
+        ASSERT_EQ(r.U, gpu[i].value) << "query " << i;
+        ASSERT_EQ(r.residual, gpu[i].error_estimate) << "query " << i;
+        ASSERT_EQ(double(r.evaluations), gpu[i].evaluations) << "query " << i;
+    }
+    EXPECT_EQ(gpu.back().value, double(inverses.back().curve().size())) << "a path of n segments ends at U = n";
+    EXPECT_GT(inverses.back().curve().size(), 1u);
+    EXPECT_EQ(ctx->validation_messages(), 0u);
+}

@@ -349,18 +349,25 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
 template <class Real>
 gpu_timing gpu_batch::invert(const batch_inverse<Real>& inverse, std::span<const std::uint32_t> index, std::span<const Real> s,
                              inversion_method method, std::span<scalar_result<Real>> out) {
+    std::vector<const arclength_inverse<Real, 3>*> inverses;
+    for (std::size_t i = 0; i < inverse.size(); ++i) inverses.push_back(&inverse.curve(i));
+    return invert<Real>(std::span<const arclength_inverse<Real, 3>* const>(inverses), index, s, method, out);
+}
+
+template <class Real>
+gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> inverses, std::span<const std::uint32_t> index,
+                             std::span<const Real> s, inversion_method method, std::span<scalar_result<Real>> out) {
     require_precision<Real>();
     const auto t0 = std::chrono::steady_clock::now();
     gpu_timing timing;
     const std::size_t n = s.size();
     if (n == 0) return timing;
-    // The CPU's set-up, as it is: rescaled curves, their tolerances and node tables.
+    // The CPU's set-up, as it is: rescaled segments, tolerances and node tables.
     std::vector<curve_record<Real>> curves;
     std::vector<inverse_info<Real>> infos;
     std::vector<Real> nodes;
-    for (std::size_t i = 0; i < inverse.size(); ++i) {
-        const auto st = inverse.curve(i).scaled();
-        curves.push_back(curve_record<Real>::from(st.curve.segments[0]));
+    for (const auto* inv : inverses) {
+        const auto st = inv->scaled();
         inverse_info<Real> info{};
         info.t[0] = st.tolerance;
         info.t[1] = st.piece_tolerance;
@@ -371,8 +378,11 @@ gpu_timing gpu_batch::invert(const batch_inverse<Real>& inverse, std::span<const
         info.i[2] = st.table_size;
         info.i[3] = st.max_iterations;
         info.j[0] = st.out_of_range_is_error ? 1 : 0;
+        info.j[1] = std::int32_t(st.curve.size());
+        info.j[2] = std::int32_t(curves.size());
         if (nodes.size() + st.nodes.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
             throw gpu_error("the inversion tables are too large for one dispatch");
+        for (const auto& seg : st.curve.segments) curves.push_back(curve_record<Real>::from(seg));
         nodes.insert(nodes.end(), st.nodes.begin(), st.nodes.end());
         infos.push_back(info);
     }
@@ -395,7 +405,8 @@ gpu_timing gpu_batch::invert(const batch_inverse<Real>& inverse, std::span<const
     for (std::size_t first = 0; first < n; first += chunk) {
         const std::size_t k = std::min(chunk, n - first);
         for (std::size_t q = 0; q < k; ++q)
-            if (index[first + q] >= inverse.size()) throw std::out_of_range("a query names curve " + std::to_string(index[first + q]) + " of " + std::to_string(inverse.size()));
+            if (index[first + q] >= inverses.size())
+                throw std::out_of_range("a query names curve " + std::to_string(index[first + q]) + " of " + std::to_string(inverses.size()));
         std::memcpy(index_buf.mapped, index.data() + first, k * sizeof(std::uint32_t));
         std::memcpy(s_buf.mapped, s.data() + first, k * sizeof(Real));
         const push_constants<Real> pc{std::uint32_t(k), 0, 0, piece_options.max_depth, Real(0), Real(0), piece_options.split_ratio};
@@ -413,7 +424,10 @@ gpu_timing gpu_batch::invert(const batch_inverse<Real>& inverse, std::span<const
     template gpu_timing gpu_batch::arclength<Real>(std::span<const curve_record<Real>>, const arclength_options<Real>&,    \
                                                    std::span<scalar_result<Real>>);                                        \
     template gpu_timing gpu_batch::invert<Real>(const batch_inverse<Real>&, std::span<const std::uint32_t>,                \
-                                                std::span<const Real>, inversion_method, std::span<scalar_result<Real>>);
+                                                std::span<const Real>, inversion_method, std::span<scalar_result<Real>>);  \
+    template gpu_timing gpu_batch::invert<Real>(std::span<const arclength_inverse<Real, 3>* const>,                        \
+                                                std::span<const std::uint32_t>, std::span<const Real>, inversion_method,   \
+                                                std::span<scalar_result<Real>>);
 ARCBENCH_GPU_INSTANTIATE(float)
 ARCBENCH_GPU_INSTANTIATE(double)
 

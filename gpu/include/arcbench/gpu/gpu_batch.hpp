@@ -53,6 +53,11 @@ public:
     template <class Real>
     gpu_timing invert(const batch_inverse<Real>& inverse, std::span<const std::uint32_t> index, std::span<const Real> s,
                       inversion_method method, std::span<scalar_result<Real>> out);
+    // The same for splines of any number of segments (U is then global, 0..n), as
+    // arclength_inverse::invert.
+    template <class Real>
+    gpu_timing invert(std::span<const arclength_inverse<Real, 3>* const> inverses, std::span<const std::uint32_t> index,
+                      std::span<const Real> s, inversion_method method, std::span<scalar_result<Real>> out);
 
     // For tests: behave as if the device had no float64 support.
     void pretend_no_float64() { float64_ = false; }
