@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# gpu_cli_test.sh ARCBENCH CURVES: `eval --backend gpu` prints the same numbers as the CPU, and
-# `devices` lists a device.  Skips (exit 0 with a message) only when no Vulkan device exists.
+# gpu_cli_test.sh ARCBENCH CURVES: `eval`, `length` and `invert --backend gpu` print the same
+# numbers as the CPU (all but the backend column, and invert's iteration count, which the GPU
+# does not report), and `devices` lists a device.  Skips (exit 0 with a message) only when no Vulkan device exists.
 set -euo pipefail
 bin=$1 curves=$2
 if ! "$bin" devices > /tmp/arcbench-devices.$$ 2>&1; then
@@ -13,4 +14,17 @@ for k in 0 1 2 3; do
        <("$bin" eval --curves "$curves" --samples 2001 --derivative $k --backend cpu | cut -d, -f1-5) >/dev/null \
     || { echo "FAIL: gpu and cpu differ for derivative $k"; exit 1; }
 done
+for args in "--method gauss --tol 1e-12" "--method gauss --tol 1e-6 --precision float" "--method simpson --n 32" \
+            "--method simpson-quartic --n 16" "--method chord --n 25" "--method chord-richardson --n 24"; do
+  # shellcheck disable=SC2086
+  diff <("$bin" length --curves "$curves" $args --backend gpu | cut -d, -f1-7) \
+       <("$bin" length --curves "$curves" $args --backend cpu | cut -d, -f1-7) >/dev/null \
+    || { echo "FAIL: gpu and cpu lengths differ for $args"; exit 1; }
+done
+for m in bisection newton table; do
+  diff <("$bin" invert --curves "$curves" --method $m --fractions -0.5,0,0.1,0.37,0.5,0.93,1,2 --backend gpu | cut -d, -f1-7,9-10) \
+       <("$bin" invert --curves "$curves" --method $m --fractions -0.5,0,0.1,0.37,0.5,0.93,1,2 --backend cpu | cut -d, -f1-7,9-10) >/dev/null \
+    || { echo "FAIL: gpu and cpu inversions differ for $m"; exit 1; }
+done
+if "$bin" length --curves "$curves" --method simpson --n 7 --backend gpu >/dev/null 2>&1; then echo "FAIL: odd n accepted"; exit 1; fi
 echo "ok"

@@ -1,12 +1,16 @@
 // cli_support.hpp: what every arcbench subcommand shares: number formatting for CSV, list
-// parsing for options, and the set of curves a command works on.
+// parsing for options, the set of curves a command works on, and the backend it runs on.
 #pragma once
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "arcbench/curve_file.hpp"
+#include "arcbench/gpu/gpu_batch.hpp"
 #include "arcbench/input_error.hpp"
 
 namespace arcbench::cli {
@@ -44,6 +48,27 @@ inline std::vector<const named_curve*> select_curves(const curve_set& set, const
     else
         for (const auto& c : set.curves) out.push_back(&c);
     return out;
+}
+
+// --backend cpu|gpu and --device: the GPU batch engine when the backend is gpu, else none.
+struct backend_choice {
+    std::unique_ptr<gpu::vulkan_context> context;
+    std::unique_ptr<gpu::gpu_batch> batch;
+};
+inline backend_choice open_backend(const std::string& backend, const std::string& device) {
+    if (backend != "cpu" && backend != "gpu") throw input_error("option --backend: expected cpu or gpu, got '" + backend + "'");
+    backend_choice b;
+    if (backend == "gpu") {
+        b.context = std::make_unique<gpu::vulkan_context>(device);
+        b.batch = std::make_unique<gpu::gpu_batch>(*b.context);
+    }
+    return b;
+}
+
+// Adds --backend and --device to a command.
+inline void add_backend_options(CLI::App* sub, std::string& backend, std::string& device) {
+    sub->add_option("--backend", backend, "cpu or gpu (Vulkan)")->capture_default_str();
+    sub->add_option("--device", device, "Vulkan device index or name (default: ARCBENCH_VULKAN_DEVICE, else the best)");
 }
 
 }  // namespace arcbench::cli

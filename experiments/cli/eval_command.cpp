@@ -32,13 +32,8 @@ void run_eval(const eval_options& o) {
     const auto selected = select_curves(set, o.curve);
     std::vector<double> us;
     if (!o.u_list.empty()) us = parse_number_list(o.u_list, "--u");
-    if (o.backend != "cpu" && o.backend != "gpu") throw input_error("option --backend: expected cpu or gpu, got '" + o.backend + "'");
-    std::unique_ptr<gpu::vulkan_context> context;
-    std::unique_ptr<gpu::gpu_batch> device_batch;
-    if (o.backend == "gpu") {
-        context = std::make_unique<gpu::vulkan_context>(o.device);
-        device_batch = std::make_unique<gpu::gpu_batch>(*context);
-    }
+    const auto backend = open_backend(o.backend, o.device);
+    gpu::gpu_batch* device_batch = backend.batch.get();
     std::cout << "curve,U,x,y,z,backend\n";
     std::vector<std::uint32_t> index;
     std::vector<double> local, global;
@@ -88,8 +83,7 @@ void add_eval_command(CLI::App& app) {
     auto* s = sub->add_option("--samples", o->samples, "N evenly spaced U from 0 to the number of segments")
                   ->check(CLI::Range(2LL, 1LL << 40));
     sub->add_option("--threads", o->threads, "Threads (default: all cores)")->check(CLI::Range(0, 1024));
-    sub->add_option("--backend", o->backend, "cpu or gpu (Vulkan)")->capture_default_str();
-    sub->add_option("--device", o->device, "Vulkan device index or name (default: ARCBENCH_VULKAN_DEVICE, else the best)");
+    add_backend_options(sub, o->backend, o->device);
     u->excludes(s);
     sub->add_option("--derivative", o->derivative, "Derivative order K (0 = position)")->check(CLI::Range(0, 3));
     sub->callback([o, u, s] {

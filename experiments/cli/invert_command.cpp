@@ -2,9 +2,11 @@
 //
 //   arcbench invert --curves FILE [--curve NAME] --method bisection|newton|table|reference
 //                   [--tol T | --abs-tol T] (--fractions LIST | --s LIST) [--precision float|double]
-//                   [--out-of-range clamp|error]
-// CSV: curve,method,precision,fraction,s,U,residual,iterations,evaluations,status, where
+//                   [--out-of-range clamp|error] [--backend cpu|gpu] [--device INDEX|NAME]
+// CSV: curve,method,precision,fraction,s,U,residual,iterations,evaluations,status,backend, where
 // fraction = s / L, U is the global parameter and status is ok, clamped or tolerance_not_met.
+// On the GPU the set-up (length, node tables) is the CPU's and each query is solved by the
+// shader twin of the method (the same bits on lavapipe); it reports no iteration count (empty).
 #include <iostream>
 #include <memory>
 
@@ -18,28 +20,53 @@ namespace {
 
 struct invert_options {
     std::string curves, curve, method = "newton", precision = "double", fractions, distances, out_of_range = "clamp";
+    std::string backend = "cpu", device;
     double tol = 1e-12, abs_tol = 0;
 };
 
 template <class Real>
 void print_inversions(const named_curve& c, const invert_options& o, const inversion_options<Real>& opt,
-                      const std::vector<double>& queries, bool by_fraction, int digits) {
+                      const std::vector<double>& queries, bool by_fraction, int digits, gpu::gpu_batch* device) {
     const arclength_inverse<Real, 3> inv(c.curve.template cast<Real>(), opt);
-    for (double q : queries) {
-        const Real s = by_fraction ? Real(q) * inv.length() : Real(q);
+    const double L = double(inv.length());
+    auto outside = [&](double q) {
+        return input_error("option " + std::string(by_fraction ? "--fractions" : "--s") + ": " + format_number(q) +
+                           " is outside the curve '" + c.name + "' (length " + format_number(L) + ") and --out-of-range is error");
+    };
+    std::vector<Real> distances;
+    for (double q : queries) distances.push_back(by_fraction ? Real(q) * inv.length() : Real(q));
+    std::vector<scalar_result<Real>> gpu_out(distances.size());
+    if (device) {
+        const std::vector<std::uint32_t> index(distances.size(), 0);
+        const arclength_inverse<Real, 3>* one[1] = {&inv};
+        device->invert<Real>(std::span<const arclength_inverse<Real, 3>* const>(one), index, distances, opt.method, gpu_out);
+    }
+    for (std::size_t k = 0; k < distances.size(); ++k) {
+        const Real s = distances[k];
         inversion_result<Real> r;
-        try {
-            r = inv(s);
-        } catch (const std::domain_error&) {
-            throw input_error("option " + std::string(by_fraction ? "--fractions" : "--s") + ": " + format_number(q) +
-                              " is outside the curve '" + c.name + "' (length " + format_number(double(inv.length())) +
-                              ") and --out-of-range is error");
+        std::string iterations;
+        if (device) {
+            const auto& g = gpu_out[k];
+            if (g.status == Real(2)) throw outside(queries[k]);
+            r.clamped = s < Real(0) || s > inv.length();
+            r.s = s < Real(0) ? Real(0) : (s > inv.length() ? inv.length() : s);
+            r.U = g.value;
+            r.residual = g.error_estimate;
+            r.evaluations = std::size_t(g.evaluations);
+            r.met_tolerance = g.status == Real(0) || r.clamped;
+        } else {
+            try {
+                r = inv(s);
+            } catch (const std::domain_error&) {
+                throw outside(queries[k]);
+            }
+            iterations = std::to_string(r.iterations);
         }
-        const double L = double(inv.length());
         std::cout << c.name << ',' << o.method << ',' << o.precision << ','
                   << format_number(L > 0 ? double(r.s) / L : 0.0, digits) << ',' << format_number(double(r.s), digits) << ','
-                  << format_number(double(r.U), digits) << ',' << format_number(double(r.residual), 3) << ',' << r.iterations
-                  << ',' << r.evaluations << ',' << (r.clamped ? "clamped" : r.met_tolerance ? "ok" : "tolerance_not_met") << '\n';
+                  << format_number(double(r.U), digits) << ',' << format_number(double(r.residual), 3) << ',' << iterations
+                  << ',' << r.evaluations << ',' << (r.clamped ? "clamped" : r.met_tolerance ? "ok" : "tolerance_not_met") << ','
+                  << o.backend << '\n';
     }
 }
 
@@ -55,7 +82,7 @@ void print_reference(const named_curve& c, const std::vector<double>& queries, b
         }
         const reference_real U = reference_spline_inverse(c.curve, s);
         std::cout << c.name << ",reference,cpp_bin_float_50," << to_string(L > 0 ? reference_real(s / L) : reference_real(0), 40)
-                  << ',' << to_string(s, 40) << ',' << to_string(U, 40) << ",0,0,0," << (clamped ? "clamped" : "ok") << '\n';
+                  << ',' << to_string(s, 40) << ',' << to_string(U, 40) << ",0,0,0," << (clamped ? "clamped" : "ok") << ",cpu\n";
     }
 }
 
@@ -76,11 +103,13 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
     opt.tol = {abs_given && !tol_given ? 0.0 : o.tol, o.abs_tol};
     if (opt.tol.relative == 0 && opt.tol.absolute == 0) throw input_error("option --tol: the tolerance must be positive");
     opt.out_of_range = o.out_of_range == "clamp" ? out_of_range_policy::clamp : out_of_range_policy::error;
+    if (reference && o.backend != "cpu") throw input_error("option --backend: the reference runs on the CPU only");
+    const auto backend = open_backend(o.backend, o.device);
     const auto queries = parse_number_list(by_fraction ? o.fractions : o.distances, by_fraction ? "--fractions" : "--s");
 
     const auto set = load_curve_file(o.curves);
     const auto selected = select_curves(set, o.curve);
-    std::cout << "curve,method,precision,fraction,s,U,residual,iterations,evaluations,status\n";
+    std::cout << "curve,method,precision,fraction,s,U,residual,iterations,evaluations,status,backend\n";
     for (const named_curve* c : selected) {
         if (reference) {
             print_reference(*c, queries, by_fraction, opt.out_of_range == out_of_range_policy::clamp);
@@ -89,9 +118,9 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
             f.method = opt.method;
             f.tol = {float(opt.tol.relative), float(opt.tol.absolute)};
             f.out_of_range = opt.out_of_range;
-            print_inversions<float>(*c, o, f, queries, by_fraction, 9);
+            print_inversions<float>(*c, o, f, queries, by_fraction, 9, backend.batch.get());
         } else {
-            print_inversions<double>(*c, o, opt, queries, by_fraction, 17);
+            print_inversions<double>(*c, o, opt, queries, by_fraction, 17, backend.batch.get());
         }
     }
 }
@@ -111,6 +140,7 @@ void add_invert_command(CLI::App& app) {
     fr->excludes(s);
     sub->add_option("--precision", o->precision, "float or double")->capture_default_str();
     sub->add_option("--out-of-range", o->out_of_range, "clamp (default) or error, for distances outside [0, L]");
+    add_backend_options(sub, o->backend, o->device);
     sub->callback([o, tol, abs_tol, fr, s] {
         if (fr->count() == 0 && s->count() == 0) throw input_error("invert: give --fractions LIST or --s LIST");
         run_invert(*o, tol->count() > 0, abs_tol->count() > 0, fr->count() > 0);

@@ -1,8 +1,11 @@
 // length_command.cpp: `arcbench length`, the arclength of each curve by one method.
 //
 //   arcbench length --curves FILE [--curve NAME] --method M [--n N] [--tol T | --abs-tol T]
-//                   [--precision float|double]
-// CSV: curve,method,precision,length,error_estimate,evaluations,status.  Double results carry
+//                   [--precision float|double] [--backend cpu|gpu] [--device INDEX|NAME]
+// CSV: curve,method,precision,length,error_estimate,evaluations,status,backend.  On the GPU each
+// segment is measured by the shader twin of the same method (the same bits on lavapipe) and the
+// segments are summed as on the CPU; its status is converged / not_adaptive, or not_converged
+// when a segment missed the tolerance (the GPU reports no finer reason).  Double results carry
 // 17 significant digits, float 9, the 50-digit reference 40 (its error estimate is the
 // difference between its two rules).
 #include <iostream>
@@ -17,17 +20,43 @@ namespace arcbench::cli {
 namespace {
 
 struct length_options {
-    std::string curves, curve, method = "gauss", precision = "double";
+    std::string curves, curve, method = "gauss", precision = "double", backend = "cpu", device;
     int n = 64;
     double tol = 1e-12, abs_tol = 0;
     int max_depth = default_max_depth;
 };
 
 template <class Real>
-void print_length(const named_curve& c, const length_options& o, arclength_options<Real> opt, int digits) {
-    const auto t = spline_arclength(c.curve.template cast<Real>(), opt);
-    std::cout << c.name << ',' << o.method << ',' << o.precision << ',' << format_number(double(t.total), digits) << ','
-              << format_number(double(t.error_estimate), 3) << ',' << t.evaluations << ',' << to_string(t.status) << '\n';
+void print_length(const named_curve& c, const length_options& o, arclength_options<Real> opt, int digits, gpu::gpu_batch* device) {
+    const auto sp = c.curve.template cast<Real>();
+    std::string status;
+    Real total, error;
+    std::size_t evaluations = 0;
+    if (device) {
+        std::vector<cubic<Real, 3>> segments(sp.segments.begin(), sp.segments.end());
+        const auto records = to_records(segments);
+        std::vector<scalar_result<Real>> out(records.size());
+        device->arclength<Real>(records, per_segment_options(sp, opt), out);
+        compensated_sum<Real> t, e;  // in segment order, as spline_arclength
+        bool met = true;
+        for (const auto& r : out) {
+            t.add(r.value);
+            e.add(r.error_estimate);
+            evaluations += std::size_t(r.evaluations);
+            met = met && r.status == Real(0);
+        }
+        total = t.value();
+        error = e.value();
+        status = !met ? "not_converged" : opt.method == arclength_method::gauss ? "converged" : "not_adaptive";
+    } else {
+        const auto t = spline_arclength(sp, opt);
+        total = t.total;
+        error = t.error_estimate;
+        evaluations = t.evaluations;
+        status = std::string(to_string(t.status));
+    }
+    std::cout << c.name << ',' << o.method << ',' << o.precision << ',' << format_number(double(total), digits) << ','
+              << format_number(double(error), 3) << ',' << evaluations << ',' << status << ',' << o.backend << '\n';
 }
 
 void run_length(const length_options& o, bool tol_given, bool abs_given) {
@@ -49,10 +78,12 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
     if (o.precision != "double" && o.precision != "float")
         throw input_error("option --precision: expected float or double, got '" + o.precision + "'");
     if (reference && o.precision != "double") throw input_error("option --precision: the reference has its own precision (50 digits)");
+    if (reference && o.backend != "cpu") throw input_error("option --backend: the reference runs on the CPU only");
+    const auto backend = open_backend(o.backend, o.device);
 
     const auto set = load_curve_file(o.curves);
     const auto selected = select_curves(set, o.curve);
-    std::cout << "curve,method,precision,length,error_estimate,evaluations,status\n";
+    std::cout << "curve,method,precision,length,error_estimate,evaluations,status,backend\n";
     for (const named_curve* c : selected) {
         if (reference) {
             reference_real total = 0, err = 0;
@@ -67,12 +98,12 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
             }
             std::cout << c->name << ",reference,cpp_bin_float_50," << to_string(total, 40) << ','
                       << format_number(double(err), 3) << ',' << evals << ','
-                      << (digits >= 40 ? "converged" : "rules_disagree") << '\n';
+                      << (digits >= 40 ? "converged" : "rules_disagree") << ",cpu\n";
         } else if (o.precision == "float") {
             arclength_options<float> f{opt.method, opt.n, {float(opt.tol.relative), float(opt.tol.absolute)}, opt.max_depth};
-            print_length<float>(*c, o, f, 9);
+            print_length<float>(*c, o, f, 9, backend.batch.get());
         } else {
-            print_length<double>(*c, o, opt, 17);
+            print_length<double>(*c, o, opt, 17, backend.batch.get());
         }
     }
 }
@@ -95,6 +126,7 @@ void add_length_command(CLI::App& app) {
         ->check(CLI::Range(0, gauss_kronrod_stack_size - 8))
         ->capture_default_str();
     sub->add_option("--precision", o->precision, "float or double")->capture_default_str();
+    add_backend_options(sub, o->backend, o->device);
     sub->callback([o, tol, abs_tol] { run_length(*o, tol->count() > 0, abs_tol->count() > 0); });
 }
 
