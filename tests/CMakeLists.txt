@@ -46,6 +46,6 @@ foreach(case report resume shards)
 endforeach()
 add_subdirectory(fuzz)
 
-# The GPU backend through the program: eval --backend gpu equals the CPU, devices lists one.
-add_test(NAME gpu_test.cli_eval_equals_cpu
+# The GPU backend through the program: eval, length and invert --backend gpu equal the CPU.
+add_test(NAME gpu_test.cli_equals_cpu
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_cli_test.sh $<TARGET_FILE:arcbench> ${PROJECT_SOURCE_DIR}/experiments/curves/examples.json)
