@@ -29,7 +29,7 @@ install(TARGETS arcbench EXPORT arcbenchTargets RUNTIME DESTINATION ${CMAKE_INST
 if(ARCBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(arcbench_benchmarks benchmarks.cpp)
-  target_link_libraries(arcbench_benchmarks PRIVATE arcbench::cpu benchmark::benchmark arcbench_warnings)
+  target_link_libraries(arcbench_benchmarks PRIVATE arcbench::cpu arcbench::gpu benchmark::benchmark arcbench_warnings)
   if(ARCBENCH_BUILD_TESTS)
     # A short smoke run, so that the benchmarks cannot rot.
     add_test(NAME benchmark_test.smoke_run

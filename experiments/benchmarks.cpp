@@ -17,6 +17,7 @@
 
 #include "arcbench/batch.hpp"
 #include "arcbench/curve_sets.hpp"
+#include "arcbench/gpu/gpu_batch.hpp"
 #include "arcbench/reference.hpp"
 
 using namespace arcbench;
@@ -237,6 +238,76 @@ void boost_toms748(benchmark::State& state, double tol, std::string set) {
     state.counters["evaluations_per_item"] = evals / double(q.s.size());
 }
 
+// The GPU twins, on the device arcbench picks (ARCBENCH_VULKAN_DEVICE overrides): lavapipe here.
+// Two timings per operation, as manual time: "kernel" (timestamp queries, the dispatches alone)
+// and "end_to_end" (wall clock, with the uploads and downloads).
+gpu::gpu_batch* gpu_engine(benchmark::State& state) {
+    static std::unique_ptr<gpu::vulkan_context> context;
+    static std::unique_ptr<gpu::gpu_batch> batch;
+    static std::string failure;
+    if (!batch && failure.empty()) {
+        try {
+            context = std::make_unique<gpu::vulkan_context>("");
+            batch = std::make_unique<gpu::gpu_batch>(*context);
+        } catch (const gpu::gpu_error& e) {
+            failure = e.what();
+        }
+    }
+    if (!batch) state.SkipWithError(("no Vulkan device: " + failure).c_str());
+    else state.SetLabel(context->info().name);
+    return batch.get();
+}
+
+void set_time(benchmark::State& state, const gpu::gpu_timing& t, bool kernel) {
+    state.SetIterationTime(kernel ? t.kernel_seconds : t.wall_seconds);
+}
+
+template <class Real>
+void gpu_evaluate(benchmark::State& state, bool kernel) {
+    auto* g = gpu_engine(state);
+    if (!g) return;
+    const auto curves = records_of<Real>("random");
+    const std::size_t n = std::size_t(1) << 20;
+    std::vector<std::uint32_t> index(n);
+    std::vector<Real> u(n);
+    for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % curves.size()), u[i] = Real(double(i) / double(n));
+    std::vector<point_record<Real>> out(n);
+    for (auto _ : state) set_time(state, g->evaluate<Real>(curves, index, u, 0, out), kernel);
+    state.SetItemsProcessed(state.iterations() * std::int64_t(n));
+    state.SetBytesProcessed(state.iterations() * std::int64_t(n * sizeof(point_record<Real>)));
+}
+
+void gpu_arclength(benchmark::State& state, arclength_method method, int n, double tol, std::string set, bool kernel) {
+    auto* g = gpu_engine(state);
+    if (!g) return;
+    const auto curves = records_of<double>(set);
+    arclength_options<double> o;
+    o.method = method;
+    o.n = n;
+    o.tol = {tol, 0};
+    std::vector<scalar_result<double>> out(curves.size());
+    for (auto _ : state) set_time(state, g->arclength<double>(curves, o, out), kernel);
+    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
+    report_error(state, set, out);
+}
+
+void gpu_invert(benchmark::State& state, inversion_method method, double tol, std::string set, bool kernel) {
+    auto* g = gpu_engine(state);
+    if (!g) return;
+    const auto curves = records_of<double>(set);
+    inversion_options<double> o;
+    o.method = method;
+    o.tol = {tol, 0};
+    const batch_inverse<double> inv(curves, o, 0);
+    const auto q = queries_for(inv);
+    std::vector<scalar_result<double>> out(q.s.size());
+    for (auto _ : state) set_time(state, g->invert<double>(inv, q.index, q.s, method, out), kernel);
+    state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
+    double evals = 0;
+    for (const auto& r : out) evals += r.evaluations;
+    state.counters["evaluations_per_item"] = evals / double(out.size());
+}
+
 std::string fmt(double x) {
     char b[32];
     std::snprintf(b, sizeof b, "%g", x);
@@ -272,6 +343,16 @@ void register_all() {
         for (double tol : {1e-6, 1e-9, 1e-12})
             RegisterBenchmark(("baseline/boost_gauss_kronrod15/tol:" + fmt(tol) + "/set:" + set).c_str(), boost_gauss_kronrod, tol, set);
         RegisterBenchmark(("baseline/boost_toms748/tol:1e-12/set:" + set).c_str(), boost_toms748, 1e-12, set);
+    }
+    for (bool kernel : {true, false}) {
+        const std::string time = kernel ? "/time:kernel" : "/time:end_to_end";
+        RegisterBenchmark(("gpu/evaluate/precision:double" + time).c_str(), gpu_evaluate<double>, kernel)->UseManualTime();
+        RegisterBenchmark(("gpu/evaluate/precision:float" + time).c_str(), gpu_evaluate<float>, kernel)->UseManualTime();
+        for (std::string set : {"random", "hard"}) {
+            RegisterBenchmark(("gpu/arclength/method:simpson/n:64/set:" + set + time).c_str(), gpu_arclength, arclength_method::simpson, 64, 0.0, set, kernel)->UseManualTime();
+            RegisterBenchmark(("gpu/arclength/method:gauss/tol:1e-12/set:" + set + time).c_str(), gpu_arclength, arclength_method::gauss, 0, 1e-12, set, kernel)->UseManualTime();
+            RegisterBenchmark(("gpu/invert/method:newton/tol:1e-12/set:" + set + time).c_str(), gpu_invert, inversion_method::newton, 1e-12, set, kernel)->UseManualTime();
+        }
     }
 }
 

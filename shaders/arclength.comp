@@ -16,16 +16,18 @@ layout(std430, binding = 7) writeonly buffer Out { VEC4 results[]; };
 layout(push_constant) uniform Push { uint count; uint first; int n; int max_depth; REAL rel; REAL abs_tol; REAL split_ratio; } pc;
 
 void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= pc.count) return;
-    i += pc.first;
-    arclength_options o = arclength_options(METHOD, pc.n, pc.rel, pc.abs_tol, pc.max_depth, pc.split_ratio);
-    bool finite;
-    quadrature_result r = segment_arclength(to_cubic(curves[i]), REAL(0), REAL(1), o, finite);
-    if (!finite) {
-        // A NaN or infinite coefficient: no length, flagged (status 2), never a silent NaN.
-        results[i] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2));
-        return;
+    // A grid-stride loop, so that a dispatch may have fewer invocations than items (gpu_batch
+    // dispatches one per item; see its workgroups()).
+    const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
+    for (uint i = gl_GlobalInvocationID.x + pc.first; i < pc.first + pc.count; i += stride) {
+        arclength_options o = arclength_options(METHOD, pc.n, pc.rel, pc.abs_tol, pc.max_depth, pc.split_ratio);
+        bool finite;
+        quadrature_result r = segment_arclength(to_cubic(curves[i]), REAL(0), REAL(1), o, finite);
+        if (!finite) {
+            // A NaN or infinite coefficient: no length, flagged (status 2), never a silent NaN.
+            results[i] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2));
+            continue;
+        }
+        results[i] = VEC4(r.value, r.error, REAL(r.evaluations), batch_status(r));
     }
-    results[i] = VEC4(r.value, r.error, REAL(r.evaluations), batch_status(r));
 }

@@ -22,16 +22,21 @@ layout(std430, binding = 3) writeonly buffer Out { VEC4 results[]; };
 layout(push_constant) uniform Push { uint count; uint first; } pc;
 
 void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= pc.count) return;
-    i += pc.first;
-    curve_record c = curves[indices[i]];
-    precise REAL x = params[i];
-    precise VEC4 v;
-    if (ORDER == 0) v = c.p[0] + x * (c.p[1] + x * (c.p[2] + x * c.p[3]));
-    else if (ORDER == 1) v = c.p[1] + x * (REAL(2) * c.p[2] + x * (REAL(3) * c.p[3]));
-    else if (ORDER == 2) v = REAL(2) * c.p[2] + x * (REAL(6) * c.p[3]);
-    else v = REAL(6) * c.p[3];
-    v.w = REAL(0);
-    results[i] = v;
+    // A grid-stride loop, so that a dispatch may have fewer invocations than items (gpu_batch
+    // dispatches one per item; see its workgroups()).
+    const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
+    for (uint i = gl_GlobalInvocationID.x + pc.first; i < pc.first + pc.count; i += stride) {
+        // The coefficients one by one (a copy of the whole record into a private array is slow
+        // on lavapipe).
+        const uint j = indices[i];
+        const VEC4 p0 = curves[j].p[0], p1 = curves[j].p[1], p2 = curves[j].p[2], p3 = curves[j].p[3];
+        precise REAL x = params[i];
+        precise VEC4 v;
+        if (ORDER == 0) v = p0 + x * (p1 + x * (p2 + x * p3));
+        else if (ORDER == 1) v = p1 + x * (REAL(2) * p2 + x * (REAL(3) * p3));
+        else if (ORDER == 2) v = REAL(2) * p2 + x * (REAL(6) * p3);
+        else v = REAL(6) * p3;
+        v.w = REAL(0);
+        results[i] = v;
+    }
 }

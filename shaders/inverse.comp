@@ -47,97 +47,99 @@ REAL interpolate(REAL lo, REAL hi, REAL s_lo, REAL s_hi, REAL s) {
 }
 
 void main() {
-    uint q = gl_GlobalInvocationID.x;
-    if (q >= pc.count) return;
-    q += pc.first;
-    const uint ci = indices[q];
-    const inverse_info info = infos[ci];
-    const int segments = info.j.y, first_segment = info.j.z;
-    const REAL T = info.t.x, piece_tol = info.t.y, L = info.t.z, bound = info.t.w;
-    const int scale = info.i.x, first_node = info.i.y, M = info.i.z, max_iterations = info.i.w;
-    REAL s = ldexp(distances[q], -scale);
-    if (isnan(s)) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2)); return; }
-    bool clamped = false;
-    if (s < REAL(0) || s > L) {
-        if (info.j.x != 0) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2)); return; }
-        clamped = true;
-        s = s < REAL(0) ? REAL(0) : L;
-    }
-    REAL U = REAL(0), residual = REAL(0);
-    uint evaluations = 0u;
-    bool met = true;
-    if (s <= REAL(0)) {
-        U = REAL(0);
-    } else if (s >= L) {
-        U = REAL(segments);
-    } else {
-        // upper_bound on nodes[first_node .. first_node + n M], minus one
-        int lo_i = 0, count = segments * M + 1;
-        while (count > 0) {
-            int step = count / 2;
-            if (!(s < nodes[first_node + lo_i + step])) { lo_i += step + 1; count -= step + 1; }
-            else count = step;
+    // A grid-stride loop, so that a dispatch may have fewer invocations than items (gpu_batch
+    // dispatches one per item; see its workgroups()).
+    const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
+    for (uint q = gl_GlobalInvocationID.x + pc.first; q < pc.first + pc.count; q += stride) {
+        const uint ci = indices[q];
+        const inverse_info info = infos[ci];
+        const int segments = info.j.y, first_segment = info.j.z;
+        const REAL T = info.t.x, piece_tol = info.t.y, L = info.t.z, bound = info.t.w;
+        const int scale = info.i.x, first_node = info.i.y, M = info.i.z, max_iterations = info.i.w;
+        REAL s = ldexp(distances[q], -scale);
+        if (isnan(s)) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2)); continue; }
+        bool clamped = false;
+        if (s < REAL(0) || s > L) {
+            if (info.j.x != 0) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2)); continue; }
+            clamped = true;
+            s = s < REAL(0) ? REAL(0) : L;
         }
-        const int k = lo_i - 1;
-        const int segment = min(k / M, segments - 1);
-        const int j = k - segment * M;
-        const cubic c = to_cubic(curves[first_segment + segment]);
-        REAL b_lo = node_u(j, M), b_hi = node_u(j + 1, M);
-        REAL s_lo = nodes[first_node + k], s_hi = nodes[first_node + k + 1];
-        int iterations = 0;
-        if (INVERSION == TABLE) {
-            U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
-            residual = bound;
-            met = bound <= T / REAL(2);
-        } else if (INVERSION == BISECTION) {
-            const REAL target_width = T / REAL(2);
-            while (s_hi - s_lo > target_width && iterations < max_iterations) {
-                precise REAL mid = (b_lo + b_hi) / REAL(2);
-                if (!(mid > b_lo && mid < b_hi)) break;
-                ++iterations;
-                quadrature_result piece = integrate(c, b_lo, mid, piece_tol);
-                evaluations += piece.evaluations;
-                precise REAL s_mid = s_lo + piece.value;
-                if (s_mid < s) { b_lo = mid; s_lo = s_mid; }
-                else { b_hi = mid; s_hi = s_mid; }
-            }
-            U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
-            quadrature_result piece = integrate(c, b_lo, U, piece_tol);
-            evaluations += piece.evaluations;
-            precise REAL res = abs(s_lo + piece.value - s);
-            residual = res;
-            met = residual <= target_width;
+        REAL U = REAL(0), residual = REAL(0);
+        uint evaluations = 0u;
+        bool met = true;
+        if (s <= REAL(0)) {
+            U = REAL(0);
+        } else if (s >= L) {
+            U = REAL(segments);
         } else {
-            const REAL target = T / REAL(2);
-            REAL u = interpolate(b_lo, b_hi, s_lo, s_hi, s);
-            quadrature_result first = integrate(c, b_lo, u, piece_tol);
-            evaluations += first.evaluations;
-            precise REAL su = s_lo + first.value;
-            for (;;) {
-                precise REAL f = su - s;
-                if (abs(f) <= target) break;
-                if (f < REAL(0)) { b_lo = u; s_lo = su; }
-                else { b_hi = u; s_hi = su; }
-                if (iterations >= max_iterations) break;
-                const REAL sp = speed(c, u);
-                ++evaluations;
-                precise REAL next = sp > REAL(0) ? u - f / sp : b_lo;
-                if (!(next > b_lo && next < b_hi)) next = (b_lo + b_hi) / REAL(2);
-                if (!(next > b_lo && next < b_hi)) break;
-                ++iterations;
-                quadrature_result piece = next > u ? integrate(c, u, next, piece_tol) : integrate(c, next, u, piece_tol);
-                evaluations += piece.evaluations;
-                precise REAL nsu = next > u ? su + piece.value : su - piece.value;
-                su = nsu;
-                u = next;
+            // upper_bound on nodes[first_node .. first_node + n M], minus one
+            int lo_i = 0, count = segments * M + 1;
+            while (count > 0) {
+                int step = count / 2;
+                if (!(s < nodes[first_node + lo_i + step])) { lo_i += step + 1; count -= step + 1; }
+                else count = step;
             }
-            U = u;
-            precise REAL res = abs(su - s);
-            residual = res;
-            met = residual <= target;
+            const int k = lo_i - 1;
+            const int segment = min(k / M, segments - 1);
+            const int j = k - segment * M;
+            const cubic c = to_cubic(curves[first_segment + segment]);
+            REAL b_lo = node_u(j, M), b_hi = node_u(j + 1, M);
+            REAL s_lo = nodes[first_node + k], s_hi = nodes[first_node + k + 1];
+            int iterations = 0;
+            if (INVERSION == TABLE) {
+                U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
+                residual = bound;
+                met = bound <= T / REAL(2);
+            } else if (INVERSION == BISECTION) {
+                const REAL target_width = T / REAL(2);
+                while (s_hi - s_lo > target_width && iterations < max_iterations) {
+                    precise REAL mid = (b_lo + b_hi) / REAL(2);
+                    if (!(mid > b_lo && mid < b_hi)) break;
+                    ++iterations;
+                    quadrature_result piece = integrate(c, b_lo, mid, piece_tol);
+                    evaluations += piece.evaluations;
+                    precise REAL s_mid = s_lo + piece.value;
+                    if (s_mid < s) { b_lo = mid; s_lo = s_mid; }
+                    else { b_hi = mid; s_hi = s_mid; }
+                }
+                U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
+                quadrature_result piece = integrate(c, b_lo, U, piece_tol);
+                evaluations += piece.evaluations;
+                precise REAL res = abs(s_lo + piece.value - s);
+                residual = res;
+                met = residual <= target_width;
+            } else {
+                const REAL target = T / REAL(2);
+                REAL u = interpolate(b_lo, b_hi, s_lo, s_hi, s);
+                quadrature_result first = integrate(c, b_lo, u, piece_tol);
+                evaluations += first.evaluations;
+                precise REAL su = s_lo + first.value;
+                for (;;) {
+                    precise REAL f = su - s;
+                    if (abs(f) <= target) break;
+                    if (f < REAL(0)) { b_lo = u; s_lo = su; }
+                    else { b_hi = u; s_hi = su; }
+                    if (iterations >= max_iterations) break;
+                    const REAL sp = speed(c, u);
+                    ++evaluations;
+                    precise REAL next = sp > REAL(0) ? u - f / sp : b_lo;
+                    if (!(next > b_lo && next < b_hi)) next = (b_lo + b_hi) / REAL(2);
+                    if (!(next > b_lo && next < b_hi)) break;
+                    ++iterations;
+                    quadrature_result piece = next > u ? integrate(c, u, next, piece_tol) : integrate(c, next, u, piece_tol);
+                    evaluations += piece.evaluations;
+                    precise REAL nsu = next > u ? su + piece.value : su - piece.value;
+                    su = nsu;
+                    u = next;
+                }
+                U = u;
+                precise REAL res = abs(su - s);
+                residual = res;
+                met = residual <= target;
+            }
+            U = REAL(segment) + U;
+            if (U > REAL(segments)) U = REAL(segments);
         }
-        U = REAL(segment) + U;
-        if (U > REAL(segments)) U = REAL(segments);
+        results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && !clamped) ? REAL(0) : REAL(1));
     }
-    results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && !clamped) ? REAL(0) : REAL(1));
 }

@@ -115,7 +115,20 @@ struct gpu_batch::impl {
     std::map<std::pair<int, std::vector<std::int32_t>>, VkPipeline> pipelines;  // (shader, precision; constants)
     std::map<int, VkShaderModule> modules;
     std::unique_ptr<buffer> dummy;
+    // One buffer per binding, kept between calls and grown when too small: allocating fresh
+    // memory per call made every call pay the first-touch page faults of its output (on
+    // lavapipe, most of the evaluation kernel's time).
+    std::array<std::unique_ptr<buffer>, binding_count> slots;
     VkResult injected = VK_SUCCESS;
+
+    buffer& slot(std::uint32_t binding, std::size_t bytes) {
+        auto& b = slots[binding];
+        if (!b || b->size < bytes) {
+            b.reset();
+            b = std::make_unique<buffer>(ctx, bytes);
+        }
+        return *b;
+    }
 
     explicit impl(const vulkan_context& c) : ctx(c), device(c.device()) {
         VkDescriptorSetLayoutBinding b[binding_count]{};
@@ -166,6 +179,7 @@ struct gpu_batch::impl {
     }
 
     ~impl() {
+        for (auto& b : slots) b.reset();
         dummy.reset();
         for (auto& [k, p] : pipelines) vkDestroyPipeline(device, p, nullptr);
         for (auto& [k, m] : modules) vkDestroyShaderModule(device, m, nullptr);
@@ -219,7 +233,14 @@ struct gpu_batch::impl {
         vkUpdateDescriptorSets(device, binding_count, w, 0, nullptr);
     }
 
-    // Records, submits and waits for one dispatch of `items` invocations; returns its kernel time.
+    // Workgroups for `items` items: one invocation per item.  (The shaders' grid-stride loops
+    // would allow fewer; capping lavapipe at 8 workgroups per hardware thread was measured to
+    // halve evaluation throughput, 56 M against 102 M double points/s, so there is no cap.)
+    std::uint32_t workgroups(std::size_t items) const {
+        return std::uint32_t(std::max<std::size_t>(1, (items + workgroup - 1) / workgroup));
+    }
+
+    // Records, submits and waits for one dispatch of `items` items; returns its kernel time.
     double dispatch(VkPipeline pipe, const void* push, std::uint32_t push_size, std::size_t items) {
         VkCommandBuffer cb = command;
         check(vkResetCommandBuffer(cb, 0), "resetting a command buffer");
@@ -231,7 +252,7 @@ struct gpu_batch::impl {
         vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
         vkCmdPushConstants(cb, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_size, push);
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries, 0);
-        vkCmdDispatch(cb, std::uint32_t((items + workgroup - 1) / workgroup), 1, 1);
+        vkCmdDispatch(cb, workgroups(items), 1, 1);
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries, 1);
         VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT, VK_ACCESS_HOST_READ_BIT};
         vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
@@ -292,8 +313,8 @@ gpu_timing gpu_batch::evaluate(std::span<const curve_record<Real>> curves, std::
     if (n == 0) return timing;
     require_one_binding(curves.size_bytes(), context_.info(), "the curve table");
     const std::size_t chunk = chunk_items(n, sizeof(point_record<Real>));
-    buffer curve_buf(context_, curves.size_bytes()), index_buf(context_, chunk * sizeof(std::uint32_t)),
-        param_buf(context_, chunk * sizeof(Real)), out_buf(context_, chunk * sizeof(point_record<Real>));
+    buffer &curve_buf = impl_->slot(0, curves.size_bytes()), &index_buf = impl_->slot(1, chunk * sizeof(std::uint32_t)),
+           &param_buf = impl_->slot(2, chunk * sizeof(Real)), &out_buf = impl_->slot(3, chunk * sizeof(point_record<Real>));
     std::memcpy(curve_buf.mapped, curves.data(), curves.size_bytes());
     impl_->bind({&curve_buf, &index_buf, &param_buf, &out_buf, nullptr, nullptr, nullptr, nullptr});
     const VkPipeline pipe = impl_->pipeline(shader::evaluate, std::is_same_v<Real, double>, {order});
@@ -328,8 +349,8 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
     const std::size_t n = curves.size();
     if (n == 0) return timing;
     const std::size_t chunk = chunk_items(n, sizeof(curve_record<Real>));
-    buffer curve_buf(context_, chunk * sizeof(curve_record<Real>)), rule_buf(context_, rule.size() * sizeof(Real)),
-        out_buf(context_, chunk * sizeof(scalar_result<Real>));
+    buffer &curve_buf = impl_->slot(0, chunk * sizeof(curve_record<Real>)), &rule_buf = impl_->slot(1, rule.size() * sizeof(Real)),
+           &out_buf = impl_->slot(7, chunk * sizeof(scalar_result<Real>));
     std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
     impl_->bind({&curve_buf, &rule_buf, nullptr, nullptr, nullptr, nullptr, nullptr, &out_buf});
     const VkPipeline pipe = impl_->pipeline(shader::arclength, std::is_same_v<Real, double>,
@@ -391,10 +412,10 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
     require_one_binding(nodes.size() * sizeof(Real), dev, "the inversion node tables");
     const std::vector<Real> rule = rule_table<Real>(15);
     const std::size_t chunk = chunk_items(n, sizeof(scalar_result<Real>));
-    buffer curve_buf(context_, curves.size() * sizeof(curve_record<Real>)), rule_buf(context_, rule.size() * sizeof(Real)),
-        info_buf(context_, infos.size() * sizeof(inverse_info<Real>)), node_buf(context_, nodes.size() * sizeof(Real)),
-        index_buf(context_, chunk * sizeof(std::uint32_t)), s_buf(context_, chunk * sizeof(Real)),
-        out_buf(context_, chunk * sizeof(scalar_result<Real>));
+    buffer &curve_buf = impl_->slot(0, curves.size() * sizeof(curve_record<Real>)),
+           &rule_buf = impl_->slot(1, rule.size() * sizeof(Real)), &info_buf = impl_->slot(2, infos.size() * sizeof(inverse_info<Real>)),
+           &node_buf = impl_->slot(3, nodes.size() * sizeof(Real)), &index_buf = impl_->slot(4, chunk * sizeof(std::uint32_t)),
+           &s_buf = impl_->slot(5, chunk * sizeof(Real)), &out_buf = impl_->slot(7, chunk * sizeof(scalar_result<Real>));
     std::memcpy(curve_buf.mapped, curves.data(), curves.size() * sizeof(curve_record<Real>));
     std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
     std::memcpy(info_buf.mapped, infos.data(), infos.size() * sizeof(inverse_info<Real>));
