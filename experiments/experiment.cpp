@@ -194,8 +194,6 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         op.methods = r.strings(t, "methods", sec, methods, op.kind == "evaluation" ? std::vector<std::string>{"horner"} : std::vector<std::string>{});
         op.precisions = r.strings(t, "precisions", sec, {"float", "double"}, {"double"});
         op.backends = r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"});
-        for (const auto& b : op.backends)
-            if (b == "gpu") r.fail(t.get("backends"), sec + ".backends: the gpu backend is not part of this build yet");
         op.queries = r.integer(t, "queries", sec, 16, 1);
         const bool needs_n = std::any_of(op.methods.begin(), op.methods.end(), [&](const std::string& m) { return op.kind == "arclength" && m != "gauss"; });
         const bool needs_tol = op.kind == "inversion" || std::find(op.methods.begin(), op.methods.end(), "gauss") != op.methods.end();

@@ -20,6 +20,7 @@
 #include "arcbench/batch.hpp"
 #include "arcbench/curve_file.hpp"
 #include "arcbench/curve_sets.hpp"
+#include "arcbench/gpu/gpu_batch.hpp"
 #include "arcbench/input_error.hpp"
 #include "arcbench/reference.hpp"
 
@@ -32,6 +33,27 @@ namespace {
 
 using json = nlohmann::json;
 namespace fs = std::filesystem;
+
+// The Vulkan device of this run, opened at the first configuration with backend "gpu" (the
+// device arcbench picks; ARCBENCH_VULKAN_DEVICE overrides).  A machine without one makes such a
+// configuration fail with gpu_error: a clear message and exit code 2.
+gpu::gpu_batch& gpu_engine() {
+    static std::unique_ptr<gpu::vulkan_context> context;
+    static std::unique_ptr<gpu::gpu_batch> batch;
+    if (!batch) {
+        context = std::make_unique<gpu::vulkan_context>("");
+        batch = std::make_unique<gpu::gpu_batch>(*context);
+    }
+    return *batch;
+}
+
+std::string gpu_device_name() {
+    try {
+        return gpu::vulkan_context("").info().name;
+    } catch (const gpu::gpu_error& e) {
+        return std::string("none (") + e.what() + ")";
+    }
+}
 
 std::vector<spline<double, 3>> materialize(const curve_set_spec& cs) {
     std::vector<spline<double, 3>> out;
@@ -92,7 +114,10 @@ json run_arclength(const configuration& c, const std::vector<spline<double, 3>>&
     for (std::size_t i = 0; i < curves.size(); ++i)
         for (const auto& s : curves[i].segments) records.push_back(curve_record<Real>::from(s.template cast<Real>())), owner.push_back(i);
     std::vector<scalar_result<Real>> out(records.size());
-    auto body = [&] { batch_arclength<Real>(records, o, out, threads); };
+    auto body = [&] {
+        if (c.backend == "gpu") gpu_engine().arclength<Real>(records, o, out);
+        else batch_arclength<Real>(records, o, out, threads);
+    };
     body();
     std::vector<double> length(curves.size(), 0.0);
     for (std::size_t k = 0; k < out.size(); ++k) {
@@ -126,14 +151,35 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
     for (const auto& s : curves) inv.emplace_back(s.template cast<Real>(), o);
     const long long q = c.queries;
     std::vector<inversion_result<Real>> out(curves.size() * std::size_t(q));
+    // The GPU answers the same queries from the same set-up (gpu_batch::invert); it reports no
+    // iteration count, so iterations_per_item is 0 for gpu configurations.
+    std::vector<const arclength_inverse<Real, 3>*> views;
+    std::vector<std::uint32_t> index;
+    std::vector<Real> distances;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        const std::size_t i = k / std::size_t(q);
+        if (k % std::size_t(q) == 0) views.push_back(&inv[i]);
+        index.push_back(std::uint32_t(i));
+        distances.push_back(Real((double(k % std::size_t(q)) + 0.5) / double(q)) * inv[i].length());
+    }
+    std::vector<scalar_result<Real>> device_out(c.backend == "gpu" ? out.size() : 0);
     auto body = [&] {
+        if (c.backend == "gpu") {
+            gpu_engine().invert<Real>(std::span<const arclength_inverse<Real, 3>* const>(views), index, distances,
+                                      o.method, device_out);
+            for (std::size_t k = 0; k < out.size(); ++k) {
+                out[k].U = device_out[k].value;
+                out[k].s = distances[k];
+                out[k].residual = device_out[k].error_estimate;
+                out[k].evaluations = std::size_t(device_out[k].evaluations);
+                out[k].iterations = 0;
+                out[k].met_tolerance = device_out[k].status == Real(0);
+            }
+            return;
+        }
         const std::ptrdiff_t n = std::ptrdiff_t(out.size());
 #pragma omp parallel for schedule(dynamic, 16) num_threads(batch_threads(threads))
-        for (std::ptrdiff_t k = 0; k < n; ++k) {
-            const std::size_t i = std::size_t(k) / std::size_t(q);
-            const double f = (double(k % q) + 0.5) / double(q);
-            out[k] = inv[i](Real(f) * inv[i].length());
-        }
+        for (std::ptrdiff_t k = 0; k < n; ++k) out[k] = inv[index[k]](distances[k]);
     };
     body();
     for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -178,7 +224,10 @@ json run_evaluation(const configuration& c, const std::vector<spline<double, 3>>
         }
     }
     std::vector<point_record<Real>> out(u.size());
-    auto body = [&] { batch_evaluate<Real>(records, index, u, 0, out, threads); };
+    auto body = [&] {
+        if (c.backend == "gpu") gpu_engine().evaluate<Real>(records, index, u, 0, out);
+        else batch_evaluate<Real>(records, index, u, 0, out, threads);
+    };
     body();
     for (std::size_t k = 0; k < out.size(); ++k) {
         const auto seg = records[index[k]].to_cubic().template cast<double>().template cast<reference_real>();
@@ -284,7 +333,7 @@ void run_experiment(const experiment& ex, const run_options& opt) {
     json meta{{"experiment", ex.file},
               {"name", ex.name},
               {"machine", machine_description()},
-              {"device", "cpu (this build has no GPU backend)"},
+              {"device", gpu_device_name()},
               {"compiler", std::string("g++ ") + __VERSION__},
               {"git_revision", ARCBENCH_GIT_REVISION},
               {"shard", std::to_string(opt.shard) + "/" + std::to_string(opt.shards)},

@@ -119,12 +119,12 @@ void write_report(const std::string& dir_name) {
     const fs::path out = dir / "report";
     fs::create_directories(out / "data");
 
-    table errors{{"curve set", "operation", "method", "parameter", "precision", "max rel. error", "median rel. error",
+    table errors{{"curve set", "operation", "method", "parameter", "precision", "backend", "max rel. error", "median rel. error",
                   "p99 rel. error", "max ulps", "evaluations/item"}, {}};
     table speed{{"curve set", "operation", "method", "parameter", "precision", "backend", "items/s (median)", "min", "max"}, {}};
     for (const auto& r : results) {
         const auto& rel = r["error"]["relative"];
-        errors.rows.push_back({r["curve_set"], r["operation"], r["method"], parameter(r), r["precision"], sci(rel["max"]),
+        errors.rows.push_back({r["curve_set"], r["operation"], r["method"], parameter(r), r["precision"], r["backend"], sci(rel["max"]),
                                sci(rel["median"]), sci(rel["p99"]), fixed3(r["error"]["ulps"]["max"].get<double>()),
                                fixed3(r["work"]["evaluations_per_item"].get<double>())});
         const auto& t = r["throughput"];
@@ -135,11 +135,11 @@ void write_report(const std::string& dir_name) {
     speed.write(out / "throughput", "Throughput in items per second");
 
     // Cost at equal accuracy.
-    table cost{{"curve set", "operation", "method", "precision", "1e-6: evals/item", "1e-6: ns/item", "1e-9: evals/item",
+    table cost{{"curve set", "operation", "method", "precision", "backend", "1e-6: evals/item", "1e-6: ns/item", "1e-9: evals/item",
                 "1e-9: ns/item", "1e-12: evals/item", "1e-12: ns/item"}, {}};
     std::map<std::vector<std::string>, std::vector<const json*>> groups;
     for (const auto& r : results)
-        groups[{r["curve_set"], r["operation"], r["method"], r["precision"]}].push_back(&r);
+        groups[{r["curve_set"], r["operation"], r["method"], r["precision"], r["backend"]}].push_back(&r);
     for (const auto& [g, rs] : groups) {
         std::vector<std::string> row = g;
         for (double target : {1e-6, 1e-9, 1e-12}) {
@@ -158,7 +158,7 @@ void write_report(const std::string& dir_name) {
     // Plots: convergence and Pareto per curve set (arclength, every method and precision).
     std::map<std::string, std::map<std::string, std::vector<const json*>>> series;  // set -> method/precision -> points
     for (const auto& r : results)
-        if (r["operation"] == "arclength") series[r["curve_set"]][std::string(r["method"]) + " (" + std::string(r["precision"]) + ")"].push_back(&r);
+        if (r["operation"] == "arclength") series[r["curve_set"]][std::string(r["method"]) + " (" + std::string(r["precision"]) + ", " + std::string(r["backend"]) + ")"].push_back(&r);
     for (const auto& [set, by_method] : series) {
         std::string conv = "plot ", pareto = "plot ";
         int k = 0;
@@ -191,7 +191,7 @@ void write_report(const std::string& dir_name) {
         d.close();
         plot(out, "throughput",
              "set logscale y\nset grid y\nset ylabel 'items per second'\nset style fill solid 0.6\nset boxwidth 0.8\n"
-             "set xtics rotate by 90 right font ',6'\nset bmargin 16\nset title 'Throughput by configuration (CPU backend; no GPU backend in this build)'",
+             "set xtics rotate by 90 right font ',6'\nset bmargin 16\nset title 'Throughput by configuration and backend'",
              "plot '" + dat.string() + "' using 1:3:xtic(2) with boxes title 'cpu'");
     }
     if (fs::exists(dir / "kinetic.csv")) {

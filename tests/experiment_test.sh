@@ -7,6 +7,13 @@
 # Results are compared without their "throughput" objects (timings differ from run to run).
 set -euo pipefail
 bin=$1 experiment=$2 case=$3
+# Without any Vulkan device the experiment's gpu configurations would fail: run the CPU ones.
+if ! "$bin" devices >/dev/null 2>&1; then
+  echo "no Vulkan device exists: the gpu configurations are left out"
+  cpu_only=$(mktemp --suffix=.toml)
+  sed 's/backends = \["cpu", "gpu"\]/backends = ["cpu"]/' "$experiment" > "$cpu_only"
+  experiment=$cpu_only
+fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 strip() { sed -E 's/"throughput":\{[^}]*\}//' "$1"; }
@@ -19,15 +26,29 @@ case "$case" in
     for t in error_by_method throughput cost_at_accuracy; do
       for ext in md tex csv; do [ -s "$r/$t.$ext" ] || fail "missing $r/$t.$ext"; done
     done
-    head -1 "$r/error_by_method.csv" | grep -qx 'curve set,operation,method,parameter,precision,max rel. error,median rel. error,p99 rel. error,max ulps,evaluations/item' || fail "error_by_method columns: $(head -1 "$r/error_by_method.csv")"
+    head -1 "$r/error_by_method.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,max rel. error,median rel. error,p99 rel. error,max ulps,evaluations/item' || fail "error_by_method columns: $(head -1 "$r/error_by_method.csv")"
+    # The GPU rows (lavapipe here) have the same errors as the CPU rows of the same configuration:
+    # the GPU computes the same bits.  Columns 1-5 name the configuration, 6 is the backend.
+    if grep -q ',gpu,' "$r/error_by_method.csv"; then
+      awk -F, 'NR > 1 { key = $1 FS $2 FS $3 FS $4 FS $5; rest = $7 FS $8 FS $9 FS $10 FS $11;
+                        if ($6 == "gpu") gpu[key] = rest; else cpu[key] = rest }
+               END { for (k in gpu) if (gpu[k] != cpu[k]) { print "differs: " k; bad = 1 } exit bad }' "$r/error_by_method.csv" \
+        || fail "gpu and cpu errors differ"
+    elif "$bin" devices >/dev/null 2>&1; then
+      fail "no gpu rows in the report although a Vulkan device exists"
+    fi
     head -1 "$r/throughput.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,items/s (median),min,max' || fail "throughput columns"
-    head -1 "$r/cost_at_accuracy.csv" | grep -q '^curve set,operation,method,precision,1e-6: evals/item' || fail "cost columns"
+    head -1 "$r/cost_at_accuracy.csv" | grep -q '^curve set,operation,method,precision,backend,1e-6: evals/item' || fail "cost columns"
     grep -q '\\toprule' "$r/error_by_method.tex" || fail "LaTeX table is not booktabs"
     for p in convergence-random pareto-random convergence-paths pareto-paths throughput; do
       for ext in svg png; do [ -s "$r/$p.$ext" ] || fail "missing plot $r/$p.$ext"; done
     done
     n=$(wc -l < "$work/full/results.jsonl")
-    [ "$n" -eq 36 ] || fail "expected 36 configurations, found $n"
+    # 36 CPU configurations (2 sets x (8 fixed-rule + 4 gauss + 4 inversion + 2 evaluation)), and
+    # 20 GPU twins of the gauss, inversion and evaluation ones when there is a device.
+    expected=36
+    grep -q '"gpu"' "$experiment" && expected=56
+    [ "$n" -eq "$expected" ] || fail "expected $expected configurations, found $n"
     grep -q '"git_revision"' "$work/full/run.json" || fail "run.json lacks the git revision"
     # Running again without --resume refuses to touch the results.
     if "$bin" run "$experiment" --out "$work/full" 2>/dev/null; then fail "a second run overwrote results"; fi
