@@ -1,10 +1,10 @@
-// adaptive_gauss_kronrod.hpp: adaptive Gauss-Kronrod (7, 15) quadrature with an error estimate
-// that knows where it stops meaning anything.
+// adaptive_gauss_kronrod.hpp: adaptive Gauss-Kronrod quadrature, with any of Boost's pairs from
+// (7, 15) to (30, 61), and an error estimate that knows where it stops meaning anything.
 //
-// Rule.  On [a, b] with centre c and half-width h, the 15-point Kronrod extension K of the
-// 7-point Gauss rule G shares G's nodes; the nodes and weights are Boost.Math's tables
+// Rule.  On [a, b] with centre c and half-width h, the (2m + 1)-point Kronrod extension K of the
+// m-point Gauss rule G shares G's nodes; the nodes and weights are Boost.Math's tables
 // (boost/math/quadrature/gauss_kronrod.hpp and gauss.hpp, after Kronrod 1965 and QUADPACK's
-// qk15), so the rule is available in every precision Boost supports.
+// qk15 .. qk61), so the rule is available in every precision Boost supports.
 //
 // Error estimate of one interval (QUADPACK, Piessens, de Doncker-Kapenga, Ueberhuber and Kahaner,
 // "QUADPACK: A Subroutine Package for Automatic Integration", Springer 1983, routine qk15):
