@@ -12,6 +12,8 @@
 //   binding 3: nodes     the node tables, back to back: s at u = j / M of each segment,
 //                        cumulative over the curve's segments (n M + 1 nodes)
 //   binding 4: indices   uint curve index per query;  binding 5: s per query
+//   binding 6: pieces    per segment: the rescaled segment of the piece integrals and
+//                        (minimum 0, minimum 1, count, e) (arclength_inverse::piece_setup)
 //   binding 7: out       scalar_result (U, residual, evaluations, status)
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -28,15 +30,34 @@ layout(std430, binding = 2) readonly buffer Info { inverse_info infos[]; };
 layout(std430, binding = 3) readonly buffer Nodes { REAL nodes[]; };
 layout(std430, binding = 4) readonly buffer Indices { uint indices[]; };
 layout(std430, binding = 5) readonly buffer Distances { REAL distances[]; };
+struct piece_info { curve_record s; VEC4 m; };
+layout(std430, binding = 6) readonly buffer Pieces { piece_info pieces[]; };
 layout(std430, binding = 7) writeonly buffer Out { VEC4 results[]; };
 layout(push_constant) uniform Push { uint count; uint first; int n; int max_depth; REAL rel; REAL abs_tol; REAL split_ratio; } pc;
 
 REAL node_u(int j, int M) { return j == M ? REAL(1) : REAL(j) / REAL(M); }
 
-quadrature_result integrate(cubic c, REAL a, REAL b, REAL tol) {
-    arclength_options o = arclength_options(METHOD_GAUSS, 0, REAL(0), tol, pc.max_depth, pc.split_ratio);
-    bool finite;
-    return segment_arclength(c, a, b, o, finite);
+// arclength_inverse::integrate: adaptive Gauss on the segment's precomputed rescaled form,
+// split at its precomputed speed minima that lie inside (a, b) and are close enough.
+quadrature_result integrate(int segment, REAL a, REAL b, REAL tol) {
+    quadrature_result r = quadrature_result(REAL(0), REAL(0), 0u, STATUS_CONVERGED);
+    const cubic s = to_cubic(pieces[segment].s);
+    const VEC4 m = pieces[segment].m;
+    const int count = int(m.z), e = int(m.w);
+    if (is_point(s) || !(b > a)) return r;
+    REAL breaks[2] = REAL[2](REAL(0), REAL(0));
+    int nb = 0;
+    for (int i = 0; i < count; ++i) {
+        const REAL x = i == 0 ? m.x : m.y;
+        precise REAL bound = pc.split_ratio * (b - a) * norm3(acceleration(s, x));
+        if (x > a && x < b && speed(s, x) < bound) breaks[nb++] = x;
+    }
+    r = adaptive_gauss_kronrod(s, a, b, REAL(0), e == 0 ? tol : ldexp(tol, -e), breaks, nb, pc.max_depth);
+    if (e != 0) {
+        r.value = ldexp(r.value, e);
+        r.error = ldexp(r.error, e);
+    }
+    return r;
 }
 
 REAL interpolate(REAL lo, REAL hi, REAL s_lo, REAL s_hi, REAL s) {
@@ -82,7 +103,8 @@ void main() {
             const int k = lo_i - 1;
             const int segment = min(k / M, segments - 1);
             const int j = k - segment * M;
-            const cubic c = to_cubic(curves[first_segment + segment]);
+            const int g = first_segment + segment;  // the segment's global index
+        const cubic c = to_cubic(curves[g]);
             REAL b_lo = node_u(j, M), b_hi = node_u(j + 1, M);
             REAL s_lo = nodes[first_node + k], s_hi = nodes[first_node + k + 1];
             int iterations = 0;
@@ -96,14 +118,14 @@ void main() {
                     precise REAL mid = (b_lo + b_hi) / REAL(2);
                     if (!(mid > b_lo && mid < b_hi)) break;
                     ++iterations;
-                    quadrature_result piece = integrate(c, b_lo, mid, piece_tol);
+                    quadrature_result piece = integrate(g, b_lo, mid, piece_tol);
                     evaluations += piece.evaluations;
                     precise REAL s_mid = s_lo + piece.value;
                     if (s_mid < s) { b_lo = mid; s_lo = s_mid; }
                     else { b_hi = mid; s_hi = s_mid; }
                 }
                 U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
-                quadrature_result piece = integrate(c, b_lo, U, piece_tol);
+                quadrature_result piece = integrate(g, b_lo, U, piece_tol);
                 evaluations += piece.evaluations;
                 precise REAL res = abs(s_lo + piece.value - s);
                 residual = res;
@@ -111,7 +133,7 @@ void main() {
             } else {
                 const REAL target = T / REAL(2);
                 REAL u = interpolate(b_lo, b_hi, s_lo, s_hi, s);
-                quadrature_result first = integrate(c, b_lo, u, piece_tol);
+                quadrature_result first = integrate(g, b_lo, u, piece_tol);
                 evaluations += first.evaluations;
                 precise REAL su = s_lo + first.value;
                 for (;;) {
@@ -126,7 +148,7 @@ void main() {
                     if (!(next > b_lo && next < b_hi)) next = (b_lo + b_hi) / REAL(2);
                     if (!(next > b_lo && next < b_hi)) break;
                     ++iterations;
-                    quadrature_result piece = next > u ? integrate(c, u, next, piece_tol) : integrate(c, next, u, piece_tol);
+                    quadrature_result piece = next > u ? integrate(g, u, next, piece_tol) : integrate(g, next, u, piece_tol);
                     evaluations += piece.evaluations;
                     precise REAL nsu = next > u ? su + piece.value : su - piece.value;
                     su = nsu;

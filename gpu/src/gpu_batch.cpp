@@ -63,6 +63,15 @@ struct alignas(4 * sizeof(Real)) inverse_info {
 };
 static_assert(sizeof(inverse_info<double>) == 64 && sizeof(inverse_info<float>) == 48, "std430 inverse_info");
 
+// One per segment of an inversion batch, the `piece_info` of shaders/inverse.comp (std430): the
+// piece integrals' rescaled segment and (minimum 0, minimum 1, count, e).
+template <class Real>
+struct alignas(4 * sizeof(Real)) piece_info {
+    curve_record<Real> s;
+    Real m[4];
+};
+static_assert(sizeof(piece_info<double>) == 160 && sizeof(piece_info<float>) == 80, "std430 piece_info");
+
 constexpr std::uint32_t binding_count = 8;
 constexpr std::uint32_t workgroup = 64;
 
@@ -386,6 +395,7 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
     // The CPU's set-up, as it is: rescaled segments, tolerances and node tables.
     std::vector<curve_record<Real>> curves;
     std::vector<inverse_info<Real>> infos;
+    std::vector<piece_info<Real>> pieces;
     std::vector<Real> nodes;
     for (const auto* inv : inverses) {
         const auto st = inv->scaled();
@@ -404,23 +414,28 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
         if (nodes.size() + st.nodes.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
             throw gpu_error("the inversion tables are too large for one dispatch");
         for (const auto& seg : st.curve.segments) curves.push_back(curve_record<Real>::from(seg));
+        for (const auto& p : st.pieces)
+            pieces.push_back({curve_record<Real>::from(p.s), {p.minima[0], p.minima[1], Real(p.count), Real(p.e)}});
         nodes.insert(nodes.end(), st.nodes.begin(), st.nodes.end());
         infos.push_back(info);
     }
     const auto& dev = context_.info();
     require_one_binding(curves.size() * sizeof(curve_record<Real>), dev, "the curve table");
     require_one_binding(nodes.size() * sizeof(Real), dev, "the inversion node tables");
+    require_one_binding(pieces.size() * sizeof(piece_info<Real>), dev, "the inversion piece set-up");
     const std::vector<Real> rule = rule_table<Real>(15);
     const std::size_t chunk = chunk_items(n, sizeof(scalar_result<Real>));
     buffer &curve_buf = impl_->slot(0, curves.size() * sizeof(curve_record<Real>)),
            &rule_buf = impl_->slot(1, rule.size() * sizeof(Real)), &info_buf = impl_->slot(2, infos.size() * sizeof(inverse_info<Real>)),
            &node_buf = impl_->slot(3, nodes.size() * sizeof(Real)), &index_buf = impl_->slot(4, chunk * sizeof(std::uint32_t)),
-           &s_buf = impl_->slot(5, chunk * sizeof(Real)), &out_buf = impl_->slot(7, chunk * sizeof(scalar_result<Real>));
+           &s_buf = impl_->slot(5, chunk * sizeof(Real)), &piece_buf = impl_->slot(6, pieces.size() * sizeof(piece_info<Real>)),
+           &out_buf = impl_->slot(7, chunk * sizeof(scalar_result<Real>));
     std::memcpy(curve_buf.mapped, curves.data(), curves.size() * sizeof(curve_record<Real>));
     std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
     std::memcpy(info_buf.mapped, infos.data(), infos.size() * sizeof(inverse_info<Real>));
     std::memcpy(node_buf.mapped, nodes.data(), nodes.size() * sizeof(Real));
-    impl_->bind({&curve_buf, &rule_buf, &info_buf, &node_buf, &index_buf, &s_buf, nullptr, &out_buf});
+    std::memcpy(piece_buf.mapped, pieces.data(), pieces.size() * sizeof(piece_info<Real>));
+    impl_->bind({&curve_buf, &rule_buf, &info_buf, &node_buf, &index_buf, &s_buf, &piece_buf, &out_buf});
     const VkPipeline pipe = impl_->pipeline(shader::inverse, std::is_same_v<Real, double>, {int(method), 15, int(rule.size() / 3)});
     const arclength_options<Real> piece_options;  // the pieces' depth and split ratio, as on the CPU
     for (std::size_t first = 0; first < n; first += chunk) {

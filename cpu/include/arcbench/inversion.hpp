@@ -101,6 +101,8 @@ public:
         using std::ldexp;
         curve_ = original_;
         for (auto& seg : curve_.segments) seg = seg.times_power_of_two(-scale_);
+        pieces_.reserve(curve_.size());
+        for (const auto& seg : curve_.segments) pieces_.push_back(piece_setup::of(seg));
         options_.tol.absolute = ldexp(options_.tol.absolute, -scale_);
         if (options_.max_iterations < 1) throw std::invalid_argument("max_iterations must be positive");
         const std::size_t n = curve_.size();
@@ -141,7 +143,7 @@ public:
         compensated_sum<Real> running;
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t j = 0; j < M; ++j) {
-                const auto r = integrate(curve_.segments[i], node_u(j), node_u(j + 1), node_tol_);
+                const auto r = integrate(i, node_u(j), node_u(j + 1), node_tol_);
                 running.add(r.value);
                 setup_evaluations_ += r.evaluations;
                 nodes_[i * M + j + 1] = running.value();
@@ -155,6 +157,26 @@ public:
     int table_size() const { return table_size_; }
     const spline<Real, Dim>& curve() const { return original_; }
 
+    // Per segment, what every piece integral needs, computed once: the segment rescaled by 2^-e
+    // to its largest coefficient in [1/2, 1) with p0 dropped (as segment_arclength does), its
+    // speed in vector form, and its interior speed minima on (0, 1).
+    struct piece_setup {
+        cubic<Real, Dim> s;
+        speed_function<Real, Dim> f;
+        int e;
+        bool point;
+        std::array<Real, 2> minima;
+        int count;
+        static piece_setup of(const cubic<Real, Dim>& c) {
+            const int e = scale_exponent(c);
+            cubic<Real, Dim> s = c.times_power_of_two(-e);
+            s.p[0] = vec<Real, Dim>{};
+            std::array<Real, 2> m{};
+            const int count = speed_minima(s, Real(0), Real(1), m);
+            return {s, speed_function<Real, Dim>(s), e, c.is_point(), m, count};
+        }
+    };
+
     // The set-up in its rescaled form, everything a per-query solver needs: what the GPU twin of
     // invert (shaders/inverse.comp) uploads, so that both answer from the same tables.
     struct scaled_state {
@@ -164,10 +186,11 @@ public:
         const std::vector<Real>& nodes;  // s at u = j / table_size, per segment, cumulative
         int table_size, max_iterations;
         bool out_of_range_is_error;
+        const std::vector<piece_setup>& pieces;
     };
     scaled_state scaled() const {
         return {curve_, scale_, tolerance_, piece_tol_.absolute, length_, interpolation_bound_, nodes_, table_size_,
-                options_.max_iterations, options_.out_of_range == out_of_range_policy::error};
+                options_.max_iterations, options_.out_of_range == out_of_range_policy::error, pieces_};
     }
 
     // Cumulative length at key i (0 <= i <= n).
@@ -229,8 +252,8 @@ private:
         local_bracket b{node_u(j), node_u(j + 1), nodes_[k], nodes_[k + 1]};
         switch (method) {
             case inversion_method::table: solve_table(b, s, r); break;
-            case inversion_method::bisection: solve_bisection(curve_.segments[segment], b, s, r); break;
-            default: solve_newton(curve_.segments[segment], b, s, r); break;
+            case inversion_method::bisection: solve_bisection(segment, b, s, r); break;
+            default: solve_newton(segment, b, s, r); break;
         }
         r.U = Real(segment) + r.U;
         if (r.U > Real(n)) r.U = Real(n);
@@ -246,13 +269,30 @@ private:
         return j == static_cast<std::size_t>(table_size_) ? Real(1) : Real(j) / Real(table_size_);
     }
 
-    static quadrature_result<Real> integrate(const cubic<Real, Dim>& c, const Real& a, const Real& b, const tolerance<Real>& t) {
-        arclength_options<Real> o;
-        o.method = arclength_method::gauss;
-        o.rule_points = 15;  // short pieces: the lowest-order pair costs least (benchmarks, invert)
-        o.tol = t;
-        return segment_arclength(c, a, b, o);
+    // The length of segment `segment` between a and b: segment_arclength's adaptive Gauss (the
+    // (7, 15) pair: short pieces cost least with the lowest-order pair), with its rescaling and
+    // its speed minima computed once per segment (piece_setup) instead of at every piece.
+    quadrature_result<Real> integrate(std::size_t segment, const Real& a, const Real& b, const tolerance<Real>& t) const {
+        using std::ldexp;
+        const piece_setup& p = pieces_[segment];
+        quadrature_result<Real> r;
+        r.status = quadrature_status::converged;
+        if (p.point || !(b > a)) return r;
+        std::array<Real, 2> breaks{};
+        int nb = 0;
+        for (int i = 0; i < p.count; ++i) {
+            const Real m = p.minima[i];
+            if (m > a && m < b && p.s.speed(m) < split_ratio() * (b - a) * norm(p.s.acceleration(m))) breaks[nb++] = m;
+        }
+        const tolerance<Real> tt{t.relative, p.e == 0 ? t.absolute : ldexp(t.absolute, -p.e)};
+        r = adaptive_gauss_kronrod<15>(p.f, a, b, tt, breaks.data(), nb, default_max_depth);
+        if (p.e != 0) {
+            r.value = ldexp(r.value, p.e);
+            r.error_estimate = ldexp(r.error_estimate, p.e);
+        }
+        return r;
     }
+    static Real split_ratio() { return arclength_options<Real>{}.split_ratio; }
 
     // Linear interpolation of u between the bracket's ends at distance s.
     static Real interpolate(const local_bracket& b, const Real& s) {
@@ -268,7 +308,7 @@ private:
         r.met_tolerance = interpolation_bound_ <= tolerance_ / Real(2);
     }
 
-    void solve_bisection(const cubic<Real, Dim>& c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
+    void solve_bisection(std::size_t c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
         const Real target_width = tolerance_ / Real(2);
         while (b.s_hi - b.s_lo > target_width && r.iterations < options_.max_iterations) {
             const Real mid = (b.lo + b.hi) / Real(2);
@@ -293,7 +333,7 @@ private:
         r.met_tolerance = r.residual <= target_width;
     }
 
-    void solve_newton(const cubic<Real, Dim>& c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
+    void solve_newton(std::size_t c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
         using std::abs;
         const Real target = tolerance_ / Real(2);
         Real u = interpolate(b, s);
@@ -311,7 +351,7 @@ private:
                 b.s_hi = su;
             }
             if (r.iterations >= options_.max_iterations) break;
-            const Real speed = c.speed(u);
+            const Real speed = curve_.segments[c].speed(u);
             ++r.evaluations;
             Real next = speed > Real(0) ? u - f / speed : b.lo;  // b.lo forces bisection below
             if (!(next > b.lo && next < b.hi)) next = (b.lo + b.hi) / Real(2);
@@ -337,6 +377,7 @@ private:
     tolerance<Real> node_tol_{}, piece_tol_{};
     int table_size_ = 1;
     std::size_t setup_evaluations_ = 0;
+    std::vector<piece_setup> pieces_;
 };
 
 }  // namespace arcbench
