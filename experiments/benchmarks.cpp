@@ -62,22 +62,32 @@ std::vector<curve_record<Real>> records_of(const std::string& set) {
     return r;
 }
 
-// Evaluation: 2^20 points on the random set, order 0, in batch.
+// The evaluation batch: 2^20 points on the random set (order 0), for the CPU and GPU rows alike.
+template <class Real>
+struct evaluation_batch {
+    static constexpr std::size_t n = std::size_t(1) << 20;
+    std::vector<curve_record<Real>> curves = records_of<Real>("random");
+    std::vector<std::uint32_t> index = std::vector<std::uint32_t>(n);
+    std::vector<Real> u = std::vector<Real>(n);
+    std::vector<point_record<Real>> out = std::vector<point_record<Real>>(n);
+    evaluation_batch() {
+        for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % curves.size()), u[i] = Real(double(i) / double(n));
+    }
+    void count(benchmark::State& state) const {
+        state.SetItemsProcessed(state.iterations() * std::int64_t(n));
+        state.SetBytesProcessed(state.iterations() * std::int64_t(n * sizeof(point_record<Real>)));
+    }
+};
+
 template <class Real>
 void evaluate(benchmark::State& state, int threads) {
-    const auto curves = records_of<Real>("random");
-    const std::size_t n = std::size_t(1) << 20;
-    std::vector<std::uint32_t> index(n);
-    std::vector<Real> u(n);
-    for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % curves.size()), u[i] = Real(double(i) / double(n));
-    std::vector<point_record<Real>> out(n);
+    evaluation_batch<Real> b;
     for (auto _ : state) {
-        batch_evaluate<Real>(curves, index, u, 0, out, threads);
-        benchmark::DoNotOptimize(out.data());
+        batch_evaluate<Real>(b.curves, b.index, b.u, 0, b.out, threads);
+        benchmark::DoNotOptimize(b.out.data());
         benchmark::ClobberMemory();
     }
-    state.SetItemsProcessed(state.iterations() * std::int64_t(n));
-    state.SetBytesProcessed(state.iterations() * std::int64_t(n * sizeof(point_record<Real>)));
+    b.count(state);
 }
 
 // The roofline: a streaming write of the same output (2^20 padded points), nothing computed.
@@ -266,15 +276,9 @@ template <class Real>
 void gpu_evaluate(benchmark::State& state, bool kernel) {
     auto* g = gpu_engine(state);
     if (!g) return;
-    const auto curves = records_of<Real>("random");
-    const std::size_t n = std::size_t(1) << 20;
-    std::vector<std::uint32_t> index(n);
-    std::vector<Real> u(n);
-    for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % curves.size()), u[i] = Real(double(i) / double(n));
-    std::vector<point_record<Real>> out(n);
-    for (auto _ : state) set_time(state, g->evaluate<Real>(curves, index, u, 0, out), kernel);
-    state.SetItemsProcessed(state.iterations() * std::int64_t(n));
-    state.SetBytesProcessed(state.iterations() * std::int64_t(n * sizeof(point_record<Real>)));
+    evaluation_batch<Real> b;
+    for (auto _ : state) set_time(state, g->evaluate<Real>(b.curves, b.index, b.u, 0, b.out), kernel);
+    b.count(state);
 }
 
 void gpu_arclength(benchmark::State& state, arclength_method method, int n, double tol, std::string set, bool kernel) {
