@@ -36,7 +36,7 @@ void main() {
         else if (ORDER == 1) v = p1 + x * (REAL(2) * p2 + x * (REAL(3) * p3));
         else if (ORDER == 2) v = REAL(2) * p2 + x * (REAL(6) * p3);
         else v = REAL(6) * p3;
-        v.w = REAL(0);
+        // w: the pad lanes (0), like batch_evaluate, which stores all four lanes too.
         results[i] = v;
     }
 }

@@ -51,7 +51,7 @@ static_assert(sizeof(curve_record<double>) == 128 && alignof(curve_record<double
 static_assert(sizeof(curve_record<float>) == 64 && alignof(curve_record<float>) == 16, "std430 vec4 p[4]");
 static_assert(offsetof(curve_record<double>, p) == 0);
 
-// A point or derivative, padded like a std430 vec4 / dvec4.
+// A point or derivative, padded like a std430 vec4 / dvec4 (w: +0 from batch_evaluate).
 template <class Real>
 struct alignas(4 * sizeof(Real)) point_record {
     Real x, y, z, w;
@@ -88,22 +88,27 @@ template <class Real>
 void batch_evaluate(std::span<const curve_record<Real>> curves, std::span<const std::uint32_t> curve_index,
                     std::span<const Real> u, int order, std::span<point_record<Real>> out, int threads = 0) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(u.size());
+    // All four lanes of the padded records at once (x, y, z and the pad): four independent
+    // Horner chains on contiguous lanes, one vector register per coefficient, and one vector
+    // store (storing a constant 0 in w instead cost 17%: 451 M against 542 M double points/s,
+    // arcbench_benchmarks evaluate/precision:double/threads:1).  The pad of a record from
+    // curve_record::from is 0, and every Horner form maps 0 to exactly +0 for finite u, so w is
+    // +0.  The same Horner forms as cubic::evaluate: x, y, z equal the scalar ones bit for bit.
+    auto run = [&](auto horner) {
 #pragma omp parallel for schedule(static) num_threads(batch_threads(threads))
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        const auto& c = curves[curve_index[i]];
-        const Real t = u[i];
-        Real v[3];
-        for (int d = 0; d < 3; ++d) {
-            // The same Horner forms as cubic::evaluate, so results equal the scalar ones bit for bit.
-            const Real p0 = c.p[0][d], p1 = c.p[1][d], p2 = c.p[2][d], p3 = c.p[3][d];
-            switch (order) {
-                case 0: v[d] = p0 + t * (p1 + t * (p2 + t * p3)); break;
-                case 1: v[d] = p1 + t * (Real(2) * p2 + t * (Real(3) * p3)); break;
-                case 2: v[d] = Real(2) * p2 + t * (Real(6) * p3); break;
-                default: v[d] = Real(6) * p3; break;
-            }
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            const auto& c = curves[curve_index[i]];
+            const Real t = u[i];
+            Real v[4];
+            for (int l = 0; l < 4; ++l) v[l] = horner(c.p[0][l], c.p[1][l], c.p[2][l], c.p[3][l], t);
+            out[i] = {v[0], v[1], v[2], v[3]};
         }
-        out[i] = {v[0], v[1], v[2], Real(0)};
+    };
+    switch (order) {
+        case 0: run([](Real p0, Real p1, Real p2, Real p3, Real t) { return p0 + t * (p1 + t * (p2 + t * p3)); }); break;
+        case 1: run([](Real, Real p1, Real p2, Real p3, Real t) { return p1 + t * (Real(2) * p2 + t * (Real(3) * p3)); }); break;
+        case 2: run([](Real, Real, Real p2, Real p3, Real t) { return Real(2) * p2 + t * (Real(6) * p3); }); break;
+        default: run([](Real, Real, Real, Real p3, Real) { return Real(6) * p3; }); break;
     }
 }
 
