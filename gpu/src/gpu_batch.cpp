@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <functional>
 #include <array>
 #include <limits>
 #include <map>
@@ -45,6 +46,9 @@ struct buffer {
     buffer(const buffer&) = delete;
     buffer& operator=(const buffer&) = delete;
 };
+
+// One dispatch of a bound pipeline: (push constants, their size, items) -> kernel seconds.
+using gpu_batch_dispatch = std::function<double(const void*, std::uint32_t, std::size_t)>;
 
 // The push constants of every shader (the `Push` block of shaders/*.comp).
 template <class Real>
@@ -97,15 +101,7 @@ std::vector<Real> rule_table() {
 
 template <class Real>
 std::vector<Real> rule_table(int points) {
-    switch (points) {
-        case 15: return rule_table<Real, 15>();
-        case 21: return rule_table<Real, 21>();
-        case 31: return rule_table<Real, 31>();
-        case 41: return rule_table<Real, 41>();
-        case 51: return rule_table<Real, 51>();
-        case 61: return rule_table<Real, 61>();
-        default: throw std::invalid_argument("gauss rule_points must be 15, 21, 31, 41, 51 or 61");
-    }
+    return with_gauss_kronrod_pair(points, [](auto pair) { return rule_table<Real, decltype(pair)::value>(); });
 }
 
 }  // namespace
@@ -249,6 +245,11 @@ struct gpu_batch::impl {
         return std::uint32_t(std::max<std::size_t>(1, (items + workgroup - 1) / workgroup));
     }
 
+    // dispatch() bound to one pipeline, for run_chunks.
+    gpu_batch_dispatch dispatcher(VkPipeline pipe) {
+        return [this, pipe](const void* push, std::uint32_t size, std::size_t items) { return dispatch(pipe, push, size, items); };
+    }
+
     // Records, submits and waits for one dispatch of `items` items; returns its kernel time.
     double dispatch(VkPipeline pipe, const void* push, std::uint32_t push_size, std::size_t items) {
         VkCommandBuffer cb = command;
@@ -312,6 +313,24 @@ void require_one_binding(std::size_t bytes, const device_info& info, const char*
 }
 }  // namespace
 
+namespace {
+// The chunk loop of every operation: for each chunk of at most `chunk` items, upload(first, m)
+// fills the per-item inputs, one dispatch runs with the push constants pc(m), and the m outputs
+// are copied back from out_buf into out[first ..]; the kernel times and chunks add up in timing.
+template <class Out, class Upload, class Push>
+void run_chunks(gpu_batch_dispatch dispatch, std::size_t n, std::size_t chunk, Upload upload, Push pc, const buffer& out_buf,
+                std::span<Out> out, gpu_timing& timing) {
+    for (std::size_t first = 0; first < n; first += chunk) {
+        const std::size_t m = std::min(chunk, n - first);
+        upload(first, m);
+        const auto push = pc(m);
+        timing.kernel_seconds += dispatch(&push, sizeof push, m);
+        std::memcpy(out.data() + first, out_buf.mapped, m * sizeof(Out));
+        ++timing.chunks;
+    }
+}
+}  // namespace
+
 template <class Real>
 gpu_timing gpu_batch::evaluate(std::span<const curve_record<Real>> curves, std::span<const std::uint32_t> index,
                                std::span<const Real> u, int order, std::span<point_record<Real>> out) {
@@ -327,15 +346,13 @@ gpu_timing gpu_batch::evaluate(std::span<const curve_record<Real>> curves, std::
     std::memcpy(curve_buf.mapped, curves.data(), curves.size_bytes());
     impl_->bind({&curve_buf, &index_buf, &param_buf, &out_buf, nullptr, nullptr, nullptr, nullptr});
     const VkPipeline pipe = impl_->pipeline(shader::evaluate, std::is_same_v<Real, double>, {order});
-    for (std::size_t first = 0; first < n; first += chunk) {
-        const std::size_t m = std::min(chunk, n - first);
-        std::memcpy(index_buf.mapped, index.data() + first, m * sizeof(std::uint32_t));
-        std::memcpy(param_buf.mapped, u.data() + first, m * sizeof(Real));
-        const push_constants<Real> pc{std::uint32_t(m), 0, 0, 0, Real(0), Real(0), Real(0)};
-        timing.kernel_seconds += impl_->dispatch(pipe, &pc, sizeof pc, m);
-        std::memcpy(out.data() + first, out_buf.mapped, m * sizeof(point_record<Real>));
-        ++timing.chunks;
-    }
+    run_chunks(impl_->dispatcher(pipe), n, chunk,
+               [&](std::size_t first, std::size_t m) {
+                   std::memcpy(index_buf.mapped, index.data() + first, m * sizeof(std::uint32_t));
+                   std::memcpy(param_buf.mapped, u.data() + first, m * sizeof(Real));
+               },
+               [](std::size_t m) { return push_constants<Real>{std::uint32_t(m), 0, 0, 0, Real(0), Real(0), Real(0)}; },
+               out_buf, out, timing);
     timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return timing;
 }
@@ -364,14 +381,14 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
     impl_->bind({&curve_buf, &rule_buf, nullptr, nullptr, nullptr, nullptr, nullptr, &out_buf});
     const VkPipeline pipe = impl_->pipeline(shader::arclength, std::is_same_v<Real, double>,
                                             {int(opt.method), points, int(rule.size() / 3)});
-    for (std::size_t first = 0; first < n; first += chunk) {
-        const std::size_t k = std::min(chunk, n - first);
-        std::memcpy(curve_buf.mapped, curves.data() + first, k * sizeof(curve_record<Real>));
-        const push_constants<Real> pc{std::uint32_t(k), 0, opt.n, opt.max_depth, opt.tol.relative, opt.tol.absolute, opt.split_ratio};
-        timing.kernel_seconds += impl_->dispatch(pipe, &pc, sizeof pc, k);
-        std::memcpy(out.data() + first, out_buf.mapped, k * sizeof(scalar_result<Real>));
-        ++timing.chunks;
-    }
+    run_chunks(impl_->dispatcher(pipe), n, chunk,
+               [&](std::size_t first, std::size_t k) {
+                   std::memcpy(curve_buf.mapped, curves.data() + first, k * sizeof(curve_record<Real>));
+               },
+               [&](std::size_t k) {
+                   return push_constants<Real>{std::uint32_t(k), 0, opt.n, opt.max_depth, opt.tol.relative, opt.tol.absolute, opt.split_ratio};
+               },
+               out_buf, out, timing);
     timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return timing;
 }
@@ -438,18 +455,19 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
     impl_->bind({&curve_buf, &rule_buf, &info_buf, &node_buf, &index_buf, &s_buf, &piece_buf, &out_buf});
     const VkPipeline pipe = impl_->pipeline(shader::inverse, std::is_same_v<Real, double>, {int(method), 15, int(rule.size() / 3)});
     const arclength_options<Real> piece_options;  // the pieces' depth and split ratio, as on the CPU
-    for (std::size_t first = 0; first < n; first += chunk) {
-        const std::size_t k = std::min(chunk, n - first);
-        for (std::size_t q = 0; q < k; ++q)
-            if (index[first + q] >= inverses.size())
-                throw std::out_of_range("a query names curve " + std::to_string(index[first + q]) + " of " + std::to_string(inverses.size()));
-        std::memcpy(index_buf.mapped, index.data() + first, k * sizeof(std::uint32_t));
-        std::memcpy(s_buf.mapped, s.data() + first, k * sizeof(Real));
-        const push_constants<Real> pc{std::uint32_t(k), 0, 0, piece_options.max_depth, Real(0), Real(0), piece_options.split_ratio};
-        timing.kernel_seconds += impl_->dispatch(pipe, &pc, sizeof pc, k);
-        std::memcpy(out.data() + first, out_buf.mapped, k * sizeof(scalar_result<Real>));
-        ++timing.chunks;
-    }
+    run_chunks(impl_->dispatcher(pipe), n, chunk,
+               [&](std::size_t first, std::size_t k) {
+                   for (std::size_t q = 0; q < k; ++q)
+                       if (index[first + q] >= inverses.size())
+                           throw std::out_of_range("a query names curve " + std::to_string(index[first + q]) + " of " +
+                                                   std::to_string(inverses.size()));
+                   std::memcpy(index_buf.mapped, index.data() + first, k * sizeof(std::uint32_t));
+                   std::memcpy(s_buf.mapped, s.data() + first, k * sizeof(Real));
+               },
+               [&](std::size_t k) {
+                   return push_constants<Real>{std::uint32_t(k), 0, 0, piece_options.max_depth, Real(0), Real(0), piece_options.split_ratio};
+               },
+               out_buf, out, timing);
     timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return timing;
 }

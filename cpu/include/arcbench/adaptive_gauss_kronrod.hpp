@@ -41,6 +41,7 @@
 #include <cstddef>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -86,6 +87,22 @@ struct gauss_kronrod_pair {
         return rule;
     }
 };
+
+// Calls f(std::integral_constant<int, P>{}) for the pair with P = `points` Kronrod points, the
+// one place that maps a run-time choice to a compiled pair (arclength.hpp, gpu/).  Throws
+// std::invalid_argument for a count Boost has no pair for.
+template <class F>
+decltype(auto) with_gauss_kronrod_pair(int points, F&& f) {
+    switch (points) {
+        case 15: return f(std::integral_constant<int, 15>{});
+        case 21: return f(std::integral_constant<int, 21>{});
+        case 31: return f(std::integral_constant<int, 31>{});
+        case 41: return f(std::integral_constant<int, 41>{});
+        case 51: return f(std::integral_constant<int, 51>{});
+        case 61: return f(std::integral_constant<int, 61>{});
+        default: throw std::invalid_argument("gauss rule_points must be 15, 21, 31, 41, 51 or 61");
+    }
+}
 
 // See the file comment; the constants are part of the method's definition.
 inline constexpr int roundoff_floor_ulps = 8;

@@ -67,9 +67,10 @@ struct arclength_options {
     int n = 64;
     tolerance<Real> tol{Real(1e-12), Real(0)};
     int max_depth = default_max_depth;
-    // gauss: the Kronrod point count of the pair (15, 21, 31, 41, 51 or 61).  61 by default: on
-    // the benchmark sets the higher-order pair needs fewer evaluations and less bookkeeping per
-    // evaluation (README, "Performance", the rule rows of arclength/method:gauss).
+    // gauss: the Kronrod point count of the pair (15, 21, 31, 41, 51 or 61).  61 by default: it
+    // is the fastest of 15, 31 and 61 at 1e-12 on both benchmark sets, and needs fewer
+    // evaluations on the random set (137 against 183 for 15; on the hard set 157 against 81)
+    // (arcbench_benchmarks, arclength/method:gauss rows; README, "Performance").
     int rule_points = 61;
     // gauss: split at an interior speed minimum u0 only when its nearest complex singularity,
     // at distance |Q'(u0)| / |Q''(u0)| from the real axis, is closer than split_ratio times the
@@ -137,15 +138,9 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
                 if (s.speed(minima[i]) < opt.split_ratio * (b - a) * norm(s.acceleration(minima[i]))) breaks[nb++] = minima[i];
             tolerance<Real> t{opt.tol.relative, ldexp(opt.tol.absolute, -e)};
             const speed_function<Real, Dim> f(s);
-            switch (opt.rule_points) {
-                case 15: r = adaptive_gauss_kronrod<15>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
-                case 21: r = adaptive_gauss_kronrod<21>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
-                case 31: r = adaptive_gauss_kronrod<31>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
-                case 41: r = adaptive_gauss_kronrod<41>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
-                case 51: r = adaptive_gauss_kronrod<51>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
-                case 61: r = adaptive_gauss_kronrod<61>(f, a, b, t, breaks.data(), nb, opt.max_depth); break;
-                default: throw std::invalid_argument("gauss rule_points must be 15, 21, 31, 41, 51 or 61");
-            }
+            r = with_gauss_kronrod_pair(opt.rule_points, [&](auto pair) {
+                return adaptive_gauss_kronrod<decltype(pair)::value>(f, a, b, t, breaks.data(), nb, opt.max_depth);
+            });
             break;
         }
         case arclength_method::chord:

@@ -118,8 +118,9 @@ void batch_arclength(std::span<const curve_record<Real>> curves, const arclength
                      std::span<scalar_result<Real>> out, int threads = 0) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
     // guided: large chunks first, then smaller ones for the uneven tail (adaptive Gauss).
-    // dynamic, 16 cost short items their scaling: Simpson n=16 went from 1.50x to 1.97x on two
-    // threads with guided, adaptive Gauss from 1.77x/1.68x to about 2x (random/hard sets).
+    // dynamic, 16 cost short items their scaling: in one run each, Simpson n=16 went from 1.50x
+    // to 2.0x on two threads with guided, adaptive Gauss from 1.77x/1.68x to 2.1x/2.0x
+    // (random/hard; arcbench_benchmarks arclength/*/threads rows; runs vary by about 0.2).
 #pragma omp parallel for schedule(guided) num_threads(batch_threads(threads))
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         try {

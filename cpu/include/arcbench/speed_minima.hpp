@@ -108,8 +108,9 @@ int speed_minima(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::a
         const Real g_hi = g(knots[k + 1]);
         if (g_lo < Real(0) && g_hi > Real(0) && n < 2) {
             // g and g' from Q', Q'' and Q''' (not the quartic's expanded derivative, which is
-            // cheaper per step but cancels: with it, the 50-digit reference misplaced cusps
-            // enough to recurse to its maximum depth around them).
+            // cheaper per step but cancels: with it, the 50-digit reference, which splits at these
+            // minima, recursed so deep that inversion_test timed out after 300 s instead of
+            // passing in 7 s; not analysed further).
             const Real root = safeguarded_root(
                 [&](const Real& u) {
                     const auto j = c.evaluate(u, 3);
