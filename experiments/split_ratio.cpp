@@ -18,13 +18,15 @@ int main(int argc, char** argv) {
     std::vector<cubic<double, 3>> hard;
     for (const auto& h : hard_curves()) hard.push_back(h.curve.segments[0]);
     sets.push_back({"hard", hard});
-    std::printf("set,tolerance,split_ratio,mean_evaluations,max_rel_error,ns_per_curve\n");
+    std::printf("set,rule_points,tolerance,split_ratio,mean_evaluations,max_rel_error,ns_per_curve\n");
     for (const auto& [name, curves] : sets) {
         std::vector<double> ref;
         for (const auto& c : curves) ref.push_back(double(reference_arclength(c).value));
+        for (int points : {15, 31, 61})
         for (double tol : {1e-12, 1e-14})
-            for (double ratio : {0.0, 0.01, 0.05, 0.1, 0.5, 1e300}) {
+            for (double ratio : {0.0, 0.01, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 1e300}) {
                 arclength_options<double> o;
+                o.rule_points = points;
                 o.tol = {tol, 0};
                 o.split_ratio = ratio;
                 double evals = 0, worst = 0;
@@ -40,7 +42,7 @@ int main(int argc, char** argv) {
                     }
                 const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
                                   (reps * double(curves.size()));
-                std::printf("%s,%g,%g,%.1f,%.2e,%.0f\n", name.c_str(), tol, ratio, evals / double(curves.size()), worst, ns);
+                std::printf("%s,%d,%g,%g,%.1f,%.2e,%.0f\n", name.c_str(), points, tol, ratio, evals / double(curves.size()), worst, ns);
             }
     }
 }

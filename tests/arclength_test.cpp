@@ -248,3 +248,34 @@ TEST(arclength_test, float_results_against_the_reference) {
     }
     std::printf("float gauss at 1e-5: worst relative error %.2e\n", worst);
 }
+
+// speed_splits skips the search for minima that cannot pass the split test; what it returns is
+// exactly speed_minima's result filtered by that test, on the random set, the hard set and
+// near-cusp curves built to sit at the test's threshold, for ratios from 0.001 to 10 and on
+// sub-intervals (inversion pieces, the reference's recursion).
+TEST(arclength_test, speed_splits_are_the_filtered_minima) {
+    std::vector<cubic<double, 3>> curves = random_beziers(1, 256);
+    for (const auto& h : test::hard_curves()) curves.push_back(h.curve.segments[0]);
+    // Loops whose speed minimum at u = 1/2 is d: minimum speed / |Q''| runs through the
+    // thresholds below.
+    for (double d = 1e-4; d < 4; d *= 1.3) curves.push_back(bezier({0, 0, 0}, {1, 1, 0}, {0, 1, d}, {1, 0, 0}));
+    int splits = 0, minima = 0;
+    for (const auto& c0 : curves) {
+        const auto c = c0.times_power_of_two(-scale_exponent(c0));
+        for (double ratio : {0.001, 0.01, 0.05, 0.1, 0.25, 1.0, 10.0})
+            for (auto [a, b] : {std::pair{0.0, 1.0}, {0.0, 0.5}, {0.25, 0.875}, {0.6, 1.0}}) {
+                std::array<double, 2> m{}, want{}, got{};
+                const int nm = speed_minima(c, a, b, m);
+                int nw = 0;
+                for (int i = 0; i < nm; ++i)
+                    if (c.speed(m[i]) < ratio * (b - a) * norm(c.acceleration(m[i]))) want[nw++] = m[i];
+                const int ng = speed_splits(c, a, b, ratio, got);
+                ASSERT_EQ(ng, nw) << "ratio " << ratio << " on [" << a << ", " << b << "]";
+                for (int i = 0; i < ng; ++i) EXPECT_EQ(got[i], want[i]);
+                splits += ng, minima += nm;
+            }
+    }
+    // Both outcomes occur, so the comparison is not vacuous.
+    EXPECT_GT(splits, 100);
+    EXPECT_GT(minima - splits, 100);
+}

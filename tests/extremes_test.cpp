@@ -111,3 +111,21 @@ TEST(extremes_test, extreme_tension_continuity_bias) {
         EXPECT_NE(std::string(e.what()).find("overflow"), std::string::npos) << e.what();
     }
 }
+
+// times_two_to(x, e) is ldexp(x, e) bit for bit: normal and subnormal results (one rounding in
+// both), overflow to infinity, and exponents whose 2^e is not a double (the ldexp fallback).
+TEST(extremes_test, times_two_to_is_ldexp) {
+    auto check = [](auto x, int e) {
+        const auto want = std::ldexp(x, e), got = times_two_to(x, e);
+        EXPECT_TRUE(want == got || (std::isnan(want) && std::isnan(got))) << x << " * 2^" << e << ": " << got << " vs " << want;
+        EXPECT_EQ(std::signbit(want), std::signbit(got));
+    };
+    const double xs[] = {0.0, -0.0, 1.0, -1.5, 0.7071067811865476, 3.0e-310, 1.0e308, 4.9e-324, 1.0 + 0x1p-52};
+    const float fs[] = {0.0f, -0.0f, 1.0f, -1.5f, 0.70710677f, 1.0e-40f, 3.0e38f, 1.0f + 0x1p-23f};
+    for (int e = -1100; e <= 1100; e += 7)
+        for (double x : xs) check(x, e);
+    for (int e : {-1075, -1074, -1023, -1022, -1021, 1022, 1023, 1024})
+        for (double x : xs) check(x, e);
+    for (int e = -160; e <= 160; ++e)
+        for (float x : fs) check(x, e);
+}

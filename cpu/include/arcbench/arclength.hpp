@@ -105,7 +105,6 @@ int scale_exponent(const cubic<Real, Dim>& c) {
 template <class Real, int Dim>
 quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real& a, const Real& b,
                                           const arclength_options<Real>& opt) {
-    using std::ldexp;
     using std::sqrt;
     quadrature_result<Real> r;
     if (opt.method == arclength_method::gauss) r.status = quadrature_status::converged;
@@ -131,12 +130,9 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
             break;
         }
         case arclength_method::gauss: {
-            std::array<Real, 2> minima{}, breaks{};
-            const int nm = speed_minima(s, a, b, minima);
-            int nb = 0;
-            for (int i = 0; i < nm; ++i)
-                if (s.speed(minima[i]) < opt.split_ratio * (b - a) * norm(s.acceleration(minima[i]))) breaks[nb++] = minima[i];
-            tolerance<Real> t{opt.tol.relative, ldexp(opt.tol.absolute, -e)};
+            std::array<Real, 2> breaks{};
+            const int nb = speed_splits(s, a, b, opt.split_ratio, breaks);
+            tolerance<Real> t{opt.tol.relative, times_two_to(opt.tol.absolute, -e)};
             const speed_function<Real, Dim> f(s);
             r = with_gauss_kronrod_pair(opt.rule_points, [&](auto pair) {
                 return adaptive_gauss_kronrod<decltype(pair)::value>(f, a, b, t, breaks.data(), nb, opt.max_depth);
@@ -148,8 +144,8 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
             r = chord_sum(s, a, b, opt.n, opt.method == arclength_method::chord_richardson);
             break;
     }
-    r.value = ldexp(r.value, e);
-    r.error_estimate = ldexp(r.error_estimate, e);
+    r.value = times_two_to(r.value, e);
+    r.error_estimate = times_two_to(r.error_estimate, e);
     return r;
 }
 

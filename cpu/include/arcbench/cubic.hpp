@@ -113,10 +113,9 @@ struct cubic {
     // The same curve times 2^e, coefficient by coefficient (exact while nothing over- or
     // underflows; unlike scaled(2^e), valid when 2^e itself is not a double, e.g. e = 1060).
     cubic times_power_of_two(int e) const {
-        using std::ldexp;
         cubic r = *this;
         for (auto& q : r.p)
-            for (int i = 0; i < Dim; ++i) q[i] = ldexp(q[i], e);
+            for (int i = 0; i < Dim; ++i) q[i] = times_two_to(q[i], e);
         return r;
     }
 

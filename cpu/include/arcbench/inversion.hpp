@@ -98,12 +98,11 @@ public:
         // underflow for curves near 1e300 or 1e-300; distances are scaled on the way in and out.
         scale_ = 0;
         for (const auto& seg : original_.segments) scale_ = std::max(scale_, scale_exponent(seg));
-        using std::ldexp;
         curve_ = original_;
         for (auto& seg : curve_.segments) seg = seg.times_power_of_two(-scale_);
         pieces_.reserve(curve_.size());
         for (const auto& seg : curve_.segments) pieces_.push_back(piece_setup::of(seg));
-        options_.tol.absolute = ldexp(options_.tol.absolute, -scale_);
+        options_.tol.absolute = times_two_to(options_.tol.absolute, -scale_);
         if (options_.max_iterations < 1) throw std::invalid_argument("max_iterations must be positive");
         const std::size_t n = curve_.size();
         // First pass: the lengths, to turn a relative tolerance into T.
@@ -204,8 +203,7 @@ public:
     // little each frame), checked first and then its successor, before the binary search; the
     // hint is updated.  The result is the same as without the hint.
     inversion_result<Real> invert(Real s, inversion_method method, std::size_t* hint = nullptr) const {
-        using std::ldexp;
-        auto r = invert_scaled(ldexp(s, -scale_), method, hint);
+        auto r = invert_scaled(times_two_to(s, -scale_), method, hint);
         r.s = unscale(r.s);
         r.residual = unscale(r.residual);
         return r;
@@ -213,8 +211,7 @@ public:
 
 private:
     Real unscale(const Real& x) const {
-        using std::ldexp;
-        return ldexp(x, scale_);
+        return times_two_to(x, scale_);
     }
 
     // The node interval k with nodes_[k] <= s < nodes_[k+1].
@@ -276,7 +273,6 @@ private:
     // 2.17 M instead of 2.35 M queries/s on the random set (arcbench_benchmarks,
     // invert/method:newton/tol:1e-12/set:random/threads:1, one run each).
     quadrature_result<Real> integrate(std::size_t segment, const Real& a, const Real& b, const tolerance<Real>& t) const {
-        using std::ldexp;
         const piece_setup& p = pieces_[segment];
         quadrature_result<Real> r;
         r.status = quadrature_status::converged;
@@ -287,11 +283,11 @@ private:
             const Real m = p.minima[i];
             if (m > a && m < b && p.s.speed(m) < split_ratio() * (b - a) * norm(p.s.acceleration(m))) breaks[nb++] = m;
         }
-        const tolerance<Real> tt{t.relative, p.e == 0 ? t.absolute : ldexp(t.absolute, -p.e)};
+        const tolerance<Real> tt{t.relative, p.e == 0 ? t.absolute : times_two_to(t.absolute, -p.e)};
         r = adaptive_gauss_kronrod<15>(p.f, a, b, tt, breaks.data(), nb, default_max_depth);
         if (p.e != 0) {
-            r.value = ldexp(r.value, p.e);
-            r.error_estimate = ldexp(r.error_estimate, p.e);
+            r.value = times_two_to(r.value, p.e);
+            r.error_estimate = times_two_to(r.error_estimate, p.e);
         }
         return r;
     }

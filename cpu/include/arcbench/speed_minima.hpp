@@ -61,8 +61,16 @@ int quadratic_roots_in(const Real& a, const Real& b, const Real& c, const Real& 
 // relative, the next one lands within roundoff of the root: it is taken and the loop ends.  It
 // also ends when the bracket is 4 ulps wide or after 200 iterations, and it terminates because
 // every step either bisects or is at most half of an earlier step.
-template <class Real, class FdF>
-Real safeguarded_root(FdF&& fdf, Real lo, Real hi) {
+//
+// stop(x_is_lo), if given, is asked after each bracket update (x became lo when x_is_lo); when it
+// returns true the search is abandoned and the result is NaN (speed_splits: the minimum in the
+// bracket can no longer matter).
+struct never_stop {
+    constexpr bool operator()(bool) const { return false; }
+};
+
+template <class Real, class FdF, class Stop = never_stop>
+Real safeguarded_root(FdF&& fdf, Real lo, Real hi, Stop&& stop = Stop{}) {
     using std::abs;
     using std::sqrt;
     const Real eps = std::numeric_limits<Real>::epsilon();
@@ -74,6 +82,7 @@ Real safeguarded_root(FdF&& fdf, Real lo, Real hi) {
         auto [fx, dfx] = fdf(x);
         if (fx == Real(0)) return x;
         if (fx < Real(0)) lo = x; else hi = x;
+        if (stop(fx < Real(0))) return std::numeric_limits<Real>::quiet_NaN();
         if (hi - lo <= Real(4) * eps * std::max(abs(lo), abs(hi))) break;
         Real next = dfx > Real(0) ? x - fx / dfx : lo;  // lo forces the bisection below
         const bool newton = next > lo && next < hi && abs(next - x) <= step_before / Real(2);
@@ -88,11 +97,26 @@ Real safeguarded_root(FdF&& fdf, Real lo, Real hi) {
     return x;
 }
 
-// Interior local minima of |Q'(u)|^2 on (a, b), ascending.  At most 2 (g is a cubic); returns
-// the count.
+namespace detail {
+
+// |Q'|^2, g = Q'.Q'' and |Q''|^2 at u: what the tangent bound of speed_splits needs at a bracket end.
+template <class Real>
+struct speed_sample {
+    Real u, p, g, a2;
+};
+
 template <class Real, int Dim>
-int speed_minima(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::array<Real, 2>& out) {
-    auto g = [&](const Real& u) { return dot(c.velocity(u), c.acceleration(u)); };
+speed_sample<Real> sample_speed(const cubic<Real, Dim>& c, const Real& u) {
+    const auto v = c.velocity(u), acc = c.acceleration(u);
+    return {u, dot(v, v), dot(v, acc), dot(acc, acc)};
+}
+
+// The interior minima of |Q'|^2 on (a, b) for which keep(lo, hi) stays true, where lo and hi are
+// the ends of the bracket around the minimum (samples with g(lo) < 0 < g(hi)); a minimum whose
+// bracket keep rejects is dropped without being located further.
+template <class Real, int Dim, class Keep>
+int speed_minima_where(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::array<Real, 2>& out,
+                       Keep&& keep) {
     const auto q = c.quartic();
     std::array<Real, 2> turns{};
     const int nt = quadratic_roots_in(Real(12) * q.A, Real(6) * q.B, Real(2) * q.C, a, b, turns);
@@ -103,27 +127,90 @@ int speed_minima(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::a
     knots[nk++] = b;
 
     int n = 0;
-    Real g_lo = g(knots[0]);
+    speed_sample<Real> s_lo = sample_speed(c, knots[0]);
     for (int k = 0; k + 1 < nk; ++k) {
-        const Real g_hi = g(knots[k + 1]);
-        if (g_lo < Real(0) && g_hi > Real(0) && n < 2) {
+        const speed_sample<Real> s_hi = sample_speed(c, knots[k + 1]);
+        if (s_lo.g < Real(0) && s_hi.g > Real(0) && n < 2 && keep(s_lo, s_hi)) {
             // g and g' from Q', Q'' and Q''' (not the quartic's expanded derivative, which is
             // cheaper per step but cancels: with it, the 50-digit reference, which splits at these
             // minima, recursed so deep that inversion_test timed out after 300 s instead of
             // passing in 7 s; not analysed further).
+            speed_sample<Real> lo = s_lo, hi = s_hi, last{};
             const Real root = safeguarded_root(
                 [&](const Real& u) {
                     const auto j = c.evaluate(u, 3);
-                    return std::array<Real, 2>{dot(j.first, j.second), dot(j.second, j.second) + dot(j.first, j.third)};
+                    last = {u, dot(j.first, j.first), dot(j.first, j.second), dot(j.second, j.second)};
+                    return std::array<Real, 2>{last.g, last.a2 + dot(j.first, j.third)};
                 },
-                knots[k], knots[k + 1]);
-            if (root > a && root < b) out[n++] = root;
-        } else if (g_hi == Real(0) && k + 2 < nk && g_lo < Real(0)) {
+                knots[k], knots[k + 1],
+                [&](bool x_is_lo) {
+                    (x_is_lo ? lo : hi) = last;
+                    return !keep(lo, hi);
+                });
+            if (root > a && root < b) out[n++] = root;  // false for the NaN of an abandoned search
+        } else if (s_hi.g == Real(0) && k + 2 < nk && s_lo.g < Real(0)) {
             // An exact zero at an interior knot with g rising through it.
             if (n < 2) out[n++] = knots[k + 1];
         }
-        g_lo = g_hi;
+        s_lo = s_hi;
     }
+    return n;
+}
+
+}  // namespace detail
+
+// Interior local minima of |Q'(u)|^2 on (a, b), ascending.  At most 2 (g is a cubic); returns
+// the count.
+template <class Real, int Dim>
+int speed_minima(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::array<Real, 2>& out) {
+    return detail::speed_minima_where(c, a, b, out, [](const auto&, const auto&) { return true; });
+}
+
+// The interior speed minima m of (a, b) at which adaptive Gauss splits:
+//   speed(m) < ratio (b - a) |Q''(m)|,
+// ascending; the same as filtering speed_minima's result by that test, but a minimum that cannot
+// pass it is not located to full precision.  Two lower bounds of P = |Q'|^2 on a bracket
+// [lo, hi] with g(lo) < 0 < g(hi) (P' = 2 g) decide that:
+// - P is convex there (g' >= 0 between the turns of g), so it lies above its tangents at lo and
+//   hi, and above their intersection;
+// - where P'' = 2 g' >= 2 m > 0 on the bracket (g' is a quadratic, 6 A u^2 + 3 B u + C, whose
+//   minimum on the bracket is exact to a roundoff allowance), P(y) >= P(x) + 2 g(x) (y - x) +
+//   m (y - x)^2 >= P(x) - g(x)^2 / m for a sample x at either end.
+// |Q''| is affine in u, so its norm is at most max(|Q''(lo)|, |Q''(hi)|).  When the larger bound
+// exceeds twice (ratio (b - a) max|Q''|)^2, with a roundoff allowance, no point of the bracket can
+// pass the test and the search stops.
+template <class Real, int Dim>
+int speed_splits(const cubic<Real, Dim>& c, const Real& a, const Real& b, const Real& ratio,
+                 std::array<Real, 2>& out) {
+    using std::abs;
+    const Real w = ratio * (b - a);
+    const Real eps = std::numeric_limits<Real>::epsilon();
+    const auto q = c.quartic();
+    const Real c2 = Real(6) * q.A, c1 = Real(3) * q.B, c0 = q.C;  // g' = c2 u^2 + c1 u + c0
+    auto could_split = [&](const detail::speed_sample<Real>& lo, const detail::speed_sample<Real>& hi) {
+        const Real d = hi.u - lo.u;
+        Real t = (lo.p - hi.p + Real(2) * hi.g * d) / (Real(2) * (hi.g - lo.g));
+        t = t < Real(0) ? Real(0) : (t > d ? d : t);
+        Real bound = lo.p + Real(2) * lo.g * t - Real(16) * eps * (lo.p + hi.p + Real(2) * abs(lo.g) * t);
+        // c2 >= 0: the vertex, clamped to the bracket, is where g' is least.
+        Real v = c2 > Real(0) ? -c1 / (Real(2) * c2) : (c1 > Real(0) ? lo.u : hi.u);
+        v = v < lo.u ? lo.u : (v > hi.u ? hi.u : v);
+        const Real m = (c2 * v + c1) * v + c0 - Real(16) * eps * ((c2 * abs(v) + abs(c1)) * abs(v) + abs(c0));
+        if (m > Real(0)) {
+            for (const auto* s : {&lo, &hi}) {
+                const Real pm = s->p - s->g * s->g / m;
+                const Real b2 = pm - Real(16) * eps * (s->p + s->g * s->g / m);
+                if (b2 > bound) bound = b2;
+            }
+        }
+        const Real a2 = lo.a2 > hi.a2 ? lo.a2 : hi.a2;
+        return !(bound >= Real(2) * (w * w) * a2);  // a NaN keeps searching
+    };
+    std::array<Real, 2> m{};
+    const int nm = detail::speed_minima_where(c, a, b, m, could_split);
+    int n = 0;
+    for (int i = 0; i < nm; ++i)
+        if (c.speed(m[i]) < ratio * (b - a) * norm(c.acceleration(m[i]))) out[n++] = m[i];
     return n;
 }
 

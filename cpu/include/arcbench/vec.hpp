@@ -7,8 +7,12 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
 
 namespace arcbench {
 
@@ -52,6 +56,25 @@ struct vec {
         return r;
     }
 };
+
+// x * 2^e, the same value as ldexp(x, e) (both are the correctly rounded x * 2^e).  For float
+// and double, while 2^e is itself a normal number, it is one multiplication by 2^e built from its
+// bits: ldexp is a library call, and those calls took 9% of adaptive Gauss's time (perf record of
+// arcbench_benchmarks arclength/method:gauss/tol:1e-12/set:random/threads:1).
+template <class Real>
+Real times_two_to(const Real& x, int e) {
+    using std::ldexp;
+    if constexpr (std::is_same_v<Real, double> || std::is_same_v<Real, float>) {
+        constexpr int lo = std::numeric_limits<Real>::min_exponent - 1;  // 2^lo: the smallest normal
+        constexpr int hi = std::numeric_limits<Real>::max_exponent - 1;
+        if (e >= lo && e <= hi) {
+            using bits = std::conditional_t<std::is_same_v<Real, double>, std::uint64_t, std::uint32_t>;
+            constexpr int mantissa = std::numeric_limits<Real>::digits - 1;
+            return x * std::bit_cast<Real>(static_cast<bits>(static_cast<bits>(e - lo + 1) << mantissa));
+        }
+    }
+    return ldexp(x, e);
+}
 
 // a . b, summed from the first component to the last.
 template <class Real, int Dim>
