@@ -281,6 +281,17 @@ void gpu_evaluate(benchmark::State& state, bool kernel) {
     b.count(state);
 }
 
+// The device's roofline for gpu/evaluate: the same output written by the same pipeline, nothing
+// read or computed.
+template <class Real>
+void gpu_stream_write(benchmark::State& state) {
+    auto* g = gpu_engine(state);
+    if (!g) return;
+    evaluation_batch<Real> b;
+    for (auto _ : state) set_time(state, g->stream_write<Real>(b.out), true);
+    b.count(state);
+}
+
 void gpu_arclength(benchmark::State& state, arclength_method method, int n, double tol, std::string set, bool kernel) {
     auto* g = gpu_engine(state);
     if (!g) return;
@@ -348,6 +359,8 @@ void register_all() {
             RegisterBenchmark(("baseline/boost_gauss_kronrod15/tol:" + fmt(tol) + "/set:" + set).c_str(), boost_gauss_kronrod, tol, set);
         RegisterBenchmark(("baseline/boost_toms748/tol:1e-12/set:" + set).c_str(), boost_toms748, 1e-12, set);
     }
+    RegisterBenchmark("gpu/stream_write/precision:double/time:kernel", gpu_stream_write<double>)->UseManualTime();
+    RegisterBenchmark("gpu/stream_write/precision:float/time:kernel", gpu_stream_write<float>)->UseManualTime();
     for (bool kernel : {true, false}) {
         const std::string time = kernel ? "/time:kernel" : "/time:end_to_end";
         RegisterBenchmark(("gpu/evaluate/precision:double" + time).c_str(), gpu_evaluate<double>, kernel)->UseManualTime();

@@ -6,7 +6,8 @@
 //   binding 2: params   REAL u
 //   binding 3: out      VEC4 (x, y, z, 0)
 // Variants: REAL/VEC4 are float/vec4 or double/dvec4 (-DARCBENCH_DOUBLE); the derivative order
-// is specialization constant 0.  Every operation is `precise`, so no multiply-add is fused, as on
+// is specialization constant 0; ORDER -1 is the device's streaming-write roofline (gpu_batch::
+// stream_write): each item's slot gets (i, i, i, 0), nothing is read or computed.  Every operation is `precise`, so no multiply-add is fused, as on
 // the CPU (-ffp-contract=off): results are the same bits.
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -26,6 +27,10 @@ void main() {
     // dispatches one per item; see its workgroups()).
     const uint stride = gl_NumWorkGroups.x * gl_WorkGroupSize.x;
     for (uint i = gl_GlobalInvocationID.x + pc.first; i < pc.first + pc.count; i += stride) {
+        if (ORDER < 0) {
+            results[i] = VEC4(REAL(i), REAL(i), REAL(i), REAL(0));
+            continue;
+        }
         // The coefficients one by one (a copy of the whole record into a private array is slow
         // on lavapipe).
         const uint j = indices[i];

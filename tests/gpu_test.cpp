@@ -229,6 +229,25 @@ TEST(gpu_test, bad_options_are_rejected_like_the_cpu) {
     o.method = arclength_method::gauss;
     o.rule_points = 17;
     EXPECT_THROW(batch.arclength<float>(records, o, out), std::invalid_argument);
+    const std::vector<std::uint32_t> index(4, 0);
+    const std::vector<float> u(4, 0.5f);
+    std::vector<point_record<float>> points(4);
+    for (int order : {-1, 4}) EXPECT_THROW(batch.evaluate<float>(records, index, u, order, points), std::invalid_argument);
+}
+
+// The streaming-write roofline of the benchmarks writes every slot, chunk by chunk: (j, j, j, 0)
+// with j the index within the chunk, exact in float below 2^24.
+TEST(gpu_test, stream_write_fills_every_slot) {
+    REQUIRE_DEVICE(ctx);
+    const std::size_t n = 5000, chunk = 777;
+    gpu::gpu_batch batch(*ctx, chunk);
+    std::vector<point_record<float>> out(n, {-1, -1, -1, -1});
+    EXPECT_EQ(batch.stream_write<float>(out).chunks, (n + chunk - 1) / chunk);
+    for (std::size_t i = 0; i < n; ++i) {
+        const float j = float(i % chunk);
+        ASSERT_TRUE(out[i].x == j && out[i].y == j && out[i].z == j && out[i].w == 0) << "slot " << i;
+    }
+    EXPECT_EQ(ctx->validation_messages(), 0u);
 }
 
 // A batch larger than one storage-buffer binding: 2^22 + 2^20 double points are 160 MiB of

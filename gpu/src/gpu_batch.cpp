@@ -335,6 +335,7 @@ template <class Real>
 gpu_timing gpu_batch::evaluate(std::span<const curve_record<Real>> curves, std::span<const std::uint32_t> index,
                                std::span<const Real> u, int order, std::span<point_record<Real>> out) {
     require_precision<Real>();
+    if (order < 0 || order > 3) throw std::invalid_argument("the derivative order must be 0, 1, 2 or 3");
     const auto t0 = std::chrono::steady_clock::now();
     gpu_timing timing;
     const std::size_t n = u.size();
@@ -351,6 +352,24 @@ gpu_timing gpu_batch::evaluate(std::span<const curve_record<Real>> curves, std::
                    std::memcpy(index_buf.mapped, index.data() + first, m * sizeof(std::uint32_t));
                    std::memcpy(param_buf.mapped, u.data() + first, m * sizeof(Real));
                },
+               [](std::size_t m) { return push_constants<Real>{std::uint32_t(m), 0, 0, 0, Real(0), Real(0), Real(0)}; },
+               out_buf, out, timing);
+    timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return timing;
+}
+
+template <class Real>
+gpu_timing gpu_batch::stream_write(std::span<point_record<Real>> out) {
+    require_precision<Real>();
+    const auto t0 = std::chrono::steady_clock::now();
+    gpu_timing timing;
+    const std::size_t n = out.size();
+    if (n == 0) return timing;
+    const std::size_t chunk = chunk_items(n, sizeof(point_record<Real>));
+    buffer& out_buf = impl_->slot(3, chunk * sizeof(point_record<Real>));
+    impl_->bind({nullptr, nullptr, nullptr, &out_buf, nullptr, nullptr, nullptr, nullptr});
+    const VkPipeline pipe = impl_->pipeline(shader::evaluate, std::is_same_v<Real, double>, {-1});
+    run_chunks(impl_->dispatcher(pipe), n, chunk, [](std::size_t, std::size_t) {},
                [](std::size_t m) { return push_constants<Real>{std::uint32_t(m), 0, 0, 0, Real(0), Real(0), Real(0)}; },
                out_buf, out, timing);
     timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -475,6 +494,7 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
 #define ARCBENCH_GPU_INSTANTIATE(Real)                                                                                     \
     template gpu_timing gpu_batch::evaluate<Real>(std::span<const curve_record<Real>>, std::span<const std::uint32_t>,     \
                                                   std::span<const Real>, int, std::span<point_record<Real>>);              \
+    template gpu_timing gpu_batch::stream_write<Real>(std::span<point_record<Real>>);                                      \
     template gpu_timing gpu_batch::arclength<Real>(std::span<const curve_record<Real>>, const arclength_options<Real>&,    \
                                                    std::span<scalar_result<Real>>);                                        \
     template gpu_timing gpu_batch::invert<Real>(const batch_inverse<Real>&, std::span<const std::uint32_t>,                \

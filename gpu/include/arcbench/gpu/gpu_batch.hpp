@@ -36,10 +36,16 @@ public:
     gpu_batch& operator=(const gpu_batch&) = delete;
 
     // out[i] = derivative `order` of curves[index[i]] at u[i]; the GPU twin of batch_evaluate.
-    // double needs shaderFloat64 (gpu_error otherwise).
+    // double needs shaderFloat64 (gpu_error otherwise); order is 0..3 (std::invalid_argument).
     template <class Real>
     gpu_timing evaluate(std::span<const curve_record<Real>> curves, std::span<const std::uint32_t> index,
                         std::span<const Real> u, int order, std::span<point_record<Real>> out);
+
+    // The device's streaming-write roofline for evaluate: out[i] = (j, j, j, 0), j = i minus the
+    // first item of i's chunk, written by the evaluation pipeline with nothing read or computed
+    // (ORDER -1 of shaders/evaluate.comp).  For the benchmarks.
+    template <class Real>
+    gpu_timing stream_write(std::span<point_record<Real>> out);
 
     // out[i] = the length of curves[i] by the method of `opt`; the GPU twin of batch_arclength.
     // Throws std::invalid_argument for options the CPU rejects (odd Simpson n, ...).
