@@ -107,6 +107,55 @@ TEST(batch_test, inversion_equals_scalar_exactly) {
     }
 }
 
+// Bad queries and bad curves never leave an OpenMP region as an exception (which would end the
+// program): a NaN s, or one outside [0, length] under the error policy, is status 2 with a NaN U,
+// on 1 and 2 threads, and a NaN curve makes the constructor throw, naming the curve.
+TEST(batch_test, inversion_flags_bad_queries_and_names_bad_curves) {
+    auto records = to_records(curve_set(8));
+    inversion_options<double> o;
+    o.out_of_range = out_of_range_policy::error;
+    for (int threads : {1, 2}) {
+        const batch_inverse<double> inv(records, o, threads);
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const std::vector<std::uint32_t> index = {0, 1, 2, 3, 4, 5};
+        const std::vector<double> s = {nan, -1.0, inv.curve(2).length() * 2, 0.0, inv.curve(4).length() / 2, nan};
+        std::vector<scalar_result<double>> out(s.size());
+        inv.invert(index, s, out, inversion_method::newton);
+        for (std::size_t i : {0u, 1u, 2u, 5u}) {
+            EXPECT_TRUE(std::isnan(out[i].value)) << i;
+            EXPECT_EQ(out[i].status, 2.0) << i;
+        }
+        for (std::size_t i : {3u, 4u}) {
+            EXPECT_TRUE(std::isfinite(out[i].value)) << i;
+            EXPECT_EQ(out[i].status, 0.0) << i;
+        }
+    }
+    records[5].p[2][1] = std::numeric_limits<double>::quiet_NaN();
+    try {
+        const batch_inverse<double> inv(records, o, 2);
+        ADD_FAILURE() << "a NaN curve was accepted";
+    } catch (const std::domain_error& e) {
+        EXPECT_NE(std::string(e.what()).find("curve 5"), std::string::npos) << e.what();
+    }
+}
+
+// Options no curve can be measured with are rejected before the parallel loop (an exception
+// inside it would end the program), with the method's own message.
+TEST(batch_test, bad_arclength_options_throw_before_the_loop) {
+    const auto records = to_records(curve_set(8));
+    std::vector<scalar_result<double>> out(records.size());
+    arclength_options<double> o;
+    auto rejects = [&](arclength_method m, int n, int points) {
+        o.method = m, o.n = n, o.rule_points = points;
+        EXPECT_THROW(batch_arclength<double>(records, o, out, 2), std::invalid_argument) << to_string(m) << " " << n;
+    };
+    rejects(arclength_method::simpson, 7, 61);
+    rejects(arclength_method::simpson_quartic, 0, 61);
+    rejects(arclength_method::chord, -2, 61);
+    rejects(arclength_method::chord_richardson, 9, 61);
+    rejects(arclength_method::gauss, 64, 17);
+}
+
 // The shared layout: one curve record is the std430 block `dvec4 p[4]`.
 TEST(batch_test, records_have_the_std430_layout) {
     const auto c = test::smooth_curve();

@@ -381,12 +381,7 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
                                 std::span<scalar_result<Real>> out) {
     require_precision<Real>();
     using m = arclength_method;
-    if ((opt.method == m::simpson || opt.method == m::simpson_quartic) && (opt.n <= 0 || opt.n % 2 != 0))
-        throw std::invalid_argument("Simpson's rule needs an even, positive number of intervals");
-    if ((opt.method == m::chord || opt.method == m::chord_richardson) && opt.n <= 0)
-        throw std::invalid_argument("a chord sum needs a positive number of chords");
-    if (opt.method == m::chord_richardson && opt.n % 2 != 0)
-        throw std::invalid_argument("the extrapolated chord sum needs an even number of chords");
+    check_options(opt);
     const int points = opt.method == m::gauss ? opt.rule_points : 15;
     const std::vector<Real> rule = rule_table<Real>(points);
     const auto t0 = std::chrono::steady_clock::now();

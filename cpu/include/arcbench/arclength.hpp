@@ -79,6 +79,22 @@ struct arclength_options {
     Real split_ratio = Real(0.05);
 };
 
+// Throws std::invalid_argument, with the message the method itself would give, for options no
+// curve can be measured with (an odd or non-positive Simpson n, a non-positive chord count, an
+// odd extrapolated one, an unknown Kronrod pair).  The batch engines call it before their
+// parallel loops, which an exception must not leave.
+template <class Real>
+void check_options(const arclength_options<Real>& opt) {
+    using m = arclength_method;
+    if ((opt.method == m::simpson || opt.method == m::simpson_quartic) && (opt.n <= 0 || opt.n % 2 != 0))
+        throw std::invalid_argument("Simpson's rule needs an even, positive number of intervals");
+    if ((opt.method == m::chord || opt.method == m::chord_richardson) && opt.n <= 0)
+        throw std::invalid_argument("a chord sum needs a positive number of chords");
+    if (opt.method == m::chord_richardson && opt.n % 2 != 0)
+        throw std::invalid_argument("the extrapolated chord sum needs an even number of chords");
+    if (opt.method == m::gauss) with_gauss_kronrod_pair(opt.rule_points, [](auto) {});
+}
+
 // The power of two 2^e with the largest coefficient of c in [2^(e-1), 2^e); 0 for a point.
 // Throws std::domain_error when a coefficient that the length depends on (p1, p2, p3) is NaN
 // or infinite: there is no length to give, and a NaN result would be silent.

@@ -23,6 +23,8 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "arcbench/arclength.hpp"
@@ -116,6 +118,7 @@ void batch_evaluate(std::span<const curve_record<Real>> curves, std::span<const 
 template <class Real>
 void batch_arclength(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
                      std::span<scalar_result<Real>> out, int threads = 0) {
+    check_options(opt);  // std::invalid_argument here, not inside the parallel loop
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
     // guided: large chunks first, then smaller ones for the uneven tail (adaptive Gauss).
     // dynamic, 16 cost short items their scaling: in one run each, Simpson n=16 went from 1.50x
@@ -144,8 +147,20 @@ public:
         inverses_.reserve(curves.size());
         for (const auto& c : curves) inverses_.emplace_back(spline<Real, 3>{{c.to_cubic()}}, opt, deferred{});
         const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
+        // An exception must not leave an OpenMP region (that would terminate the program): each
+        // failure is kept, and the one of the first failing curve is thrown after the loop,
+        // naming the curve.
+        std::vector<std::string> failures(curves.size());
 #pragma omp parallel for schedule(dynamic, 16) num_threads(batch_threads(threads_))
-        for (std::ptrdiff_t i = 0; i < n; ++i) inverses_[i].build();
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            try {
+                inverses_[i].build();
+            } catch (const std::exception& e) {
+                failures[i] = e.what()[0] ? e.what() : "failed";
+            }
+        }
+        for (std::size_t i = 0; i < failures.size(); ++i)
+            if (!failures[i].empty()) throw std::domain_error("curve " + std::to_string(i) + ": " + failures[i]);
     }
 
     const arclength_inverse<Real, 3>& curve(std::size_t i) const { return *inverses_[i].inverse; }
@@ -156,8 +171,14 @@ public:
         const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
 #pragma omp parallel for schedule(dynamic, 64) num_threads(batch_threads(threads_))
         for (std::ptrdiff_t i = 0; i < n; ++i) {
-            const auto r = inverses_[curve_index[i]].inverse->invert(s[i], method);
-            out[i] = {r.U, r.residual, Real(r.evaluations), (r.met_tolerance && !r.clamped) ? Real(0) : Real(1)};
+            try {
+                const auto r = inverses_[curve_index[i]].inverse->invert(s[i], method);
+                out[i] = {r.U, r.residual, Real(r.evaluations), (r.met_tolerance && !r.clamped) ? Real(0) : Real(1)};
+            } catch (const std::domain_error&) {
+                // A NaN s, or one outside [0, length] under the error policy: no U, flagged
+                // (status 2), as the GPU twin does; the exception must not leave the OpenMP region.
+                out[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(2)};
+            }
         }
     }
 
