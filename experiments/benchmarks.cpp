@@ -137,6 +137,25 @@ void arclength(benchmark::State& state, arclength_method method, int n, double t
     report_error(state, set, out);
 }
 
+// Cumulative tables (s at `steps` + 1 uniform parameters per curve) by the batch engine; items
+// are curves, and max_rel_error is that of the last entry, the length.
+void cumulative(benchmark::State& state, arclength_method method, int n, double tol, int steps, std::string set,
+                int threads) {
+    const auto curves = records_of<double>(set);
+    arclength_options<double> o;
+    o.method = method;
+    o.n = n;
+    o.tol = {tol, 0};
+    std::vector<double> table(curves.size() * std::size_t(steps + 1));
+    std::vector<scalar_result<double>> totals(curves.size());
+    for (auto _ : state) {
+        batch_cumulative_lengths<double>(curves, steps, o, table, totals, threads);
+        benchmark::DoNotOptimize(table.data());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
+    report_error(state, set, totals);
+}
+
 // Baseline: a plain scalar single-thread loop of the same method.
 void arclength_scalar_loop(benchmark::State& state, arclength_method method, int n, double tol, std::string set) {
     std::vector<cubic<double, 3>> curves;
@@ -350,8 +369,15 @@ void register_all() {
                 RegisterBenchmark(("arclength/method:gauss/tol:" + fmt(tol) + tail).c_str(), arclength, arclength_method::gauss, 0, tol, set, t, default_rule)->UseRealTime();
             for (int rule : {15, 31})
                 RegisterBenchmark(("arclength/method:gauss/rule:" + std::to_string(rule) + "/tol:1e-12" + tail).c_str(), arclength, arclength_method::gauss, 0, 1e-12, set, t, rule)->UseRealTime();
-            for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table})
-                RegisterBenchmark(("invert/method:" + std::string(to_string(m)) + "/tol:1e-12" + tail).c_str(), invert, m, m == inversion_method::table ? 1e-8 : 1e-12, set, t)->UseRealTime();
+            RegisterBenchmark(("cumulative/method:gauss/steps:16/tol:1e-12" + tail).c_str(), cumulative, arclength_method::gauss, 0, 1e-12, 16, set, t)->UseRealTime();
+            RegisterBenchmark(("cumulative/method:simpson/steps:16/n:4" + tail).c_str(), cumulative, arclength_method::simpson, 4, 0.0, 16, set, t)->UseRealTime();
+            // The table method at 1e-8: at 1e-12 its a-priori table size (inversion.hpp, M =
+            // sqrt(max|Q''| / (4 T))) is of the order of 10^6 entries per random curve, above
+            // max_table_size, so it would only report not_met.
+            for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table}) {
+                const double tol = m == inversion_method::table ? 1e-8 : 1e-12;
+                RegisterBenchmark(("invert/method:" + std::string(to_string(m)) + "/tol:" + fmt(tol) + tail).c_str(), invert, m, tol, set, t)->UseRealTime();
+            }
         }
         RegisterBenchmark(("baseline/scalar_loop/method:gauss/tol:1e-12/set:" + set).c_str(), arclength_scalar_loop, arclength_method::gauss, 0, 1e-12, set);
         RegisterBenchmark(("baseline/scalar_loop/method:simpson/n:64/set:" + set).c_str(), arclength_scalar_loop, arclength_method::simpson, 64, 0.0, set);

@@ -279,3 +279,23 @@ TEST(arclength_test, speed_splits_are_the_filtered_minima) {
     EXPECT_GT(splits, 100);
     EXPECT_GT(minima - splits, 100);
 }
+
+// A cumulative table by adaptive Gauss at 1e-12 relative: every entry s(j / M) within 1e-12 of
+// the length (the steps' relative errors add up to at most rel * L) plus a few ulps of roundoff,
+// against the 50-digit partial lengths, on smooth and hard curves.
+TEST(arclength_test, cumulative_table_against_the_reference) {
+    std::vector<cubic<double, 3>> curves = {test::smooth_curve()};
+    for (const auto& h : test::hard_curves()) curves.push_back(h.curve.segments[0]);
+    const int steps = 3;
+    std::vector<double> table(steps + 1);
+    for (const auto& c : curves) {
+        const auto r = cumulative_lengths(c, with(arclength_method::gauss), std::span<double>(table));
+        const double length = reference(c);
+        for (int j = 1; j <= steps; ++j) {
+            const double u = j == steps ? 1.0 : double(j) / double(steps);
+            const double want = static_cast<double>(reference_arclength(c, 0.0, u).value);
+            EXPECT_LE(std::fabs(table[j] - want), 1e-12 * length + 8 * eps * length) << "u = " << u;
+        }
+        EXPECT_EQ(r.value, table[steps]);
+    }
+}

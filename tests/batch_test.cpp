@@ -156,6 +156,49 @@ TEST(batch_test, bad_arclength_options_throw_before_the_loop) {
     rejects(arclength_method::gauss, 64, 17);
 }
 
+// Cumulative tables: the same bits as the scalar cumulative_lengths with 1 and 2 threads, for
+// every method; nondecreasing; the last entry within the tolerance of the segment's length; a
+// NaN curve a row of NaN with status 2; wrong sizes rejected before any work.
+TEST(batch_test, cumulative_tables_equal_scalar_exactly) {
+    auto curves = curve_set(37);
+    auto records = to_records(curves);
+    records[11].p[3][0] = std::numeric_limits<double>::quiet_NaN();
+    const int steps = 9;
+    const std::size_t row = steps + 1;
+    for (auto m : {arclength_method::simpson, arclength_method::simpson_quartic, arclength_method::gauss,
+                   arclength_method::chord, arclength_method::chord_richardson}) {
+        arclength_options<double> o;
+        o.method = m;
+        o.n = 8;
+        std::vector<double> one(records.size() * row), two(records.size() * row), scalar(row);
+        std::vector<scalar_result<double>> t1(records.size()), t2(records.size());
+        batch_cumulative_lengths<double>(records, steps, o, one, t1, 1);
+        batch_cumulative_lengths<double>(records, steps, o, two, t2, 2);
+        EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0) << to_string(m);
+        EXPECT_TRUE(bitwise_equal(t1, t2)) << to_string(m);
+        for (std::size_t i = 0; i < records.size(); ++i) {
+            if (i == 11) {
+                EXPECT_EQ(t1[i].status, 2.0);
+                for (std::size_t j = 0; j < row; ++j) EXPECT_TRUE(std::isnan(one[i * row + j]));
+                continue;
+            }
+            const auto r = cumulative_lengths(curves[i], o, std::span<double>(scalar));
+            EXPECT_EQ(std::memcmp(scalar.data(), one.data() + i * row, row * sizeof(double)), 0) << to_string(m) << " " << i;
+            EXPECT_EQ(t1[i].value, r.value);
+            EXPECT_EQ(one[i * row], 0.0);
+            for (std::size_t j = 0; j + 1 < row; ++j) EXPECT_LE(one[i * row + j], one[i * row + j + 1]);
+            if (m == arclength_method::gauss) {
+                const double whole = segment_arclength(curves[i], o).value;
+                EXPECT_NEAR(one[i * row + steps], whole, 4e-12 * whole) << i;
+            }
+        }
+    }
+    std::vector<double> small(5);
+    std::vector<scalar_result<double>> totals(records.size());
+    EXPECT_THROW(batch_cumulative_lengths<double>(records, steps, {}, small, totals, 2), std::invalid_argument);
+    EXPECT_THROW(batch_cumulative_lengths<double>(records, 0, {}, small, totals, 2), std::invalid_argument);
+}
+
 // The shared layout: one curve record is the std430 block `dvec4 p[4]`.
 TEST(batch_test, records_have_the_std430_layout) {
     const auto c = test::smooth_curve();

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -168,6 +169,42 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
 template <class Real, int Dim>
 quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const arclength_options<Real>& opt) {
     return segment_arclength(c, Real(0), Real(1), opt);
+}
+
+// The cumulative table of one segment at M + 1 uniform parameters, M = out.size() - 1 >= 1:
+//   out[j] = s(j / M),  j = 0..M,  out[0] = 0,
+// each of the M steps [j / M, (j + 1) / M] measured by the method of opt (Simpson and the chord
+// sums with opt.n per step; adaptive Gauss to opt.tol per step: the relative part then bounds
+// the table's error by rel * L, and the absolute part is shared equally among the steps), and
+// the steps summed with compensation, so out is nondecreasing.  The result sums the steps'
+// lengths (out[M]), error estimates and evaluations; its status is the worst step's.  Throws
+// std::invalid_argument for fewer than 2 entries, std::domain_error for a NaN or infinite
+// coefficient (as segment_arclength).
+template <class Real, int Dim>
+quadrature_result<Real> cumulative_lengths(const cubic<Real, Dim>& c, const arclength_options<Real>& options,
+                                           std::span<Real> out) {
+    if (out.size() < 2) throw std::invalid_argument("a cumulative table needs at least 2 entries");
+    const std::size_t m = out.size() - 1;
+    arclength_options<Real> opt = options;
+    opt.tol.absolute /= Real(m);
+    quadrature_result<Real> r;
+    r.status = opt.method == arclength_method::gauss ? quadrature_status::converged : quadrature_status::not_adaptive;
+    compensated_sum<Real> total, err;
+    out[0] = Real(0);
+    for (std::size_t j = 0; j < m; ++j) {
+        // u_j = j / M exactly rounded, and u_M = 1: the steps tile [0, 1].
+        const Real a = Real(j) / Real(m), b = j + 1 == m ? Real(1) : Real(j + 1) / Real(m);
+        const auto q = segment_arclength(c, a, b, opt);
+        total.add(q.value);
+        err.add(q.error_estimate);
+        out[j + 1] = total.value();
+        r.evaluations += q.evaluations;
+        r.subdivisions += q.subdivisions;
+        if (q.status != quadrature_status::converged && q.status != quadrature_status::not_adaptive) r.status = q.status;
+    }
+    r.value = out[m];
+    r.error_estimate = err.value();
+    return r;
 }
 
 // Per-segment lengths and the cumulative table of a spline:

@@ -137,6 +137,34 @@ void batch_arclength(std::span<const curve_record<Real>> curves, const arclength
     }
 }
 
+// Cumulative tables of many curves: table[i (steps + 1) + j] = s_i(j / steps), j = 0..steps, by
+// the method of `opt` (cumulative_lengths in arclength.hpp, the same bits), and totals[i] = the
+// length of curve i with its error estimate, evaluations and status.  A NaN or infinite curve
+// gets a row of NaN and status 2.  Throws std::invalid_argument, before any work, when steps < 1,
+// the spans do not have those sizes, or the options are invalid.
+template <class Real>
+void batch_cumulative_lengths(std::span<const curve_record<Real>> curves, int steps, const arclength_options<Real>& opt,
+                              std::span<Real> table, std::span<scalar_result<Real>> totals, int threads = 0) {
+    if (steps < 1) throw std::invalid_argument("a cumulative table needs at least 1 step");
+    const std::size_t row = std::size_t(steps) + 1;
+    if (table.size() != curves.size() * row || totals.size() != curves.size())
+        throw std::invalid_argument("cumulative table: the output spans must hold curves x (steps + 1) entries and one total per curve");
+    check_options(opt);
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
+#pragma omp parallel for schedule(guided) num_threads(batch_threads(threads))
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const auto out = table.subspan(std::size_t(i) * row, row);
+        try {
+            const auto r = cumulative_lengths(curves[i].to_cubic(), opt, out);
+            const bool ok = r.status == quadrature_status::converged || r.status == quadrature_status::not_adaptive;
+            totals[i] = {r.value, r.error_estimate, Real(r.evaluations), ok ? Real(0) : Real(1)};
+        } catch (const std::domain_error&) {
+            for (auto& x : out) x = std::numeric_limits<Real>::quiet_NaN();
+            totals[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(2)};
+        }
+    }
+}
+
 // Inversion of many distances on many curves: per-curve tables are built once (in parallel),
 // then each query (curve index, s) is answered without allocating.
 template <class Real>
