@@ -62,15 +62,16 @@ std::vector<curve_record<Real>> records_of(const std::string& set) {
     return r;
 }
 
-// The evaluation batch: 2^20 points on the random set (order 0), for the CPU and GPU rows alike.
+// The evaluation batch: 2^20 points on the random set (order 0), for the CPU and GPU rows alike;
+// the in-cache rows use 2^14 (512 KiB of double output, in L2).
 template <class Real>
 struct evaluation_batch {
-    static constexpr std::size_t n = std::size_t(1) << 20;
+    std::size_t n;
     std::vector<curve_record<Real>> curves = records_of<Real>("random");
     std::vector<std::uint32_t> index = std::vector<std::uint32_t>(n);
     std::vector<Real> u = std::vector<Real>(n);
     std::vector<point_record<Real>> out = std::vector<point_record<Real>>(n);
-    evaluation_batch() {
+    explicit evaluation_batch(std::size_t points = std::size_t(1) << 20) : n(points) {
         for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % curves.size()), u[i] = Real(double(i) / double(n));
     }
     void count(benchmark::State& state) const {
@@ -80,8 +81,8 @@ struct evaluation_batch {
 };
 
 template <class Real>
-void evaluate(benchmark::State& state, int threads) {
-    evaluation_batch<Real> b;
+void evaluate(benchmark::State& state, int threads, std::size_t points) {
+    evaluation_batch<Real> b(points);
     for (auto _ : state) {
         batch_evaluate<Real>(b.curves, b.index, b.u, 0, b.out, threads);
         benchmark::DoNotOptimize(b.out.data());
@@ -92,8 +93,7 @@ void evaluate(benchmark::State& state, int threads) {
 
 // The roofline: a streaming write of the same output (2^20 padded points), nothing computed.
 template <class Real>
-void stream_write(benchmark::State& state, int threads) {
-    const std::size_t n = std::size_t(1) << 20;
+void stream_write(benchmark::State& state, int threads, std::size_t n) {
     std::vector<point_record<Real>> out(n);
     const std::ptrdiff_t m = std::ptrdiff_t(n);
     for (auto _ : state) {
@@ -353,11 +353,15 @@ void register_all() {
     using benchmark::RegisterBenchmark;
     for (int t : {1, 2}) {
         const std::string th = "/threads:" + std::to_string(t);
-        RegisterBenchmark(("evaluate/precision:double" + th).c_str(), evaluate<double>, t)->UseRealTime();
-        RegisterBenchmark(("evaluate/precision:float" + th).c_str(), evaluate<float>, t)->UseRealTime();
-        RegisterBenchmark(("stream_write/precision:double" + th).c_str(), stream_write<double>, t)->UseRealTime();
-        RegisterBenchmark(("stream_write/precision:float" + th).c_str(), stream_write<float>, t)->UseRealTime();
+        const std::size_t big = std::size_t(1) << 20;
+        RegisterBenchmark(("evaluate/precision:double" + th).c_str(), evaluate<double>, t, big)->UseRealTime();
+        RegisterBenchmark(("evaluate/precision:float" + th).c_str(), evaluate<float>, t, big)->UseRealTime();
+        RegisterBenchmark(("stream_write/precision:double" + th).c_str(), stream_write<double>, t, big)->UseRealTime();
+        RegisterBenchmark(("stream_write/precision:float" + th).c_str(), stream_write<float>, t, big)->UseRealTime();
     }
+    // In cache (2^14 points): what evaluation costs when memory is not the limit.
+    RegisterBenchmark("evaluate/precision:double/points:16384/threads:1", evaluate<double>, 1, std::size_t(1) << 14)->UseRealTime();
+    RegisterBenchmark("stream_write/precision:double/points:16384/threads:1", stream_write<double>, 1, std::size_t(1) << 14)->UseRealTime();
     for (std::string set : {"random", "hard"}) {
         for (int t : {1, 2}) {
             const std::string tail = "/set:" + set + "/threads:" + std::to_string(t);
