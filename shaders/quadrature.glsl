@@ -353,6 +353,8 @@ quadrature_result segment_arclength(cubic c, REAL a, REAL b, arclength_options o
 }
 
 // batch.hpp's scalar_result status: 0 converged or fixed rule, 1 not met.
+// batch.hpp's batch_status_code: 0 converged or not adaptive, 1 roundoff floor, 3 maximum depth.
 REAL batch_status(quadrature_result r) {
-    return (r.status == STATUS_CONVERGED || r.status == STATUS_NOT_ADAPTIVE) ? REAL(0) : REAL(1);
+    if (r.status == STATUS_CONVERGED || r.status == STATUS_NOT_ADAPTIVE) return REAL(0);
+    return r.status == STATUS_ROUNDOFF ? REAL(1) : REAL(3);
 }

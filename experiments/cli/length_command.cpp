@@ -4,10 +4,10 @@
 //                   [--precision float|double] [--backend cpu|gpu] [--device INDEX|NAME]
 // CSV: curve,method,precision,length,error_estimate,evaluations,status,backend.  On the GPU each
 // segment is measured by the shader twin of the same method (the same bits on lavapipe) and the
-// segments are summed as on the CPU; its status is converged / not_adaptive, or not_converged
-// when a segment missed the tolerance (the GPU reports no finer reason).  Double results carry
-// 17 significant digits, float 9, the 50-digit reference 40 (its error estimate is the
-// difference between its two rules).
+// segments are summed as on the CPU, and the status is the CPU's: that of the last segment that
+// missed the tolerance (roundoff_limited or max_depth), else converged / not_adaptive.  Double
+// results carry 17 significant digits, float 9, the 50-digit reference 40 (its error estimate is
+// the difference between its two rules).
 #include <iostream>
 #include <memory>
 
@@ -38,16 +38,18 @@ void print_length(const named_curve& c, const length_options& o, arclength_optio
         std::vector<scalar_result<Real>> out(records.size());
         device->arclength<Real>(records, per_segment_options(sp, opt), out);
         compensated_sum<Real> t, e;  // in segment order, as spline_arclength
-        bool met = true;
+        Real worst(0);               // as spline_arclength: the last segment that missed
         for (const auto& r : out) {
             t.add(r.value);
             e.add(r.error_estimate);
             evaluations += std::size_t(r.evaluations);
-            met = met && r.status == Real(0);
+            if (r.status != Real(0)) worst = r.status;
         }
         total = t.value();
         error = e.value();
-        status = !met ? "not_converged" : opt.method == arclength_method::gauss ? "converged" : "not_adaptive";
+        status = worst == Real(1)   ? "roundoff_limited"
+                 : worst == Real(3) ? "max_depth"
+                 : opt.method == arclength_method::gauss ? "converged" : "not_adaptive";
     } else {
         const auto t = spline_arclength(sp, opt);
         total = t.total;

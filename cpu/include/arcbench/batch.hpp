@@ -66,9 +66,21 @@ struct alignas(4 * sizeof(Real)) scalar_result {
     Real value;           // the length, or the parameter U
     Real error_estimate;  // the length's error estimate, or the inversion's residual
     Real evaluations;     // integrand evaluations (exact in float up to 2^24)
-    Real status;          // 0 = converged / met tolerance, 1 = not (roundoff, depth, or clamped),
-                          // 2 = invalid input (a NaN or infinite coefficient; value is NaN)
+    Real status;          // 0 = converged / met tolerance; 1 = not met (a length: stopped at the
+                          // roundoff floor; an inversion: missed or clamped); 2 = invalid input
+                          // (a NaN or infinite coefficient, a NaN s; value is NaN); 3 = a length
+                          // that stopped at the maximum depth
 };
+
+// The status code of a length (scalar_result::status) from the quadrature's status, and back.
+inline double batch_status_code(quadrature_status s) {
+    switch (s) {
+        case quadrature_status::converged:
+        case quadrature_status::not_adaptive: return 0;
+        case quadrature_status::roundoff_limited: return 1;
+        default: return 3;  // max_depth
+    }
+}
 static_assert(sizeof(scalar_result<double>) == 32 && sizeof(scalar_result<float>) == 16);
 
 // Batches larger than this are streamed by the callers; 2^16 items of 32 bytes is 2 MiB.
@@ -128,8 +140,7 @@ void batch_arclength(std::span<const curve_record<Real>> curves, const arclength
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         try {
             const auto r = segment_arclength(curves[i].to_cubic(), opt);
-            const bool ok = r.status == quadrature_status::converged || r.status == quadrature_status::not_adaptive;
-            out[i] = {r.value, r.error_estimate, Real(r.evaluations), ok ? Real(0) : Real(1)};
+            out[i] = {r.value, r.error_estimate, Real(r.evaluations), Real(batch_status_code(r.status))};
         } catch (const std::domain_error&) {
             // A NaN or infinite coefficient: no length, flagged (status 2), never a silent NaN.
             out[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(2)};
@@ -156,8 +167,7 @@ void batch_cumulative_lengths(std::span<const curve_record<Real>> curves, int st
         const auto out = table.subspan(std::size_t(i) * row, row);
         try {
             const auto r = cumulative_lengths(curves[i].to_cubic(), opt, out);
-            const bool ok = r.status == quadrature_status::converged || r.status == quadrature_status::not_adaptive;
-            totals[i] = {r.value, r.error_estimate, Real(r.evaluations), ok ? Real(0) : Real(1)};
+            totals[i] = {r.value, r.error_estimate, Real(r.evaluations), Real(batch_status_code(r.status))};
         } catch (const std::domain_error&) {
             for (auto& x : out) x = std::numeric_limits<Real>::quiet_NaN();
             totals[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(2)};
