@@ -34,8 +34,10 @@ const std::vector<cubic<double, 3>>& curve_set(const std::string& name) {
     return name == "hard" ? hard : random;
 }
 
-const std::vector<double>& reference_lengths(const std::string& name) {
-    static std::map<std::string, std::vector<double>> cache;
+// The 50-digit lengths, kept in long double (64-bit significand), so that an error is measured
+// without first rounding the reference to double (which alone is up to half an ulp).
+const std::vector<long double>& reference_lengths(const std::string& name) {
+    static std::map<std::string, std::vector<long double>> cache;
     auto it = cache.find(name);
     if (it != cache.end()) return it->second;
     static bool file_set = false;
@@ -44,8 +46,8 @@ const std::vector<double>& reference_lengths(const std::string& name) {
         set_reference_cache_file(env ? env : "arcbench-reference-cache.txt");
         file_set = true;
     }
-    std::vector<double> v;
-    for (const auto& c : curve_set(name)) v.push_back(double(reference_arclength(c).value));
+    std::vector<long double> v;
+    for (const auto& c : curve_set(name)) v.push_back(static_cast<long double>(reference_arclength(c).value));
     return cache[name] = v;
 }
 
@@ -109,13 +111,14 @@ void stream_write(benchmark::State& state, int threads, std::size_t n) {
 
 void report_error(benchmark::State& state, const std::string& set, const std::vector<scalar_result<double>>& out) {
     const auto& ref = reference_lengths(set);
-    double worst = 0, evals = 0;
+    long double worst = 0;
+    double evals = 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
-        const double r = ref[i % ref.size()];
-        if (r > 0) worst = std::max(worst, std::fabs(out[i].value - r) / r);
+        const long double r = ref[i % ref.size()];
+        if (r > 0) worst = std::max(worst, std::fabs(static_cast<long double>(out[i].value) - r) / r);
         evals += out[i].evaluations;
     }
-    state.counters["max_rel_error"] = worst;
+    state.counters["max_rel_error"] = double(worst);
     state.counters["evaluations_per_item"] = evals / double(out.size());
 }
 

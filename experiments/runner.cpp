@@ -126,11 +126,12 @@ json run_arclength(const configuration& c, const std::vector<spline<double, 3>>&
         m.not_converged += out[k].status != Real(0);
     }
     for (std::size_t i = 0; i < curves.size(); ++i) {
-        const double ref = double(reference_spline_length(curves[i].template cast<Real>().template cast<double>()));
-        const double e = std::fabs(length[i] - ref);
+        // The reference in long double, not rounded to double first (that alone is half an ulp).
+        const long double ref = static_cast<long double>(reference_spline_length(curves[i].template cast<Real>().template cast<double>()));
+        const double e = double(std::fabs(static_cast<long double>(length[i]) - ref));
         m.abs_err.push_back(e);
-        m.rel_err.push_back(ref > 0 ? e / ref : e);
-        m.ulps.push_back(ref > 0 ? e / ref / epsilon_of(c.precision) : 0);
+        m.rel_err.push_back(ref > 0 ? double(e / ref) : e);
+        m.ulps.push_back(ref > 0 ? double(e / ref) / epsilon_of(c.precision) : 0);
     }
     m.items = (long long)curves.size();
     return time_it(body, reps, m.items);

@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
     sets.push_back({"hard", hard});
     std::printf("set,rule_points,tolerance,split_ratio,mean_evaluations,max_rel_error,ns_per_curve\n");
     for (const auto& [name, curves] : sets) {
-        std::vector<double> ref;
-        for (const auto& c : curves) ref.push_back(double(reference_arclength(c).value));
+        std::vector<long double> ref;  // not rounded to double: that alone is up to half an ulp
+        for (const auto& c : curves) ref.push_back(static_cast<long double>(reference_arclength(c).value));
         for (int points : {15, 31, 61})
         for (double tol : {1e-12, 1e-14})
             for (double ratio : {0.0, 0.01, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 1e300}) {
@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
                 o.rule_points = points;
                 o.tol = {tol, 0};
                 o.split_ratio = ratio;
-                double evals = 0, worst = 0;
+                double evals = 0;
+                long double worst = 0;
                 const int reps = 20;
                 const auto t0 = std::chrono::steady_clock::now();
                 for (int r = 0; r < reps; ++r)
@@ -37,12 +38,12 @@ int main(int argc, char** argv) {
                         const auto q = segment_arclength(curves[i], o);
                         if (r == 0) {
                             evals += double(q.evaluations);
-                            if (ref[i] > 0) worst = std::max(worst, std::fabs(q.value - ref[i]) / ref[i]);
+                            if (ref[i] > 0) worst = std::max(worst, std::fabs(static_cast<long double>(q.value) - ref[i]) / ref[i]);
                         }
                     }
                 const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
                                   (reps * double(curves.size()));
-                std::printf("%s,%d,%g,%g,%.1f,%.2e,%.0f\n", name.c_str(), points, tol, ratio, evals / double(curves.size()), worst, ns);
+                std::printf("%s,%d,%g,%g,%.1f,%.2e,%.0f\n", name.c_str(), points, tol, ratio, evals / double(curves.size()), double(worst), ns);
             }
     }
 }

@@ -352,7 +352,6 @@ quadrature_result segment_arclength(cubic c, REAL a, REAL b, arclength_options o
     return r;
 }
 
-// batch.hpp's scalar_result status: 0 converged or fixed rule, 1 not met.
 // batch.hpp's batch_status_code: 0 converged or not adaptive, 1 roundoff floor, 3 maximum depth.
 REAL batch_status(quadrature_result r) {
     if (r.status == STATUS_CONVERGED || r.status == STATUS_NOT_ADAPTIVE) return REAL(0);
