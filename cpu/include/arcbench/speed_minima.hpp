@@ -171,14 +171,17 @@ int speed_minima(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::a
 // ascending; the same as filtering speed_minima's result by that test, but a minimum that cannot
 // pass it is not located to full precision.  Two lower bounds of P = |Q'|^2 on a bracket
 // [lo, hi] with g(lo) < 0 < g(hi) (P' = 2 g) decide that:
-// - P is convex there (g' >= 0 between the turns of g), so it lies above its tangents at lo and
-//   hi, and above their intersection;
-// - where P'' = 2 g' >= 2 m > 0 on the bracket (g' is a quadratic, 6 A u^2 + 3 B u + C, whose
-//   minimum on the bracket is exact to a roundoff allowance), P(y) >= P(x) + 2 g(x) (y - x) +
-//   m (y - x)^2 >= P(x) - g(x)^2 / m for a sample x at either end.
-// |Q''| is affine in u, so its norm is at most max(|Q''(lo)|, |Q''(hi)|).  When the larger bound
-// exceeds twice (ratio (b - a) max|Q''|)^2, with a roundoff allowance, no point of the bracket can
-// pass the test and the search stops.
+// - P is convex there (g' >= 0 between the turns of g), so it lies above its tangents T_lo and
+//   T_hi at lo and hi.  T_lo falls and T_hi rises, so at any t the smaller of the two is at most
+//   their value where they cross, a lower bound of P on the bracket, whatever the rounding of t;
+// - where P'' = 2 g' >= 2 m > 0 on the bracket, P(y) >= P(x) + 2 g(x) (y - x) + m (y - x)^2 >=
+//   P(x) - g(x)^2 / m for a sample x at either end.  g' = 6 A u^2 + 3 B u + C is a quadratic
+//   with A >= 0; m is its least value on the bracket (at the clamped vertex) less a bound on the
+//   rounding of A, B, C and of the evaluation (32 eps times the same sums in absolute values).
+// |Q''| is affine in u, so its norm is at most max(|Q''(lo)|, |Q''(hi)|).  When the larger bound,
+// less its own roundoff allowance (16 eps times the magnitudes it is computed from, using
+// |g| <= |Q'| |Q''| <= (|Q'|^2 + |Q''|^2) / 2), exceeds twice (ratio (b - a) max|Q''|)^2, no
+// point of the bracket can pass the test and the search stops.
 template <class Real, int Dim>
 int speed_splits(const cubic<Real, Dim>& c, const Real& a, const Real& b, const Real& ratio,
                  std::array<Real, 2>& out) {
@@ -187,19 +190,29 @@ int speed_splits(const cubic<Real, Dim>& c, const Real& a, const Real& b, const 
     const Real eps = std::numeric_limits<Real>::epsilon();
     const auto q = c.quartic();
     const Real c2 = Real(6) * q.A, c1 = Real(3) * q.B, c0 = q.C;  // g' = c2 u^2 + c1 u + c0
+    // The same sums in absolute values: what the rounding of c2, c1, c0 is relative to.
+    Real aa(0), ab(0), ac(0), bb(0);
+    for (int i = 0; i < Dim; ++i) {
+        aa += c.p[3][i] * c.p[3][i];
+        ab += abs(c.p[3][i] * c.p[2][i]);
+        ac += abs(c.p[3][i] * c.p[1][i]);
+        bb += c.p[2][i] * c.p[2][i];
+    }
+    const Real m2 = Real(54) * aa, m1 = Real(36) * ab, m0 = Real(6) * ac + Real(4) * bb;
     auto could_split = [&](const detail::speed_sample<Real>& lo, const detail::speed_sample<Real>& hi) {
         const Real d = hi.u - lo.u;
         Real t = (lo.p - hi.p + Real(2) * hi.g * d) / (Real(2) * (hi.g - lo.g));
         t = t < Real(0) ? Real(0) : (t > d ? d : t);
-        Real bound = lo.p + Real(2) * lo.g * t - Real(16) * eps * (lo.p + hi.p + Real(2) * abs(lo.g) * t);
+        const Real t_lo = lo.p + Real(2) * lo.g * t, t_hi = hi.p - Real(2) * hi.g * (d - t);
+        Real bound = (t_lo < t_hi ? t_lo : t_hi) -
+                     Real(16) * eps * (lo.p + hi.p + d * (lo.p + lo.a2 + hi.p + hi.a2));
         // c2 >= 0: the vertex, clamped to the bracket, is where g' is least.
         Real v = c2 > Real(0) ? -c1 / (Real(2) * c2) : (c1 > Real(0) ? lo.u : hi.u);
         v = v < lo.u ? lo.u : (v > hi.u ? hi.u : v);
-        const Real m = (c2 * v + c1) * v + c0 - Real(16) * eps * ((c2 * abs(v) + abs(c1)) * abs(v) + abs(c0));
+        const Real m = (c2 * v + c1) * v + c0 - Real(32) * eps * ((m2 * abs(v) + m1) * abs(v) + m0);
         if (m > Real(0)) {
             for (const auto* s : {&lo, &hi}) {
-                const Real pm = s->p - s->g * s->g / m;
-                const Real b2 = pm - Real(16) * eps * (s->p + s->g * s->g / m);
+                const Real b2 = s->p - s->g * s->g / m - Real(16) * eps * (s->p + s->p * s->a2 / m);
                 if (b2 > bound) bound = b2;
             }
         }
