@@ -65,7 +65,7 @@ std::vector<curve_record<Real>> records_of(const std::string& set) {
 }
 
 // The evaluation batch: 2^20 points on the random set (order 0), for the CPU and GPU rows alike;
-// the in-cache rows use 2^14 (512 KiB of double output, in L2).
+// the in-cache rows use 2^14 (512 KiB of double output instead of 32 MiB).
 template <class Real>
 struct evaluation_batch {
     std::size_t n;
@@ -362,7 +362,7 @@ void register_all() {
         RegisterBenchmark(("stream_write/precision:double" + th).c_str(), stream_write<double>, t, big)->UseRealTime();
         RegisterBenchmark(("stream_write/precision:float" + th).c_str(), stream_write<float>, t, big)->UseRealTime();
     }
-    // In cache (2^14 points): what evaluation costs when memory is not the limit.
+    // 2^14 points (512 KiB of output, a 64th of the rows above): how much of evaluation is memory.
     RegisterBenchmark("evaluate/precision:double/points:16384/threads:1", evaluate<double>, 1, std::size_t(1) << 14)->UseRealTime();
     RegisterBenchmark("stream_write/precision:double/points:16384/threads:1", stream_write<double>, 1, std::size_t(1) << 14)->UseRealTime();
     for (std::string set : {"random", "hard"}) {

@@ -53,7 +53,7 @@ def main(path):
         for t in (1, 2):
             row(f"evaluate, {p}, {t} thread{'s' if t > 1 else ''}, vs the streaming write",
                 f"evaluate/precision:{p}/threads:{t}{rt}", f"stream_write/precision:{p}/threads:{t}{rt}", " of the roofline")
-    row("evaluate, double, 2^14 points (in cache), vs the streaming write of the same",
+    row("evaluate, double, 2^14 points (512 KiB out), vs the streaming write of the same",
         f"evaluate/precision:double/points:16384/threads:1{rt}", f"stream_write/precision:double/points:16384/threads:1{rt}", " of the roofline")
     scaling = [
         ("gauss 1e-12 (30, 61), random", "arclength/method:gauss/tol:1e-12/set:random"),

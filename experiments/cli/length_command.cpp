@@ -47,9 +47,7 @@ void print_length(const named_curve& c, const length_options& o, arclength_optio
         }
         total = t.value();
         error = e.value();
-        status = worst == Real(1)   ? "roundoff_limited"
-                 : worst == Real(3) ? "max_depth"
-                 : opt.method == arclength_method::gauss ? "converged" : "not_adaptive";
+        status = std::string(to_string(quadrature_status_of(double(worst), opt.method == arclength_method::gauss)));
     } else {
         const auto t = spline_arclength(sp, opt);
         total = t.total;

@@ -82,19 +82,15 @@ struct arclength_options {
     Real split_ratio = Real(0.05);
 };
 
-// Throws std::invalid_argument, with the message the method itself would give, for options no
+// Throws std::invalid_argument, by the method's own precondition check, for options no
 // curve can be measured with (an odd or non-positive Simpson n, a non-positive chord count, an
 // odd extrapolated one, an unknown Kronrod pair).  The batch engines call it before their
 // parallel loops, which an exception must not leave.
 template <class Real>
 void check_options(const arclength_options<Real>& opt) {
     using m = arclength_method;
-    if ((opt.method == m::simpson || opt.method == m::simpson_quartic) && (opt.n <= 0 || opt.n % 2 != 0))
-        throw std::invalid_argument("Simpson's rule needs an even, positive number of intervals");
-    if ((opt.method == m::chord || opt.method == m::chord_richardson) && opt.n <= 0)
-        throw std::invalid_argument("a chord sum needs a positive number of chords");
-    if (opt.method == m::chord_richardson && opt.n % 2 != 0)
-        throw std::invalid_argument("the extrapolated chord sum needs an even number of chords");
+    if (opt.method == m::simpson || opt.method == m::simpson_quartic) check_simpson_intervals(opt.n);
+    if (opt.method == m::chord || opt.method == m::chord_richardson) check_chord_count(opt.n, opt.method == m::chord_richardson);
     if (opt.method == m::gauss) with_gauss_kronrod_pair(opt.rule_points, [](auto) {});
 }
 

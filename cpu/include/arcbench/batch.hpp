@@ -72,7 +72,8 @@ struct alignas(4 * sizeof(Real)) scalar_result {
                           // that stopped at the maximum depth
 };
 
-// The status code of a length (scalar_result::status) from the quadrature's status, and back.
+// The status code of a length (scalar_result::status) from the quadrature's status, and back
+// (code 0 is converged for an adaptive method, not_adaptive for a fixed rule).
 inline double batch_status_code(quadrature_status s) {
     switch (s) {
         case quadrature_status::converged:
@@ -80,6 +81,11 @@ inline double batch_status_code(quadrature_status s) {
         case quadrature_status::roundoff_limited: return 1;
         default: return 3;  // max_depth
     }
+}
+inline quadrature_status quadrature_status_of(double code, bool adaptive) {
+    if (code == 1) return quadrature_status::roundoff_limited;
+    if (code == 3) return quadrature_status::max_depth;
+    return adaptive ? quadrature_status::converged : quadrature_status::not_adaptive;
 }
 static_assert(sizeof(scalar_result<double>) == 32 && sizeof(scalar_result<float>) == 16);
 

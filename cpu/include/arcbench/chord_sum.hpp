@@ -19,12 +19,17 @@
 
 namespace arcbench {
 
+// The chord sum's precondition: n positive, and even when extrapolated (std::invalid_argument).
+inline void check_chord_count(int n, bool richardson) {
+    if (n <= 0) throw std::invalid_argument("a chord sum needs a positive number of chords");
+    if (richardson && n % 2 != 0) throw std::invalid_argument("the extrapolated chord sum needs an even number of chords");
+}
+
 template <class Real, int Dim>
 quadrature_result<Real> chord_sum(const cubic<Real, Dim>& c, const Real& a, const Real& b, int n,
                                   bool richardson = false) {
     using std::abs;
-    if (n <= 0) throw std::invalid_argument("a chord sum needs a positive number of chords");
-    if (richardson && n % 2 != 0) throw std::invalid_argument("the extrapolated chord sum needs an even number of chords");
+    check_chord_count(n, richardson);
     const Real h = (b - a) / Real(n);
     compensated_sum<Real> fine, coarse, quarter;
     auto prev = c.position(a);

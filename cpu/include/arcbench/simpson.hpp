@@ -21,11 +21,15 @@
 
 namespace arcbench {
 
-// Precondition: n even and positive (std::invalid_argument otherwise).
+// Simpson's precondition: n even and positive (std::invalid_argument otherwise).
+inline void check_simpson_intervals(int n) {
+    if (n <= 0 || n % 2 != 0) throw std::invalid_argument("Simpson's rule needs an even, positive number of intervals");
+}
+
 template <class Real, class F>
 quadrature_result<Real> simpson(F&& f, const Real& a, const Real& b, int n) {
     using std::abs;
-    if (n <= 0 || n % 2 != 0) throw std::invalid_argument("Simpson's rule needs an even, positive number of intervals");
+    check_simpson_intervals(n);
     const Real h = (b - a) / Real(n);
     const Real ends = f(a) + f(b);
     compensated_sum<Real> odd, even_twice_odd, even_four;  // i odd; i = 2 mod 4; i = 0 mod 4 (interior)

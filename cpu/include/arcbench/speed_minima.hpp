@@ -111,13 +111,12 @@ speed_sample<Real> sample_speed(const cubic<Real, Dim>& c, const Real& u) {
     return {u, dot(v, v), dot(v, acc), dot(acc, acc)};
 }
 
-// The interior minima of |Q'|^2 on (a, b) for which keep(lo, hi) stays true, where lo and hi are
-// the ends of the bracket around the minimum (samples with g(lo) < 0 < g(hi)); a minimum whose
-// bracket keep rejects is dropped without being located further.
+// The interior minima of |Q'|^2 on (a, b) (q: c's speed quartic) for which keep(lo, hi) stays
+// true, where lo and hi are the ends of the bracket around the minimum (samples with g(lo) < 0 <
+// g(hi)); a minimum whose bracket keep rejects is dropped without being located further.
 template <class Real, int Dim, class Keep>
-int speed_minima_where(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::array<Real, 2>& out,
-                       Keep&& keep) {
-    const auto q = c.quartic();
+int speed_minima_where(const cubic<Real, Dim>& c, const speed_quartic<Real>& q, const Real& a, const Real& b,
+                       std::array<Real, 2>& out, Keep&& keep) {
     std::array<Real, 2> turns{};
     const int nt = quadratic_roots_in(Real(12) * q.A, Real(6) * q.B, Real(2) * q.C, a, b, turns);
     std::array<Real, 4> knots{};
@@ -163,7 +162,7 @@ int speed_minima_where(const cubic<Real, Dim>& c, const Real& a, const Real& b, 
 // the count.
 template <class Real, int Dim>
 int speed_minima(const cubic<Real, Dim>& c, const Real& a, const Real& b, std::array<Real, 2>& out) {
-    return detail::speed_minima_where(c, a, b, out, [](const auto&, const auto&) { return true; });
+    return detail::speed_minima_where(c, c.quartic(), a, b, out, [](const auto&, const auto&) { return true; });
 }
 
 // The interior speed minima m of (a, b) at which adaptive Gauss splits:
@@ -220,7 +219,7 @@ int speed_splits(const cubic<Real, Dim>& c, const Real& a, const Real& b, const 
         return !(bound >= Real(2) * (w * w) * a2);  // a NaN keeps searching
     };
     std::array<Real, 2> m{};
-    const int nm = detail::speed_minima_where(c, a, b, m, could_split);
+    const int nm = detail::speed_minima_where(c, q, a, b, m, could_split);
     int n = 0;
     for (int i = 0; i < nm; ++i)
         if (c.speed(m[i]) < ratio * (b - a) * norm(c.acceleration(m[i]))) out[n++] = m[i];
