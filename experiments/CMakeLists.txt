@@ -3,12 +3,21 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# The git revision recorded in every run's metadata.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE ARCBENCH_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ARCBENCH_GIT_REVISION)
-  set(ARCBENCH_GIT_REVISION unknown)
+# Provenance recorded with every result: the git revision and dirty flag, read at every build
+# (not only at configure time), and the compiler and flags of this build tree.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+set(ARCBENCH_FLAGS_TEXT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}} -ffp-contract=off")
+if(ARCBENCH_HAS_MARCH_NATIVE)
+  string(APPEND ARCBENCH_FLAGS_TEXT " -march=native")
 endif()
+string(STRIP "${ARCBENCH_FLAGS_TEXT}" ARCBENCH_FLAGS_TEXT)
+set(provenance_header ${CMAKE_CURRENT_BINARY_DIR}/generated/arcbench_provenance.hpp)
+add_custom_target(arcbench_provenance ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${provenance_header} -DVERSION=${PROJECT_VERSION}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" "-DFLAGS=${ARCBENCH_FLAGS_TEXT}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/provenance.cmake
+  BYPRODUCTS ${provenance_header}
+  COMMENT "Recording the source revision")
 
 add_executable(arcbench
   cli/main.cpp
@@ -23,7 +32,8 @@ add_executable(arcbench
   cli/animate_command.cpp
 )
 target_link_libraries(arcbench PRIVATE arcbench::cpu arcbench::gpu arcbench::reports CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json arcbench_warnings)
-target_compile_definitions(arcbench PRIVATE ARCBENCH_GIT_REVISION="${ARCBENCH_GIT_REVISION}")
+target_include_directories(arcbench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(arcbench arcbench_provenance)
 install(TARGETS arcbench EXPORT arcbenchTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(ARCBENCH_BUILD_BENCHMARKS)

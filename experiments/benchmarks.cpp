@@ -47,7 +47,7 @@ const std::vector<long double>& reference_lengths(const std::string& name) {
         file_set = true;
     }
     std::vector<long double> v;
-    for (const auto& c : curve_set(name)) v.push_back(static_cast<long double>(reference_arclength(c).value));
+    for (const auto& c : curve_set(name)) v.push_back(static_cast<long double>(checked_reference_arclength(c)));
     return cache[name] = v;
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,9 +25,7 @@
 #include "arcbench/input_error.hpp"
 #include "arcbench/reference.hpp"
 
-#ifndef ARCBENCH_GIT_REVISION
-#define ARCBENCH_GIT_REVISION "unknown"
-#endif
+#include "arcbench_provenance.hpp"
 
 namespace arcbench {
 namespace {
@@ -81,6 +80,7 @@ json statistics(std::vector<double> v) {
 
 struct measurement {
     std::vector<double> abs_err, rel_err, ulps;
+    std::vector<double> parameter_err;  // inversion: |U - U_ref|
     double evaluations = 0, iterations = 0;
     long long items = 0, not_converged = 0;
 };
@@ -137,19 +137,49 @@ json run_arclength(const configuration& c, const std::vector<spline<double, 3>>&
     return time_it(body, reps, m.items);
 }
 
-// Reference inverses, cached across configurations of one run: (curve set, curve, query) -> U.
-std::map<std::tuple<std::string, std::size_t, long long>, double>& inverse_cache() {
-    static std::map<std::tuple<std::string, std::size_t, long long>, double> c;
-    return c;
+// Reference inverses U_ref with s_ref(0, U_ref) = s, cached across the configurations of one run
+// by their exact inputs: every coefficient of the spline and the distance, never by a position
+// in a list (so the order in which configurations run, resumed or sharded, cannot change them).
+using inverse_key = std::pair<std::vector<double>, double>;
+const reference_real& reference_inverse_of(const spline<double, 3>& curve, double s) {
+    static std::map<inverse_key, reference_real> cache;
+    inverse_key key;
+    for (const auto& seg : curve.segments)
+        for (const auto& p : seg.p) key.first.insert(key.first.end(), {p[0], p[1], p[2]});
+    key.second = s;
+    auto it = cache.find(key);
+    if (it == cache.end()) it = cache.emplace(std::move(key), reference_spline_inverse(curve, reference_real(s))).first;
+    return it->second;
 }
 
+// The distances every inversion configuration of a curve answers, whatever its method and
+// tolerance: s_j = f_j L_ref, f_j = (j + 1/2) / q, with L_ref the 50-digit length of the curve as
+// the configuration's precision holds it, rounded once to that precision.
+template <class Real>
+std::vector<Real> query_distances(const spline<double, 3>& widened, long long q) {
+    const reference_real L = reference_spline_length(widened);
+    std::vector<Real> out(static_cast<std::size_t>(q));
+    for (long long j = 0; j < q; ++j)
+        out[std::size_t(j)] = Real(static_cast<double>(L * (reference_real(j) + reference_real(0.5)) / reference_real(q)));
+    return out;
+}
+
+// Each answer U to the distance s_j is scored by its true distance error
+//   |s_ref(0, U) - s_j| = |s_ref(U_ref, U)|          (s_ref(0, U_ref) = s_j to 45 digits),
+// a 50-digit integral over the short piece between the answer and the reference inverse; the
+// parameter error |U - U_ref| is kept as its own statistic.  (The first-order |U - U_ref| |Q'|
+// reads 0 at a cusp, where the speed vanishes.)
 template <class Real>
 json run_inversion(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads, measurement& m) {
     inversion_options<Real> o;
     o.method = parse_inversion_method(c.method);
     o.tol = {Real(c.parameter), Real(0)};
     std::vector<arclength_inverse<Real, 3>> inv;
-    for (const auto& s : curves) inv.emplace_back(s.template cast<Real>(), o);
+    std::vector<spline<double, 3>> widened;
+    for (const auto& s : curves) {
+        inv.emplace_back(s.template cast<Real>(), o);
+        widened.push_back(s.template cast<Real>().template cast<double>());
+    }
     const long long q = c.queries;
     std::vector<inversion_result<Real>> out(curves.size() * std::size_t(q));
     // The GPU answers the same queries from the same set-up (gpu_batch::invert); it reports no
@@ -157,11 +187,12 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
     std::vector<const arclength_inverse<Real, 3>*> views;
     std::vector<std::uint32_t> index;
     std::vector<Real> distances;
-    for (std::size_t k = 0; k < out.size(); ++k) {
-        const std::size_t i = k / std::size_t(q);
-        if (k % std::size_t(q) == 0) views.push_back(&inv[i]);
-        index.push_back(std::uint32_t(i));
-        distances.push_back(Real((double(k % std::size_t(q)) + 0.5) / double(q)) * inv[i].length());
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        views.push_back(&inv[i]);
+        for (Real s : query_distances<Real>(widened[i], q)) {
+            index.push_back(std::uint32_t(i));
+            distances.push_back(s);
+        }
     }
     std::vector<scalar_result<Real>> device_out(c.backend == "gpu" ? out.size() : 0);
     auto body = [&] {
@@ -184,20 +215,18 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
     };
     body();
     for (std::size_t i = 0; i < curves.size(); ++i) {
-        const auto widened = curves[i].template cast<Real>().template cast<double>();
-        const reference_real L = reference_spline_length(widened);
+        const reference_real L = reference_spline_length(widened[i]);
         for (long long j = 0; j < q; ++j) {
-            const auto& r = out[i * std::size_t(q) + std::size_t(j)];
-            const auto key = std::make_tuple(c.curve_set + "/" + c.precision, i, j);
-            auto& cache = inverse_cache();
-            auto it = cache.find(key);
-            if (it == cache.end()) it = cache.emplace(key, double(reference_spline_inverse(widened, reference_real(double(r.s))))).first;
-            const double U_ref = it->second;
-            const double speed = norm(widened.evaluate(U_ref, 1).first);
-            const double e = std::fabs(double(r.U) - U_ref) * speed;  // distance error, to first order
+            const std::size_t k = i * std::size_t(q) + std::size_t(j);
+            const auto& r = out[k];
+            const reference_real& U_ref = reference_inverse_of(widened[i], double(distances[k]));
+            const reference_real U(double(r.U));
+            const double e = static_cast<double>(abs(reference_spline_length_between(widened[i], U_ref, U)));
+            const double du = static_cast<double>(abs(U - U_ref));
             m.abs_err.push_back(e);
-            m.rel_err.push_back(L > 0 ? e / double(L) : e);
-            m.ulps.push_back(std::fabs(double(r.U) - U_ref) / (epsilon_of(c.precision) * std::max(1.0, U_ref)));
+            m.rel_err.push_back(L > 0 ? static_cast<double>(e / L) : e);
+            m.ulps.push_back(du / (epsilon_of(c.precision) * std::max(1.0, static_cast<double>(U_ref))));
+            m.parameter_err.push_back(du);
             m.evaluations += double(r.evaluations);
             m.iterations += double(r.iterations);
             m.not_converged += !r.met_tolerance;
@@ -255,6 +284,8 @@ json run_one(const configuration& c, const std::vector<spline<double, 3>>& curve
     else if (c.operation == "inversion") timing = f ? run_inversion<float>(c, curves, reps, threads, m) : run_inversion<double>(c, curves, reps, threads, m);
     else timing = f ? run_evaluation<float>(c, curves, reps, threads, m) : run_evaluation<double>(c, curves, reps, threads, m);
     const double items = double(std::max<long long>(1, m.items));
+    json error{{"absolute", statistics(m.abs_err)}, {"relative", statistics(m.rel_err)}, {"ulps", statistics(m.ulps)}};
+    if (c.operation == "inversion") error["parameter"] = statistics(m.parameter_err);
     return json{{"key", c.key()},
                 {"curve_set", c.curve_set},
                 {"operation", c.operation},
@@ -264,7 +295,7 @@ json run_one(const configuration& c, const std::vector<spline<double, 3>>& curve
                 {"precision", c.precision},
                 {"backend", c.backend},
                 {"items", m.items},
-                {"error", {{"absolute", statistics(m.abs_err)}, {"relative", statistics(m.rel_err)}, {"ulps", statistics(m.ulps)}}},
+                {"error", error},
                 {"work", {{"evaluations_per_item", m.evaluations / items}, {"iterations_per_item", m.iterations / items}}},
                 {"not_converged", m.not_converged},
                 {"throughput", timing}};
@@ -281,6 +312,37 @@ std::string machine_description() {
     char host[256] = "unknown";
     gethostname(host, sizeof host);
     return std::string(host) + ", " + model + ", " + std::to_string(omp_get_num_procs()) + " cores";
+}
+
+std::string utc_now() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return b;
+}
+
+// What produced a result.  The fields that decide whether results are comparable (identity)
+// exclude the date, the machine and the device, which the report shows but which do not change
+// what the code computes.
+json identity() {
+    return json{{"git_revision", ARCBENCH_GIT_REVISION}, {"dirty", ARCBENCH_GIT_DIRTY},   {"version", ARCBENCH_VERSION},
+                {"compiler", ARCBENCH_COMPILER},        {"flags", ARCBENCH_COMPILE_FLAGS}, {"reference", reference_version}};
+}
+
+std::string describe_identity(const json& id) {
+    if (!id.is_object()) return "an unrecorded revision";
+    std::string s = "revision " + id.value("git_revision", std::string("?"));
+    if (id.value("dirty", false)) s += " (with uncommitted changes)";
+    return s + ", " + id.value("compiler", std::string("?")) + ", reference '" + id.value("reference", std::string("?")) + "'";
+}
+
+json identity_of(const json& result) {
+    if (!result.contains("provenance") || !result["provenance"].is_object()) return json();
+    json id = result["provenance"];
+    for (const char* k : {"date", "machine", "device"}) id.erase(k);
+    return id;
 }
 
 // Valid result lines of a results file (a torn last line is dropped).
@@ -318,11 +380,26 @@ void run_experiment(const experiment& ex, const run_options& opt) {
     fs::create_directories(dir, ec);
     if (ec) throw input_error("option --out: cannot create " + dir.string() + ": " + ec.message());
     std::vector<json> done;
+    const json current = identity();
     if (fs::exists(results_file)) {
         if (!opt.resume)
             throw input_error(results_file.string() + ": results already exist; pass --resume to continue them, or another --out");
         done = read_results(results_file);
-        write_results(results_file, done);  // drops a torn last line before appending
+        // Results of another revision, compiler, flags or reference are never mixed with this
+        // one's: refused, or with --rerun-stale moved to results.stale.jsonl and recomputed.
+        std::vector<json> fresh, stale;
+        for (auto& r : done) (identity_of(r) == current ? fresh : stale).push_back(std::move(r));
+        if (!stale.empty()) {
+            if (!opt.rerun_stale)
+                throw input_error(results_file.string() + ": " + std::to_string(stale.size()) + " of its results were computed by " +
+                                  describe_identity(identity_of(stale.front())) + ", not by this program (" +
+                                  describe_identity(current) +
+                                  "); pass --rerun-stale to set them aside in results.stale.jsonl and recompute them, or use another --out");
+            std::ofstream keep(dir / "results.stale.jsonl", std::ios::app);
+            for (const auto& r : stale) keep << r.dump() << '\n';
+        }
+        done = std::move(fresh);
+        write_results(results_file, done);  // drops a torn last line (and stale ones) before appending
     }
     std::set<std::string> finished;
     for (const auto& r : done) finished.insert(r["key"].get<std::string>());
@@ -331,12 +408,16 @@ void run_experiment(const experiment& ex, const run_options& opt) {
     else
         set_reference_cache_file((dir / "reference-cache.txt").string());
 
+    const std::string machine = machine_description(), device = gpu_device_name();
+    json provenance = current;
+    provenance["machine"] = machine;
+    provenance["device"] = device;
     json meta{{"experiment", ex.file},
               {"name", ex.name},
-              {"machine", machine_description()},
-              {"device", gpu_device_name()},
-              {"compiler", std::string("g++ ") + __VERSION__},
-              {"git_revision", ARCBENCH_GIT_REVISION},
+              {"machine", machine},
+              {"device", device},
+              {"date", utc_now()},
+              {"provenance", current},
               {"shard", std::to_string(opt.shard) + "/" + std::to_string(opt.shards)},
               {"threads", batch_threads(opt.threads)}};
     std::ofstream(dir / "run.json") << meta.dump(2) << '\n';
@@ -357,7 +438,9 @@ void run_experiment(const experiment& ex, const run_options& opt) {
     const long crash_after = crash_env ? std::strtol(crash_env, nullptr, 10) : -1;
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < todo.size(); ++i) {
-        const json r = run_one(todo[i], sets.at(todo[i].curve_set), ex.repetitions, opt.threads);
+        json r = run_one(todo[i], sets.at(todo[i].curve_set), ex.repetitions, opt.threads);
+        provenance["date"] = utc_now();
+        r["provenance"] = provenance;
         if (crash_after >= 0 && long(i) == crash_after) {
             const std::string text = r.dump();
             out << text.substr(0, text.size() / 2);
@@ -386,6 +469,10 @@ void merge_results(const std::vector<std::string>& shard_dirs, const std::string
         for (auto& r : read_results(file)) {
             const std::string k = r["key"];
             if (by_key.count(k)) throw input_error(file.string() + ": configuration '" + k + "' is in two shards");
+            if (!by_key.empty() && identity_of(r) != identity_of(by_key.begin()->second))
+                throw input_error(file.string() + ": configuration '" + k + "' was computed by " + describe_identity(identity_of(r)) +
+                                  ", another configuration by " + describe_identity(identity_of(by_key.begin()->second)) +
+                                  "; shards of different programs are not merged");
             by_key.emplace(k, std::move(r));
         }
         if (meta.is_null()) {

@@ -2,7 +2,12 @@
 //
 // DIR/results.jsonl  one line per configuration, appended and flushed as each finishes, so that
 //                    an interrupted run loses at most the configuration in progress;
-// DIR/run.json       the experiment, machine, device, compiler and git revision.
+// DIR/run.json       the experiment, machine, device, date and the program's provenance.
+// Every result carries its provenance: the git revision and whether the tree had uncommitted
+// changes, the version, compiler and flags, the reference version, the date, machine and device.
+// A resumed run refuses results of another program (revision, dirty flag, compiler, flags or
+// reference version differ) unless rerun_stale, which moves them to results.stale.jsonl and
+// recomputes them; merge refuses shards of different programs.
 // With resume, configurations already in results.jsonl are skipped (a torn last line from a
 // killed run is dropped and recomputed), so the final file equals an uninterrupted run's, timing
 // fields aside (each record keeps them in its "throughput" object).
@@ -17,6 +22,7 @@ namespace arcbench {
 struct run_options {
     std::string out = "results";
     bool resume = false;
+    bool rerun_stale = false;  // with resume: recompute results of another program
     int shard = 1, shards = 1;  // run configurations i with i % shards == shard - 1
     int threads = 0;
 };

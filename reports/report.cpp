@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -46,6 +47,7 @@ struct table {
 
     void write(const fs::path& stem, const std::string& caption) const {
         std::ofstream md(stem.string() + ".md"), tex(stem.string() + ".tex"), csv(stem.string() + ".csv");
+        md << caption << "\n\n";
         for (std::size_t i = 0; i < header.size(); ++i) md << "| " << header[i] << ' ';
         md << "|\n";
         for (std::size_t i = 0; i < header.size(); ++i) md << "|---";
@@ -78,6 +80,36 @@ struct table {
         }
     }
 };
+
+// Where the results came from: the distinct revisions, dates, machines and devices of their
+// provenance records, for every table's caption.
+std::string provenance_caption(const std::vector<json>& results) {
+    std::set<std::string> revisions, machines, devices, references;
+    std::string first_date, last_date;
+    for (const auto& r : results) {
+        if (!r.contains("provenance")) {
+            revisions.insert("unrecorded");
+            continue;
+        }
+        const auto& p = r["provenance"];
+        revisions.insert(p.value("git_revision", std::string("?")) + (p.value("dirty", false) ? " (uncommitted changes)" : ""));
+        machines.insert(p.value("machine", std::string("?")));
+        devices.insert(p.value("device", std::string("?")));
+        references.insert(p.value("reference", std::string("?")));
+        const std::string d = p.value("date", std::string());
+        if (!d.empty() && (first_date.empty() || d < first_date)) first_date = d;
+        if (d > last_date) last_date = d;
+    }
+    auto join = [](const std::set<std::string>& v) {
+        std::string o;
+        for (const auto& x : v) o += (o.empty() ? "" : "; ") + x;
+        return o;
+    };
+    std::string s = "Source: revision " + join(revisions);
+    if (!first_date.empty()) s += ", " + (first_date == last_date ? first_date : first_date + " to " + last_date);
+    s += "; machine " + join(machines) + "; device " + join(devices) + "; reference " + join(references) + ".";
+    return s;
+}
 
 double ns_per_item(const json& r) {
     const double ips = r["throughput"]["items_per_second"].get<double>();
@@ -120,19 +152,24 @@ void write_report(const std::string& dir_name) {
     fs::create_directories(out / "data");
 
     table errors{{"curve set", "operation", "method", "parameter", "precision", "backend", "max rel. error", "median rel. error",
-                  "p99 rel. error", "max ulps", "evaluations/item"}, {}};
+                  "p99 rel. error", "max ulps", "max |U - U_ref|", "not converged", "evaluations/item"}, {}};
     table speed{{"curve set", "operation", "method", "parameter", "precision", "backend", "items/s (median)", "min", "max"}, {}};
     for (const auto& r : results) {
         const auto& rel = r["error"]["relative"];
         errors.rows.push_back({r["curve_set"], r["operation"], r["method"], parameter(r), r["precision"], r["backend"], sci(rel["max"]),
                                sci(rel["median"]), sci(rel["p99"]), fixed3(r["error"]["ulps"]["max"].get<double>()),
+                               r["error"].contains("parameter") ? sci(r["error"]["parameter"]["max"]) : std::string("-"),
+                               std::to_string(r.value("not_converged", 0LL)),
                                fixed3(r["work"]["evaluations_per_item"].get<double>())});
         const auto& t = r["throughput"];
         speed.rows.push_back({r["curve_set"], r["operation"], r["method"], parameter(r), r["precision"], r["backend"],
                               sci(t["items_per_second"]), sci(t["min"]), sci(t["max"])});
     }
-    errors.write(out / "error_by_method", "Relative error against the 50-digit reference");
-    speed.write(out / "throughput", "Throughput in items per second");
+    const std::string source = provenance_caption(results);
+    errors.write(out / "error_by_method",
+                 "Relative error against the 50-digit reference (inversion: the true distance error |s_ref(U) - s| / L, "
+                 "and the parameter error |U - U_ref| in its own column). " + source);
+    speed.write(out / "throughput", "Throughput in items per second. " + source);
 
     // Cost at equal accuracy.
     table cost{{"curve set", "operation", "method", "precision", "backend", "1e-6: evals/item", "1e-6: ns/item", "1e-9: evals/item",
@@ -153,7 +190,7 @@ void write_report(const std::string& dir_name) {
         }
         cost.rows.push_back(row);
     }
-    cost.write(out / "cost_at_accuracy", "Cheapest configuration reaching each accuracy");
+    cost.write(out / "cost_at_accuracy", "Cheapest configuration reaching each accuracy. " + source);
 
     // Plots: convergence and Pareto per curve set (arclength, every method and precision).
     std::map<std::string, std::map<std::string, std::vector<const json*>>> series;  // set -> method/precision -> points

@@ -44,7 +44,16 @@ foreach(case report resume shards)
   set_tests_properties(experiment_test.${case} PROPERTIES TIMEOUT 600
     ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache-experiments.txt)
 endforeach()
+add_test(NAME experiment_test.inversion
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_test.sh $<TARGET_FILE:arcbench> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/inversion.toml inversion)
+set_tests_properties(experiment_test.inversion PROPERTIES TIMEOUT 600
+  ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache-experiments.txt)
 add_subdirectory(fuzz)
+
+# Usage errors of every subcommand: exit 2 naming the option; --version; the help.
+add_test(NAME cli_test.usage_errors_name_the_option
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_test.sh $<TARGET_FILE:arcbench> ${PROJECT_SOURCE_DIR}/experiments/curves/examples.json
+          ${PROJECT_SOURCE_DIR}/experiments/curves/ease_path.kinetic.json)
 
 # The GPU backend through the program: eval, length and invert --backend gpu equal the CPU.
 add_test(NAME gpu_test.cli_equals_cpu

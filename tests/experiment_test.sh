@@ -4,6 +4,9 @@
 #   report   the run produces every table and plot, with the expected columns
 #   resume   a run killed in the middle of writing a result, resumed, equals an uninterrupted run
 #   shards   two shards merged equal the unsharded run
+#   inversion (with inversion.toml) every configuration's max error is within its tolerance; a
+#            run killed inside the inversion block and resumed, and three shards merged, equal
+#            the uninterrupted run
 # Results are compared without their "throughput" objects (timings differ from run to run).
 set -euo pipefail
 bin=$1 experiment=$2 case=$3
@@ -16,7 +19,7 @@ if ! "$bin" devices >/dev/null 2>&1; then
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-strip() { sed -E 's/"throughput":\{[^}]*\}//' "$1"; }
+strip() { sed -E -e 's/"throughput":\{[^}]*\}//' -e 's/"date":"[^"]*"//' "$1"; }
 fail() { echo "FAIL: $*"; exit 1; }
 
 "$bin" run "$experiment" --out "$work/full" >/dev/null
@@ -26,11 +29,11 @@ case "$case" in
     for t in error_by_method throughput cost_at_accuracy; do
       for ext in md tex csv; do [ -s "$r/$t.$ext" ] || fail "missing $r/$t.$ext"; done
     done
-    head -1 "$r/error_by_method.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,max rel. error,median rel. error,p99 rel. error,max ulps,evaluations/item' || fail "error_by_method columns: $(head -1 "$r/error_by_method.csv")"
+    head -1 "$r/error_by_method.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,max rel. error,median rel. error,p99 rel. error,max ulps,max |U - U_ref|,not converged,evaluations/item' || fail "error_by_method columns: $(head -1 "$r/error_by_method.csv")"
     # The GPU rows (lavapipe here) have the same errors as the CPU rows of the same configuration:
     # the GPU computes the same bits.  Columns 1-5 name the configuration, 6 is the backend.
     if grep -q ',gpu,' "$r/error_by_method.csv"; then
-      awk -F, 'NR > 1 { key = $1 FS $2 FS $3 FS $4 FS $5; rest = $7 FS $8 FS $9 FS $10 FS $11;
+      awk -F, 'NR > 1 { key = $1 FS $2 FS $3 FS $4 FS $5; rest = $7 FS $8 FS $9 FS $10 FS $11 FS $12 FS $13;
                         if ($6 == "gpu") gpu[key] = rest; else cpu[key] = rest }
                END { for (k in gpu) if (gpu[k] != cpu[k]) { print "differs: " k; bad = 1 } exit bad }' "$r/error_by_method.csv" \
         || fail "gpu and cpu errors differ"
@@ -69,6 +72,30 @@ case "$case" in
     "$bin" merge --out "$work/merged" "$work/s1" "$work/s2" >/dev/null
     diff <(strip "$work/full/results.jsonl") <(strip "$work/merged/results.jsonl") >/dev/null || fail "merged shards differ"
     [ -s "$work/merged/report/error_by_method.md" ] || fail "merge did not report"
+    ;;
+  inversion)
+    # Every double configuration meets its tolerance on the true distance error |s_ref(U) - s| / L.
+    python3 - "$work/full/results.jsonl" <<'PY' || fail "an inversion configuration misses its tolerance"
+import json, sys
+bad = 0
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    err, tol = r["error"]["relative"]["max"], r["parameter"]
+    print(f'{r["key"]}: max rel. error {err:.3g}, tolerance {tol:g}, not converged {r["not_converged"]}')
+    if not err <= tol or r["not_converged"] != 0:
+        bad = 1
+sys.exit(bad)
+PY
+    set +e
+    ARCBENCH_CRASH_AFTER=4 "$bin" run "$experiment" --out "$work/killed" --no-report >/dev/null 2>&1
+    rc=$?
+    set -e
+    [ "$rc" -eq 137 ] || fail "the injected crash did not happen (rc $rc)"
+    "$bin" run "$experiment" --out "$work/killed" --resume >/dev/null
+    diff <(strip "$work/full/results.jsonl") <(strip "$work/killed/results.jsonl") >/dev/null || fail "resumed results differ"
+    for k in 1 2 3; do "$bin" run "$experiment" --out "$work/s$k" --shard $k/3 --no-report >/dev/null; done
+    "$bin" merge --out "$work/merged" "$work/s1" "$work/s2" "$work/s3" >/dev/null
+    diff <(strip "$work/full/results.jsonl") <(strip "$work/merged/results.jsonl") >/dev/null || fail "merged shards differ"
     ;;
 esac
 echo "ok: $case"

@@ -7,7 +7,7 @@ packages=(
   libboost-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
   libvulkan-dev mesa-vulkan-drivers glslang-tools spirv-tools vulkan-validationlayers vulkan-tools
-  gnuplot-nox
+  gnuplot-nox python3
 )
 missing=()
 for p in "${packages[@]}"; do

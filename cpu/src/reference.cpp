@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -135,6 +138,12 @@ reference_real tanh_sinh_length(const cubic<reference_real, 3>& c, const pieces&
     return total;
 }
 
+double agreement(const reference_real& gauss_kronrod, const reference_real& tanh_sinh) {
+    const reference_real diff = abs(gauss_kronrod - tanh_sinh);
+    if (diff == 0 || gauss_kronrod == 0) return 50;
+    return std::min(50.0, static_cast<double>(-log10(diff / abs(gauss_kronrod))));
+}
+
 std::string hex(double x) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%a", x);
@@ -152,19 +161,46 @@ reference_length compute(const cubic<double, 3>& c, double a, double b) {
     r.gauss_kronrod_value = gauss_kronrod_length(cr, p, &r.evaluations);
     r.tanh_sinh_value = tanh_sinh_length(cr, p, &r.evaluations);
     r.value = r.gauss_kronrod_value;
-    const reference_real diff = abs(r.gauss_kronrod_value - r.tanh_sinh_value);
-    if (diff == 0 || r.value == 0)
-        r.agreement_digits = 50;
-    else
-        r.agreement_digits = std::min(50.0, static_cast<double>(-log10(diff / abs(r.value))));
+    r.agreement_digits = agreement(r.gauss_kronrod_value, r.tanh_sinh_value);
     return r;
+}
+
+// FNV-1a (64 bits) of a line's text: detects a line altered after it was written.
+std::uint64_t checksum(const std::string& text) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (unsigned char ch : text) {
+        h ^= ch;
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+std::string entry_text(const key_type& k, const reference_length& r) {
+    std::ostringstream out;
+    for (double x : k) out << hex(x) << ' ';
+    out << to_string(r.value, 50) << ' ' << to_string(r.gauss_kronrod_value, 50) << ' ' << to_string(r.tanh_sinh_value, 50) << ' '
+        << r.agreement_digits << ' ' << r.evaluations;
+    return out.str();
+}
+
+const std::string& cache_header() {
+    static const std::string h = std::string("# ") + reference_version;
+    return h;
+}
+
+std::string describe(const cubic<double, 3>& c, double a, double b) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "the cubic with coefficients";
+    for (const auto& p : c.p) os << " (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+    os << " on [" << a << ", " << b << "]";
+    return os.str();
 }
 
 void append_to_file(const std::string& file, const key_type& k, const reference_length& r) {
     std::ofstream out(file, std::ios::app);
-    for (double x : k) out << hex(x) << ' ';
-    out << to_string(r.value, 50) << ' ' << to_string(r.gauss_kronrod_value, 50) << ' '
-        << to_string(r.tanh_sinh_value, 50) << ' ' << r.agreement_digits << ' ' << r.evaluations << '\n';
+    const std::string text = entry_text(k, r);
+    out << text << ' ' << std::hex << checksum(text) << '\n';
 }
 
 }  // namespace
@@ -180,32 +216,58 @@ void set_reference_cache_file(const std::string& path) {
     auto& c = cache();
     std::lock_guard lock(c.mutex);
     c.file = path;
+    c.entries.clear();
     std::ifstream in(path);
     std::string line;
+    if (!std::getline(in, line) || line != cache_header()) {
+        // Absent, empty, or of another reference version: set an old file aside, start anew.
+        in.close();
+        std::error_code ec;
+        if (std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0)
+            std::filesystem::rename(path, path + ".stale", ec);
+        std::ofstream(path, std::ios::trunc) << cache_header() << '\n';
+        return;
+    }
+    std::map<key_type, std::string> seen;  // the text of each key's valid entry
+    std::set<key_type> conflicting;
     while (std::getline(in, line)) {
         std::istringstream is(line);
         key_type k{};
         std::string tok;
         bool ok = true;
         for (auto& x : k) {
-            if (!(is >> tok)) {
-                ok = false;
-                break;
-            }
-            x = std::strtod(tok.c_str(), nullptr);
+            char* end_ = nullptr;
+            if (!(is >> tok)) { ok = false; break; }
+            x = std::strtod(tok.c_str(), &end_);
+            ok = ok && end_ == tok.c_str() + tok.size() && std::isfinite(x);
         }
-        std::string v, g, t;
+        std::string v, g, t, sum;
         double digits = 0;
         std::size_t evaluations = 0;
-        if (!ok || !(is >> v >> g >> t >> digits >> evaluations)) continue;  // a torn last line from a killed run
+        if (!ok || !(is >> v >> g >> t >> digits >> evaluations >> sum)) continue;  // torn or corrupt
         reference_length r;
-        r.value = reference_real(v);
-        r.gauss_kronrod_value = reference_real(g);
-        r.tanh_sinh_value = reference_real(t);
+        try {
+            r.value = reference_real(v);
+            r.gauss_kronrod_value = reference_real(g);
+            r.tanh_sinh_value = reference_real(t);
+        } catch (const std::exception&) {
+            continue;
+        }
         r.agreement_digits = digits;
         r.evaluations = evaluations;
-        c.entries.emplace(k, r);
+        const std::string text = entry_text(k, r);
+        std::ostringstream expected;
+        expected << std::hex << checksum(text);
+        const bool valid = sum == expected.str() && text == line.substr(0, text.size()) && r.value == r.gauss_kronrod_value &&
+                           boost::multiprecision::isfinite(r.value) && r.value >= 0 &&
+                           std::fabs(agreement(r.gauss_kronrod_value, r.tanh_sinh_value) - digits) < 1e-3 &&
+                           digits >= minimum_agreement_digits;
+        if (!valid) continue;
+        auto [it, fresh] = seen.emplace(k, text);
+        if (!fresh && it->second != text) conflicting.insert(k);
+        if (fresh) c.entries.emplace(k, r);
     }
+    for (const auto& k : conflicting) c.entries.erase(k);
 }
 
 reference_length reference_arclength(const cubic<double, 3>& c, double a, double b) {
@@ -223,6 +285,29 @@ reference_length reference_arclength(const cubic<double, 3>& c, double a, double
     return r;
 }
 
+reference_real checked_reference_arclength(const cubic<double, 3>& c, double a, double b) {
+    const reference_length r = reference_arclength(c, a, b);
+    if (!(r.agreement_digits >= minimum_agreement_digits))
+        throw reference_error("the 50-digit reference of " + describe(c, a, b) + " is not trustworthy: its two rules agree to " +
+                              std::to_string(r.agreement_digits) + " digits, fewer than " +
+                              std::to_string(int(minimum_agreement_digits)));
+    return r.value;
+}
+
+reference_real checked_reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b) {
+    if (c.is_point() || !(b > a)) return 0;
+    const auto cr = c.cast<reference_real>();
+    const auto p = split_at_minima(cr, a, b);
+    std::size_t evaluations = 0;
+    const reference_real gk = gauss_kronrod_length(cr, p, &evaluations), ts = tanh_sinh_length(cr, p, &evaluations);
+    const double digits = agreement(gk, ts);
+    if (!(digits >= minimum_agreement_digits))
+        throw reference_error("the 50-digit reference of " + describe(c, static_cast<double>(a), static_cast<double>(b)) +
+                              " is not trustworthy: its two rules agree to " + std::to_string(digits) + " digits, fewer than " +
+                              std::to_string(int(minimum_agreement_digits)));
+    return gk;
+}
+
 reference_real reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b) {
     if (c.is_point() || !(b > a)) return 0;
     const auto cr = c.cast<reference_real>();
@@ -231,8 +316,26 @@ reference_real reference_arclength_between(const cubic<double, 3>& c, const refe
 
 reference_real reference_spline_length(const spline<double, 3>& s) {
     reference_real total = 0;
-    for (const auto& seg : s.segments) total += reference_arclength(seg).value;
+    for (const auto& seg : s.segments) total += checked_reference_arclength(seg);
     return total;
+}
+
+reference_real reference_spline_length_between(const spline<double, 3>& s, const reference_real& U0, const reference_real& U1) {
+    if (U1 < U0) return -reference_spline_length_between(s, U1, U0);
+    const std::size_t n = s.size();
+    if (n == 0) return 0;
+    // Segment i covers [i, i + 1]; U = n belongs to the last one.
+    auto segment_of = [&](const reference_real& U) {
+        const reference_real f = floor(U);
+        std::size_t i = f <= 0 ? 0 : static_cast<std::size_t>(f);
+        return std::min(i, n - 1);
+    };
+    const std::size_t i0 = segment_of(U0), i1 = segment_of(U1);
+    const reference_real u0 = U0 - reference_real(i0), u1 = U1 - reference_real(i1);
+    if (i0 == i1) return checked_reference_arclength_between(s.segments[i0], u0, u1);
+    reference_real total = checked_reference_arclength_between(s.segments[i0], u0, 1);
+    for (std::size_t i = i0 + 1; i < i1; ++i) total += checked_reference_arclength(s.segments[i]);
+    return total + checked_reference_arclength_between(s.segments[i1], 0, u1);
 }
 
 reference_real reference_inverse(const cubic<double, 3>& c, const reference_real& target) {

@@ -26,7 +26,7 @@ void run_animate(const animate_options& o, bool by_dt) {
     if (!(o.tol > 0 && std::isfinite(o.tol))) throw input_error("option --tol: must be a positive number");
     inversion_options<double> opt;
     try {
-        opt.method = parse_inversion_method(o.inversion);
+        opt.method = parse_option("--inversion", [&] { return parse_inversion_method(o.inversion); });
     } catch (const std::invalid_argument& e) {
         throw input_error(std::string("option --inversion: ") + e.what());
     }

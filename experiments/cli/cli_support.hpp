@@ -40,6 +40,17 @@ inline std::vector<double> parse_number_list(const std::string& text, const std:
     return out;
 }
 
+// The value of an option as parsed by the library (a method name, say): the library's
+// std::invalid_argument becomes an input_error naming the option, exit code 2.
+template <class Parse>
+auto parse_option(const std::string& option, Parse&& parse) {
+    try {
+        return parse();
+    } catch (const std::invalid_argument& e) {
+        throw input_error("option " + option + ": " + e.what());
+    }
+}
+
 // The curves a command runs on: the one named by --curve, or all of the file's.
 inline std::vector<const named_curve*> select_curves(const curve_set& set, const std::string& name) {
     std::vector<const named_curve*> out;

@@ -96,7 +96,7 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
     const bool reference = o.method == "reference";
     inversion_options<double> opt;
     try {
-        if (!reference) opt.method = parse_inversion_method(o.method);
+        if (!reference) opt.method = parse_option("--method", [&] { return parse_inversion_method(o.method); });
     } catch (const std::invalid_argument& e) {
         throw input_error(std::string("option --method: ") + e.what());
     }

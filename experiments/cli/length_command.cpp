@@ -62,7 +62,7 @@ void print_length(const named_curve& c, const length_options& o, arclength_optio
 void run_length(const length_options& o, bool tol_given, bool abs_given) {
     const bool reference = o.method == "reference";
     arclength_options<double> opt;
-    if (!reference) opt.method = parse_arclength_method(o.method);
+    if (!reference) opt.method = parse_option("--method", [&] { return parse_arclength_method(o.method); });
     const bool fixed_rule = !reference && opt.method != arclength_method::gauss;
     if (fixed_rule && (opt.method == arclength_method::simpson || opt.method == arclength_method::simpson_quartic ||
                        opt.method == arclength_method::chord_richardson) && o.n % 2 != 0)

@@ -11,9 +11,15 @@
 //
 // Results are cached per (coefficients, a, b), in memory and, when a cache file is set, on disk
 // (one line per result, coefficients as hexadecimal floats), so no run computes the same
-// reference twice.  The functions are thread-safe.
+// reference twice.  The file starts with reference_version; a file of another version is set
+// aside and started anew.  Each line carries both rules' values, their agreement and a checksum
+// of the line, and is re-validated when loaded: a line that fails to parse, whose checksum or
+// recomputed agreement does not match, whose agreement is below minimum_agreement_digits, or
+// whose key appears again with other values, is dropped and recomputed when next needed.
+// The functions are thread-safe.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
@@ -24,6 +30,19 @@
 namespace arcbench {
 
 using reference_real = boost::multiprecision::cpp_bin_float_50;
+
+// The reference algorithm and its settings; results of another version are never reused.
+inline constexpr const char* reference_version =
+    "arcbench-reference 2: cpp_bin_float_50; split at the speed minima; adaptive gauss_kronrod<61> "
+    "(own driver, depth 60) and tanh_sinh, both to 1e-45; agreement >= 40 digits";
+
+// The two rules must agree to this many digits for a reference to score anything.
+inline constexpr double minimum_agreement_digits = 40;
+
+// A reference whose two rules disagree: nothing is scored against it.
+struct reference_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 struct reference_length {
     reference_real value;
@@ -36,11 +55,27 @@ struct reference_length {
 // Length of c between a and b, 0 <= a <= b <= 1, both given in double.  Cached.
 reference_length reference_arclength(const cubic<double, 3>& c, double a = 0, double b = 1);
 
-// Length between parameters given in 50 digits (not cached; used by the inverse).
+// The value of reference_arclength(c, a, b), after checking that its two rules agree to
+// minimum_agreement_digits; throws reference_error (naming the curve and the agreement) if not.
+reference_real checked_reference_arclength(const cubic<double, 3>& c, double a = 0, double b = 1);
+
+// Length between parameters given in 50 digits, by the Gauss-Kronrod rule alone (not cached;
+// the inverse's Newton iteration calls it).
 reference_real reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b);
 
-// Total length of a spline, the sum of its cached segment references.
+// The same by both rules, checked like checked_reference_arclength (the short pieces that score
+// inversion answers).
+reference_real checked_reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b);
+
+// Total length of a spline, the sum of its cached, checked segment references.
 reference_real reference_spline_length(const spline<double, 3>& s);
+
+// s(U1) - s(U0) between global parameters 0 <= U0, U1 <= n given in 50 digits (negative when
+// U1 < U0): the partial segments by reference_arclength_between, whole ones from the cache.  The
+// true distance error of an inversion answer U for the distance s_j is
+// |reference_spline_length_between(s, U_ref, U)| with U_ref = reference_spline_inverse(s, s_j).
+// Every piece is checked (checked_reference_arclength_between).
+reference_real reference_spline_length_between(const spline<double, 3>& s, const reference_real& U0, const reference_real& U1);
 
 // The parameter u in [0, 1] of segment c with s(0, u) = target, 0 <= target <= L, to about 45
 // digits (Boost.Math's bracketed Newton-Raphson on the reference arclength).
@@ -50,7 +85,8 @@ reference_real reference_inverse(const cubic<double, 3>& c, const reference_real
 // then reference_inverse on the segment).
 reference_real reference_spline_inverse(const spline<double, 3>& s, const reference_real& target);
 
-// Enables the on-disk cache: loads `path` if it exists and appends new results to it.
+// Enables the on-disk cache: forgets what is in memory, loads the valid entries of `path` if it
+// exists (see the file comment) and appends new results to it.
 void set_reference_cache_file(const std::string& path);
 
 // Formats a reference value with `digits` significant digits.
