@@ -17,6 +17,7 @@ arcbench_test(inversion_test)
 arcbench_test(kinetic_test)
 arcbench_test(batch_test)
 arcbench_test(extremes_test)
+arcbench_test(reference_test)
 arcbench_test(gpu_test)
 target_link_libraries(gpu_test PRIVATE arcbench::gpu)
 

@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <vector>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,6 +20,7 @@
 #include <boost/math/tools/roots.hpp>
 
 #include "arcbench/speed_minima.hpp"
+#include "arcbench/speed_singularities.hpp"
 
 namespace arcbench {
 namespace {
@@ -55,18 +57,38 @@ key_type make_key(const cubic<double, 3>& c, double a, double b) {
 }
 
 struct pieces {
-    std::array<reference_real, 4> knots;
+    std::array<reference_real, 8> knots;
     int count = 0;  // number of pieces; knots[0..count]
 };
 
+// Split points: the speed minima (in 50 digits), and the real parts of the speed's complex
+// singularities (speed_singularities.hpp, found from the double curve) that lie within a tenth of
+// the interval's width of the real axis.  A singularity that close to the inside of a piece
+// defeats tanh-sinh, whose nodes cluster at the ends only (seen on a hairpin with legs 1e-8
+// apart, whose speed minimum the minima search misses); at an end of a piece it is harmless.
 pieces split_at_minima(const cubic<reference_real, 3>& c, const reference_real& a, const reference_real& b) {
     std::array<reference_real, 2> m;
     const int n = speed_minima(c, a, b, m);
+    std::vector<reference_real> inside(m.begin(), m.begin() + n);
+    double d1[3], d2[3], d3[3];
+    for (int d = 0; d < 3; ++d) {
+        d1[d] = static_cast<double>(c.p[1][d]);
+        d2[d] = 2 * static_cast<double>(c.p[2][d]);
+        d3[d] = 3 * static_cast<double>(c.p[3][d]);
+    }
+    const speed_singularities<double> s = find_speed_singularities<double, 3>(d1, d2, d3);
+    const double width = static_cast<double>(b - a);
+    for (int k = 0; k < 4; ++k) {
+        if (s.radius[k] < 0 || !(std::fabs(s.im[k]) < 0.1 * width) || s.im[k] < 0) continue;
+        const reference_real x(s.re[k]);
+        if (x > a && x < b) inside.push_back(x);
+    }
+    std::sort(inside.begin(), inside.end());
     pieces p;
     p.knots[0] = a;
-    for (int i = 0; i < n; ++i) p.knots[i + 1] = m[i];
-    p.knots[n + 1] = b;
-    p.count = n + 1;
+    for (const auto& x : inside)
+        if (x > p.knots[p.count] && p.count + 2 < int(p.knots.size())) p.knots[++p.count] = x;
+    p.knots[++p.count] = b;
     return p;
 }
 

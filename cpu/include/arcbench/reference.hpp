@@ -3,7 +3,8 @@
 //
 // Method: the double-precision curve is converted exactly to cpp_bin_float_50 (50 decimal
 // digits; Boost.Multiprecision), [a, b] is split at the minima of |Q'|^2 (speed_minima.hpp, in
-// 50 digits), and each piece is integrated twice, by two independent rules from Boost.Math:
+// 50 digits) and at the real parts of the speed's singularities near the real axis
+// (speed_singularities.hpp), and each piece is integrated twice, by two independent rules from Boost.Math:
 // adaptive Gauss-Kronrod with 61 points and tanh-sinh (Takahasi and Mori, "Double exponential
 // formulas for numerical integration", Publ. RIMS 9 (1974) 721-741), both asked for 1e-45.  The
 // result records how many digits the two agree to; reference_test requires at least 40 on every
@@ -33,7 +34,7 @@ using reference_real = boost::multiprecision::cpp_bin_float_50;
 
 // The reference algorithm and its settings; results of another version are never reused.
 inline constexpr const char* reference_version =
-    "arcbench-reference 2: cpp_bin_float_50; split at the speed minima; adaptive gauss_kronrod<61> "
+    "arcbench-reference 2: cpp_bin_float_50; split at the speed minima and near-real singularities; adaptive gauss_kronrod<61> "
     "(own driver, depth 60) and tanh_sinh, both to 1e-45; agreement >= 40 digits";
 
 // The two rules must agree to this many digits for a reference to score anything.

@@ -1,0 +1,105 @@
+// reference_test: the 50-digit reference's own guarantees: its two rules agree where a speed
+// singularity sits next to the real axis, its cache refuses entries it cannot trust, and the
+// speed's singularities it splits at are certified.
+#include <gtest/gtest.h>
+
+#include <complex>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "arcbench/speed_singularities.hpp"
+#include "test_support.hpp"
+
+namespace arcbench {
+namespace {
+
+// Hairpins: two antiparallel legs `gap` apart; the speed's minimum, about 1.5 gap at the turn,
+// sits next to a conjugate pair of zeros of |Q'|^2 at distance about gap / 4 from the axis.
+cubic<double, 3> hairpin(double gap) { return bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0}); }
+
+// The two rules agree to 40 digits on hairpins down to legs 1e-8 apart (tanh-sinh alone
+// disagreed there when the singularity sat inside a piece).
+TEST(reference_test, rules_agree_on_hairpins) {
+    for (double gap : {1e-2, 1e-4, 1e-6, 1e-8}) {
+        const auto r = reference_arclength(hairpin(gap));
+        EXPECT_GE(r.agreement_digits, minimum_agreement_digits) << "gap " << gap;
+        EXPECT_NO_THROW(checked_reference_arclength(hairpin(gap)));
+    }
+}
+
+// Every certified disk of find_speed_singularities contains a zero computed independently in
+// closed form (50 digits), for a planar curve and for a twisted one (the quartic path).
+TEST(reference_test, speed_singularities_contain_the_zeros) {
+    using C = std::complex<long double>;
+    struct example {
+        double d1[3], d2[3], d3[3];
+        std::vector<C> zeros;
+    };
+    const long double s20 = std::sqrt(20.0L);
+    std::vector<C> twisted;  // 9 u^4 + 4 u^2 + 1 = 0: u^2 = (-4 +- i sqrt 20) / 18
+    for (int sign : {1, -1}) {
+        const C u2 = C(-4.0L, sign * s20) / 18.0L;
+        twisted.push_back(std::sqrt(u2));
+        twisted.push_back(-std::sqrt(u2));
+    }
+    const std::vector<example> cases = {
+        {{1, 0, 0}, {0, 2, 0}, {0, 0, 0}, {C(0, 0.5L), C(0, -0.5L)}},  // (u, u^2): P = 1 + 4 u^2
+        {{1, 0, 0}, {0, 2, 0}, {0, 0, 3}, twisted},                    // (u, u^2, u^3)
+    };
+    for (const auto& ex : cases) {
+        const auto s = find_speed_singularities<double, 3>(ex.d1, ex.d2, ex.d3);
+        int disks = 0;
+        for (int k = 0; k < 4; ++k) {
+            if (s.radius[k] < 0) continue;
+            ++disks;
+            EXPECT_LT(s.radius[k], 1e-12);
+            bool holds = false;
+            for (const C& z : ex.zeros) holds = holds || std::abs(C(s.re[k], s.im[k]) - z) <= s.radius[k] + 1e-18L;
+            EXPECT_TRUE(holds) << "disk " << s.re[k] << " + " << s.im[k] << " i, radius " << s.radius[k];
+        }
+        EXPECT_EQ(disks, int(ex.zeros.size()));
+    }
+}
+
+// The cache file: another version's file is set aside; an entry whose text was altered, one
+// whose key appears twice with different values, and a torn line are all recomputed, never used.
+TEST(reference_test, cache_entries_are_validated_when_loaded) {
+    const std::string file = ::testing::TempDir() + "arcbench-reference-cache-test.txt";
+    std::remove(file.c_str());
+    const cubic<double, 3> c = bezier({0, 0, 0}, {1, 2, 0}, {3, 2, 0}, {4, 0, 1});
+    set_reference_cache_file(file);
+    const reference_real truth = reference_arclength(c).value;
+    std::string header, entry;
+    {
+        std::ifstream in(file);
+        std::getline(in, header);
+        std::getline(in, entry);
+    }
+    ASSERT_EQ(header, std::string("# ") + reference_version);
+    ASSERT_FALSE(entry.empty());
+    // Alter one digit of the stored value (the first value token is the 15th).
+    std::string altered = entry;
+    std::size_t pos = 0;
+    for (int t = 0; t < 14; ++t) pos = altered.find(' ', pos) + 1;
+    altered[pos + 3] = altered[pos + 3] == '1' ? '2' : '1';
+    for (const auto& body : {std::string(altered), entry + "\n" + altered, std::string(entry.substr(0, entry.size() / 2))}) {
+        std::ofstream(file, std::ios::trunc) << header << '\n' << body << '\n';
+        set_reference_cache_file(file);
+        // (A value read back from its 50 decimal digits may differ from the computed one in the
+        // last bit of the 50-digit type: 1e-45 relative is far below any altered digit.)
+        EXPECT_LE(abs(reference_arclength(c).value - truth), reference_real("1e-45") * truth) << body;
+    }
+    // Another version's cache: set aside, started anew.
+    std::ofstream(file, std::ios::trunc) << "# some other reference\n" << altered << '\n';
+    set_reference_cache_file(file);
+    EXPECT_LE(abs(reference_arclength(c).value - truth), reference_real("1e-45") * truth);
+    std::ifstream in(file);
+    std::getline(in, header);
+    EXPECT_EQ(header, std::string("# ") + reference_version);
+    std::remove(file.c_str());
+    std::remove((file + ".stale").c_str());
+}
+
+}  // namespace
+}  // namespace arcbench
