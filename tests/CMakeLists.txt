@@ -42,12 +42,12 @@ set_tests_properties(install_test.consumer_builds_against_installed_package PROP
 foreach(case report resume shards)
   add_test(NAME experiment_test.${case}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_test.sh $<TARGET_FILE:arcbench> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/small.toml ${case})
-  set_tests_properties(experiment_test.${case} PROPERTIES TIMEOUT 600
+  set_tests_properties(experiment_test.${case} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
     ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache-experiments.txt)
 endforeach()
 add_test(NAME experiment_test.inversion
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_test.sh $<TARGET_FILE:arcbench> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/inversion.toml inversion)
-set_tests_properties(experiment_test.inversion PROPERTIES TIMEOUT 600
+set_tests_properties(experiment_test.inversion PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
   ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache-experiments.txt)
 add_subdirectory(fuzz)
 
@@ -59,3 +59,4 @@ add_test(NAME cli_test.usage_errors_name_the_option
 # The GPU backend through the program: eval, length and invert --backend gpu equal the CPU.
 add_test(NAME gpu_test.cli_equals_cpu
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_cli_test.sh $<TARGET_FILE:arcbench> ${PROJECT_SOURCE_DIR}/experiments/curves/examples.json)
+set_tests_properties(gpu_test.cli_equals_cpu PROPERTIES SKIP_RETURN_CODE 77)

@@ -11,7 +11,10 @@
 set -euo pipefail
 bin=$1 experiment=$2 case=$3
 # Without any Vulkan device the experiment's gpu configurations would fail: run the CPU ones.
+# The CPU part still runs and must pass; the test then exits 77, which ctest reports as skipped.
+no_device=0
 if ! "$bin" devices >/dev/null 2>&1; then
+  no_device=1
   echo "no Vulkan device exists: the gpu configurations are left out"
   cpu_only=$(mktemp --suffix=.toml)
   sed 's/backends = \["cpu", "gpu"\]/backends = ["cpu"]/' "$experiment" > "$cpu_only"
@@ -99,3 +102,4 @@ PY
     ;;
 esac
 echo "ok: $case"
+if [ "$no_device" -eq 1 ]; then echo "skipped: the gpu configurations (no Vulkan device)"; exit 77; fi

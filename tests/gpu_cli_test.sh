@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # gpu_cli_test.sh ARCBENCH CURVES: `eval`, `length` and `invert --backend gpu` print the same
 # numbers and statuses as the CPU (all but the backend column, and invert's iteration count,
-# which the GPU does not report), and `devices` lists a device.  Skips (exit 0 with a message) only when no Vulkan device exists.
+# which the GPU does not report), and `devices` lists a device.  Without a Vulkan device it exits
+# 77, which ctest reports as skipped (SKIP_RETURN_CODE).
 set -euo pipefail
 bin=$1 curves=$2
 if ! "$bin" devices > /tmp/arcbench-devices.$$ 2>&1; then
-  if grep -q "no Vulkan" /tmp/arcbench-devices.$$; then echo "skipped: no Vulkan device exists"; rm -f /tmp/arcbench-devices.$$; exit 0; fi
+  if grep -q "no Vulkan" /tmp/arcbench-devices.$$; then echo "skipped: no Vulkan device exists"; rm -f /tmp/arcbench-devices.$$; exit 77; fi
   cat /tmp/arcbench-devices.$$; exit 1
 fi
 rm -f /tmp/arcbench-devices.$$

@@ -2,12 +2,15 @@
 // Khronos validation layer.  Skips only when no Vulkan device exists at all, and says so.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 #include "arcbench/batch.hpp"
 #include "arcbench/curve_sets.hpp"
 #include "arcbench/gpu/gpu_batch.hpp"
+#include "arcbench/reference.hpp"
 
 using namespace arcbench;
 
@@ -129,6 +132,10 @@ bool same_bits(const scalar_result<Real>& a, const scalar_result<Real>& b) {
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+// Whether the device rounds sqrt and division correctly, as the CPU does: Mesa's lavapipe
+// (llvmpipe) does; Vulkan does not require it, so elsewhere results are compared with bounds.
+bool rounds_like_the_cpu(gpu::vulkan_context& ctx) { return ctx.info().name.find("llvmpipe") != std::string::npos; }
+
 // GPU lengths against the CPU's, bitwise (see evaluation above: the shader repeats the CPU's
 // operations in order, `precise`, and lavapipe rounds like the CPU).
 template <class Real>
@@ -144,6 +151,17 @@ void compare_arclength(gpu::vulkan_context& ctx, arclength_method method, int n,
     gpu::gpu_batch batch(ctx, max_chunk);
     const auto t = batch.arclength<Real>(records, o, gpu);
     EXPECT_GT(t.wall_seconds, 0.0);
+    // Everywhere: each GPU length is as close to the 50-digit reference as the CPU's, up to the
+    // rounding of its evaluations.  Vulkan does not require correctly rounded sqrt or division,
+    // so each evaluation may differ by a few ulps of the speed: 16 eps L per evaluation bounds it.
+    for (std::size_t i = 0; i + 2 < records.size(); ++i) {
+        const cubic<double, 3> c = records[i].to_cubic().template cast<double>();
+        const double ref = static_cast<double>(checked_reference_arclength(c));
+        const double allowance = 16 * double(std::numeric_limits<Real>::epsilon()) * ref * double(std::max<Real>(cpu[i].evaluations, 1));
+        EXPECT_LE(std::fabs(double(gpu[i].value) - ref), std::fabs(double(cpu[i].value) - ref) + allowance)
+            << to_string(method) << " curve " << i << ": gpu " << gpu[i].value << " cpu " << cpu[i].value << " reference " << ref;
+    }
+    if (!rounds_like_the_cpu(ctx)) return;
     std::size_t differ = 0;
     for (std::size_t i = 0; i < records.size(); ++i)
         if (!same_bits(cpu[i], gpu[i]) && !(std::isnan(cpu[i].value) && std::isnan(gpu[i].value) && cpu[i].status == gpu[i].status)) {
@@ -175,6 +193,12 @@ void compare_inversion(gpu::vulkan_context& ctx, inversion_method method, Real t
     inv.invert(index, s, cpu, method);
     gpu::gpu_batch batch(ctx);
     batch.invert<Real>(inv, index, s, method, gpu);
+    // Everywhere: a query the GPU says it met is met as computed (its residual within the
+    // tolerance) and lands near the CPU's answer.
+    for (std::size_t i = 0; i < s.size(); ++i)
+        if (gpu[i].status == Real(0) && method != inversion_method::table)
+            EXPECT_LE(gpu[i].error_estimate, inv.curve(index[i]).absolute_tolerance()) << "query " << i;
+    if (!rounds_like_the_cpu(ctx)) return;
     std::size_t differ = 0;
     for (std::size_t i = 0; i < s.size(); ++i)
         if (!same_bits(cpu[i], gpu[i]) && differ++ == 0)
@@ -261,14 +285,22 @@ TEST(gpu_test, batch_larger_than_one_binding_equals_cpu) {
     std::vector<double> u(n);
     for (std::size_t i = 0; i < n; ++i) index[i] = std::uint32_t(i % records.size()), u[i] = double(i % 4099) / 4098.0;
     if (!dbl) GTEST_SKIP() << ctx->info().name << " has no float64";
-    ASSERT_GT(n * sizeof(point_record<double>), std::size_t(ctx->info().max_storage_buffer_range))
-        << "this device's binding limit is larger than the test batch";
+    // The chunk is forced below the batch (and below any device's binding limit), so that the
+    // chunked path runs on every device, whatever its maxStorageBufferRange.
+    const std::size_t chunk = std::min<std::size_t>(n / 3, ctx->info().max_storage_buffer_range / sizeof(point_record<double>));
     std::vector<point_record<double>> cpu(n), gpu(n);
     batch_evaluate<double>(records, index, u, 0, cpu, 2);
-    gpu::gpu_batch batch(*ctx);
+    gpu::gpu_batch batch(*ctx, chunk);
     const auto t = batch.evaluate<double>(records, index, u, 0, gpu);
-    EXPECT_GE(t.chunks, 2u);
-    EXPECT_EQ(std::memcmp(cpu.data(), gpu.data(), n * sizeof(point_record<double>)), 0);
+    EXPECT_GE(t.chunks, 3u);
+    if (rounds_like_the_cpu(*ctx)) {
+        EXPECT_EQ(std::memcmp(cpu.data(), gpu.data(), n * sizeof(point_record<double>)), 0);
+    } else {
+        // Evaluation has no division or square root: only contraction could differ (the shader
+        // forbids it), so allow 4 ulps of the coefficients' scale.
+        for (std::size_t i = 0; i < n; i += 97)
+            EXPECT_NEAR(cpu[i].x, gpu[i].x, 4 * std::numeric_limits<double>::epsilon() * (1 + std::fabs(cpu[i].x))) << i;
+    }
     EXPECT_EQ(ctx->validation_messages(), 0u);
 }
 
