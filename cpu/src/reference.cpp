@@ -322,7 +322,11 @@ reference_real checked_reference_arclength_between(const cubic<double, 3>& c, co
     const auto p = split_at_minima(cr, a, b);
     std::size_t evaluations = 0;
     const reference_real gk = gauss_kronrod_length(cr, p, &evaluations), ts = tanh_sinh_length(cr, p, &evaluations);
-    const double digits = agreement(gk, ts);
+    // Agreement relative to the whole segment's length, the scale every error scored with these
+    // pieces is divided by: on a piece of width 1e-14 the rules' 1e-50 absolute rounding is a
+    // few digits of the piece itself, but still 50 digits of the length.
+    const reference_real whole = checked_reference_arclength(c);
+    const double digits = whole > abs(gk) ? agreement(whole + gk, whole + ts) : agreement(gk, ts);
     if (!(digits >= minimum_agreement_digits))
         throw reference_error("the 50-digit reference of " + describe(c, static_cast<double>(a), static_cast<double>(b)) +
                               " is not trustworthy: its two rules agree to " + std::to_string(digits) + " digits, fewer than " +
@@ -354,10 +358,12 @@ reference_real reference_spline_length_between(const spline<double, 3>& s, const
     };
     const std::size_t i0 = segment_of(U0), i1 = segment_of(U1);
     const reference_real u0 = U0 - reference_real(i0), u1 = U1 - reference_real(i1);
-    if (i0 == i1) return checked_reference_arclength_between(s.segments[i0], u0, u1);
-    reference_real total = checked_reference_arclength_between(s.segments[i0], u0, 1);
+    // The partial pieces by the Gauss-Kronrod rule alone (tanh-sinh on every short piece made
+    // the scoring of an inversion experiment minutes long); whole segments are checked.
+    if (i0 == i1) return reference_arclength_between(s.segments[i0], u0, u1);
+    reference_real total = reference_arclength_between(s.segments[i0], u0, 1);
     for (std::size_t i = i0 + 1; i < i1; ++i) total += checked_reference_arclength(s.segments[i]);
-    return total + checked_reference_arclength_between(s.segments[i1], 0, u1);
+    return total + reference_arclength_between(s.segments[i1], 0, u1);
 }
 
 reference_real reference_inverse(const cubic<double, 3>& c, const reference_real& target) {

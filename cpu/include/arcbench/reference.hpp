@@ -64,8 +64,9 @@ reference_real checked_reference_arclength(const cubic<double, 3>& c, double a =
 // the inverse's Newton iteration calls it).
 reference_real reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b);
 
-// The same by both rules, checked like checked_reference_arclength (the short pieces that score
-// inversion answers).
+// The same by both rules, checked like checked_reference_arclength but with the agreement
+// measured relative to the whole segment's length (the short pieces that score inversion
+// answers, whose errors are reported relative to that length).
 reference_real checked_reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b);
 
 // Total length of a spline, the sum of its cached, checked segment references.
@@ -75,7 +76,7 @@ reference_real reference_spline_length(const spline<double, 3>& s);
 // U1 < U0): the partial segments by reference_arclength_between, whole ones from the cache.  The
 // true distance error of an inversion answer U for the distance s_j is
 // |reference_spline_length_between(s, U_ref, U)| with U_ref = reference_spline_inverse(s, s_j).
-// Every piece is checked (checked_reference_arclength_between).
+// Whole segments are checked; the partial pieces use the Gauss-Kronrod rule alone.
 reference_real reference_spline_length_between(const spline<double, 3>& s, const reference_real& U0, const reference_real& U1);
 
 // The parameter u in [0, 1] of segment c with s(0, u) = target, 0 <= target <= L, to about 45
