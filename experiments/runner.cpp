@@ -156,8 +156,7 @@ const reference_real& reference_inverse_of(const spline<double, 3>& curve, doubl
 // tolerance: s_j = f_j L_ref, f_j = (j + 1/2) / q, with L_ref the 50-digit length of the curve as
 // the configuration's precision holds it, rounded once to that precision.
 template <class Real>
-std::vector<Real> query_distances(const spline<double, 3>& widened, long long q) {
-    const reference_real L = reference_spline_length(widened);
+std::vector<Real> query_distances(const reference_real& L, long long q) {
     std::vector<Real> out(static_cast<std::size_t>(q));
     for (long long j = 0; j < q; ++j)
         out[std::size_t(j)] = Real(static_cast<double>(L * (reference_real(j) + reference_real(0.5)) / reference_real(q)));
@@ -176,9 +175,11 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
     o.tol = {Real(c.parameter), Real(0)};
     std::vector<arclength_inverse<Real, 3>> inv;
     std::vector<spline<double, 3>> widened;
+    std::vector<reference_real> lengths;  // L_ref of each curve as this precision holds it
     for (const auto& s : curves) {
         inv.emplace_back(s.template cast<Real>(), o);
         widened.push_back(s.template cast<Real>().template cast<double>());
+        lengths.push_back(reference_spline_length(widened.back()));
     }
     const long long q = c.queries;
     std::vector<inversion_result<Real>> out(curves.size() * std::size_t(q));
@@ -189,7 +190,7 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
     std::vector<Real> distances;
     for (std::size_t i = 0; i < curves.size(); ++i) {
         views.push_back(&inv[i]);
-        for (Real s : query_distances<Real>(widened[i], q)) {
+        for (Real s : query_distances<Real>(lengths[i], q)) {
             index.push_back(std::uint32_t(i));
             distances.push_back(s);
         }
@@ -215,7 +216,7 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
     };
     body();
     for (std::size_t i = 0; i < curves.size(); ++i) {
-        const reference_real L = reference_spline_length(widened[i]);
+        const reference_real& L = lengths[i];
         for (long long j = 0; j < q; ++j) {
             const std::size_t k = i * std::size_t(q) + std::size_t(j);
             const auto& r = out[k];

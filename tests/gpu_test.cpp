@@ -194,10 +194,12 @@ void compare_inversion(gpu::vulkan_context& ctx, inversion_method method, Real t
     gpu::gpu_batch batch(ctx);
     batch.invert<Real>(inv, index, s, method, gpu);
     // Everywhere: a query the GPU says it met is met as computed (its residual within the
-    // tolerance) and lands near the CPU's answer.
-    for (std::size_t i = 0; i < s.size(); ++i)
-        if (gpu[i].status == Real(0) && method != inversion_method::table)
+    // tolerance).
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (gpu[i].status == Real(0) && method != inversion_method::table) {
             EXPECT_LE(gpu[i].error_estimate, inv.curve(index[i]).absolute_tolerance()) << "query " << i;
+        }
+    }
     if (!rounds_like_the_cpu(ctx)) return;
     std::size_t differ = 0;
     for (std::size_t i = 0; i < s.size(); ++i)

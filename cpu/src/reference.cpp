@@ -81,7 +81,15 @@ pieces split_at_minima(const cubic<reference_real, 3>& c, const reference_real& 
     for (int k = 0; k < 4; ++k) {
         if (s.radius[k] < 0 || !(std::fabs(s.im[k]) < 0.1 * width) || s.im[k] < 0) continue;
         const reference_real x(s.re[k]);
-        if (x > a && x < b) inside.push_back(x);
+        // A minimum already next to the singularity (within a few times its distance from the
+        // axis, plus the uncertainty of the double zero) is the better split point: a second
+        // knot a rounding error away would leave a piece ending near, not at, the singularity,
+        // which costs tanh-sinh deep levels (measured: 15 s instead of 4 ms on the hard set's
+        // collinear backtrack, timing reference_arclength over hard_curves()).
+        const reference_real near_enough(4 * s.im[k] + s.radius[k] + 64 * std::numeric_limits<double>::epsilon());
+        bool has_minimum = false;
+        for (int i = 0; i < n; ++i) has_minimum = has_minimum || abs(m[i] - x) <= near_enough;
+        if (!has_minimum && x > a && x < b) inside.push_back(x);
     }
     std::sort(inside.begin(), inside.end());
     pieces p;
@@ -316,24 +324,6 @@ reference_real checked_reference_arclength(const cubic<double, 3>& c, double a, 
     return r.value;
 }
 
-reference_real checked_reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b) {
-    if (c.is_point() || !(b > a)) return 0;
-    const auto cr = c.cast<reference_real>();
-    const auto p = split_at_minima(cr, a, b);
-    std::size_t evaluations = 0;
-    const reference_real gk = gauss_kronrod_length(cr, p, &evaluations), ts = tanh_sinh_length(cr, p, &evaluations);
-    // Agreement relative to the whole segment's length, the scale every error scored with these
-    // pieces is divided by: on a piece of width 1e-14 the rules' 1e-50 absolute rounding is a
-    // few digits of the piece itself, but still 50 digits of the length.
-    const reference_real whole = checked_reference_arclength(c);
-    const double digits = whole > abs(gk) ? agreement(whole + gk, whole + ts) : agreement(gk, ts);
-    if (!(digits >= minimum_agreement_digits))
-        throw reference_error("the 50-digit reference of " + describe(c, static_cast<double>(a), static_cast<double>(b)) +
-                              " is not trustworthy: its two rules agree to " + std::to_string(digits) + " digits, fewer than " +
-                              std::to_string(int(minimum_agreement_digits)));
-    return gk;
-}
-
 reference_real reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b) {
     if (c.is_point() || !(b > a)) return 0;
     const auto cr = c.cast<reference_real>();
@@ -358,8 +348,9 @@ reference_real reference_spline_length_between(const spline<double, 3>& s, const
     };
     const std::size_t i0 = segment_of(U0), i1 = segment_of(U1);
     const reference_real u0 = U0 - reference_real(i0), u1 = U1 - reference_real(i1);
-    // The partial pieces by the Gauss-Kronrod rule alone (tanh-sinh on every short piece made
-    // the scoring of an inversion experiment minutes long); whole segments are checked.
+    // The partial pieces by the Gauss-Kronrod rule alone: tanh-sinh on every short piece as well
+    // kept tests/experiments/inversion.toml running for over 5 minutes instead of 13 s; whole
+    // segments are checked.
     if (i0 == i1) return reference_arclength_between(s.segments[i0], u0, u1);
     reference_real total = reference_arclength_between(s.segments[i0], u0, 1);
     for (std::size_t i = i0 + 1; i < i1; ++i) total += checked_reference_arclength(s.segments[i]);

@@ -64,11 +64,6 @@ reference_real checked_reference_arclength(const cubic<double, 3>& c, double a =
 // the inverse's Newton iteration calls it).
 reference_real reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b);
 
-// The same by both rules, checked like checked_reference_arclength but with the agreement
-// measured relative to the whole segment's length (the short pieces that score inversion
-// answers, whose errors are reported relative to that length).
-reference_real checked_reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b);
-
 // Total length of a spline, the sum of its cached, checked segment references.
 reference_real reference_spline_length(const spline<double, 3>& s);
 

@@ -215,7 +215,8 @@ speed_singularities<Real> find_speed_singularities_in(const Real (&d1)[Dim], con
 // The certified disks holding every zero of P(u) = |Q'(u)|^2 for the derivative coefficients
 // d1, d2, d3 of a cubic (see the file comment).  No disks for a constant speed.  For float and
 // double the zeros are found in long double (whose coefficients hold float and double ones
-// exactly), which keeps the radii of near-double zeros small, and each disk is then rounded
+// exactly), so that Smith's radii carry long double's rounding rather than the working
+// precision's (they grow with it, and most for near-double zeros), and each disk is then rounded
 // outwards: the centre to the nearest Real, the radius grown by that rounding and rounded up.
 template <class Real, int Dim>
 speed_singularities<Real> find_speed_singularities(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim]) {
