@@ -6,20 +6,20 @@
 // (boost/math/quadrature/gauss_kronrod.hpp and gauss.hpp, after Kronrod 1965 and QUADPACK's
 // qk15 .. qk61), so the rule is available in every precision Boost supports.
 //
-// Error estimate of one interval (QUADPACK, Piessens, de Doncker-Kapenga, Ueberhuber and Kahaner,
-// "QUADPACK: A Subroutine Package for Automatic Integration", Springer 1983, routine qk15):
-//   e      = |K - G| h,
-//   resasc = h sum_k w_k |f_k - K/2|     (an L1 measure of the variation of f),
-//   e      = resasc min(1, (200 e / resasc)^(3/2)),
-// which models the true error of K, far below |K - G| for smooth f (K is exact to degree 22, G
-// to degree 13).  Then the roundoff floor: the computed K carries a relative error of a few ulps
-// of resabs = h sum_k w_k |f_k| (each speed evaluation is a dot product and a square root, a
-// couple of ulps; the 15-term weighted sum adds at most 15 ulps and typically about 4), so an
-// estimate below
-//   floor = roundoff_floor_ulps * eps * resabs,   roundoff_floor_ulps = 8,
-// is meaningless: the estimate is raised to it.  (QUADPACK uses 50 eps, which would make 1e-14
-// relative unreachable in double; with 8, arclength_test finds no estimate below the true error
-// on its hard-curve set, 56 cases from 1e-6 to 1e-14.  Smaller multiples have not been studied.)
+// Error of one interval.  For the speed of a cubic (speed_function), a bound, not an estimate:
+//   error = truncation + floor,
+//   truncation = the a-priori bound of speed_error_bound.hpp for K, whose weights are positive
+//                (checked when the tables are built) and which integrates polynomials of degree
+//                3m + 1 exactly (Kronrod 1965; 3m + 2 for odd m, so 3m + 1 is safe);
+//   floor      = the bound on the rounding of the computed K (speed_rounding_bound, same file),
+//                which includes the rounding of each speed evaluation.
+// So an accepted interval's error is proven, to within the rounding of the bound's own
+// arithmetic (relative, a few ulps of the bound), and the sum of the intervals' errors bounds the
+// error of the result: the status converged means the tolerance is met.
+// For any other integrand (no truncation_bound), QUADPACK's estimate (Piessens, de
+// Doncker-Kapenga, Ueberhuber and Kahaner, "QUADPACK", Springer 1983, routine qk15):
+//   e = resasc min(1, (200 |K - G| h / resasc)^(3/2)),  resasc = h sum_k w_k |f_k - K/2|,
+// raised to the floor 8 eps resabs; an estimate, not a bound.
 //
 // Adaptivity.  Depth-first bisection with a fixed-size stack (so that the same algorithm runs in
 // a shader) and an error budget: the absolute tolerance T = max(abs, rel |L0|), with L0 the
@@ -82,6 +82,8 @@ struct gauss_kronrod_pair {
                 r.kronrod_weight[j] = r.kronrod_weight[half_count - 1 + j] = wk[j];
                 r.gauss_weight[j] = r.gauss_weight[half_count - 1 + j] = g[j];
             }
+            for (int j = 0; j < half_count; ++j)
+                if (!(r.kronrod_weight[j] > Real(0))) throw std::logic_error("a Kronrod weight is not positive: the error bound needs positive weights");
             return r;
         }();
         return rule;
@@ -105,16 +107,21 @@ decltype(auto) with_gauss_kronrod_pair(int points, F&& f) {
 }
 
 // See the file comment; the constants are part of the method's definition.
-inline constexpr int roundoff_floor_ulps = 8;
+inline constexpr int roundoff_floor_ulps = 8;  // the QUADPACK estimate's floor (generic integrands)
 inline constexpr int quadpack_scale = 200;
 inline constexpr int default_max_depth = 30;
 inline constexpr int gauss_kronrod_stack_size = 64;
+// At most this many subdivisions per call: where nothing can be certified (a singularity on the
+// interval itself, say) bisection would otherwise visit up to 2^max_depth intervals; past the
+// cap, intervals are accepted with their bounds and the result says max_depth.  A mesh graded
+// toward k singular points to depth 30 takes about 60 k subdivisions.
+inline constexpr int gauss_kronrod_max_subdivisions = 1000;
 
 // No default member initializers: the fixed-size stack of these is not zeroed on every call.
 template <class Real>
 struct gauss_kronrod_interval {
     Real a, b;
-    Real value, error, floor;
+    Real value, error, floor, truncation;  // error = truncation + floor (bound) or max of them
     int depth;
 };
 
@@ -220,8 +227,6 @@ gauss_kronrod_interval<Real> gauss_kronrod_rule(F& f, const Real& a, const Real&
     lane_sums<Real, L> sums = lane_reduce<Real, L>(rule, fv, N);
     const Real kronrod = sums.kronrod, gauss = sums.gauss;
     Real resabs = sums.resabs;
-    const Real mean = kronrod / Real(2);
-    Real resasc = lane_resasc<Real, L>(rule, fv, N, mean);
 
     const Real width = abs(half);
     gauss_kronrod_interval<Real> r;
@@ -230,14 +235,22 @@ gauss_kronrod_interval<Real> gauss_kronrod_rule(F& f, const Real& a, const Real&
     r.b = b;
     r.value = kronrod * half;
     resabs *= width;
-    resasc *= width;
-    Real err = abs((kronrod - gauss) * half);
-    if (resasc != Real(0) && err != Real(0)) {
-        const Real t = Real(quadpack_scale) * err / resasc;
-        err = t < Real(1) ? resasc * t * sqrt(t) : resasc;
+    if constexpr (requires { f.template truncation_bound<1>(a, b); }) {
+        constexpr int degree = 3 * pair_rule::gauss_count + 1;
+        r.truncation = f.template truncation_bound<degree>(a, b);
+        r.floor = f.rounding_bound(a, b, resabs);
+        r.error = r.truncation + r.floor;
+    } else {
+        const Real resasc = lane_resasc<Real, L>(rule, fv, N, kronrod / Real(2)) * width;
+        Real err = abs((kronrod - gauss) * half);
+        if (resasc != Real(0) && err != Real(0)) {
+            const Real t = Real(quadpack_scale) * err / resasc;
+            err = t < Real(1) ? resasc * t * sqrt(t) : resasc;
+        }
+        r.floor = Real(roundoff_floor_ulps) * std::numeric_limits<Real>::epsilon() * resabs;
+        r.truncation = err;
+        r.error = err > r.floor ? err : r.floor;
     }
-    r.floor = Real(roundoff_floor_ulps) * std::numeric_limits<Real>::epsilon() * resabs;
-    r.error = err > r.floor ? err : r.floor;
     return r;
 }
 
@@ -276,8 +289,12 @@ quadrature_result<Real> adaptive_gauss_kronrod(F&& f, const Real& a, const Real&
         const Real width = iv.b - iv.a;
         const Real allowance = unvisited > Real(0) ? budget * (width / unvisited) : budget;
         const Real mid = (iv.a + iv.b) / Real(2);
-        const bool at_floor = iv.error <= iv.floor;
-        const bool too_deep = iv.depth >= max_depth || !(mid > iv.a && mid < iv.b);
+        const bool at_floor = iv.truncation <= iv.floor;
+        const bool too_deep = iv.depth >= max_depth || result.subdivisions >= std::size_t(gauss_kronrod_max_subdivisions) ||
+                              !(mid > iv.a && mid < iv.b);
+#ifdef ARCBENCH_TRACE_GK
+        std::fprintf(stderr, "[%.17g, %.17g] depth %d value %g trunc %g floor %g allow %g\n", double(iv.a), double(iv.b), iv.depth, double(iv.value), double(iv.truncation), double(iv.floor), double(allowance));
+#endif
         if (iv.error <= allowance || at_floor || too_deep) {
             if (iv.error > allowance) (at_floor ? hit_floor : hit_depth) = true;
             sum.add(iv.value);

@@ -16,6 +16,8 @@
 // more accurate but would make those comparisons depend on the compiler's whims.
 #pragma once
 
+#include "arcbench/speed_error_bound.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -129,9 +131,31 @@ struct cubic {
 template <class Real, int Dim>
 struct speed_function {
     Real d1[Dim], d2[Dim], d3[Dim];
+    // The zeros of |Q'|^2, for the a-priori error bound (speed_error_bound.hpp).
+    speed_zeros<Real> zeros;
+    // |d1|, |d2|, |d3| (Euclidean), for the rounding bound.
+    Real norms[3];
 
     explicit speed_function(const cubic<Real, Dim>& c) {
+        using std::sqrt;
         for (int i = 0; i < Dim; ++i) d1[i] = c.p[1][i], d2[i] = Real(2) * c.p[2][i], d3[i] = Real(3) * c.p[3][i];
+        zeros = find_speed_zeros<Real, Dim>(d1, d2, d3);
+        Real n1(0), n2(0), n3(0);
+        for (int i = 0; i < Dim; ++i) n1 += d1[i] * d1[i], n2 += d2[i] * d2[i], n3 += d3[i] * d3[i];
+        norms[0] = sqrt(n1), norms[1] = sqrt(n2), norms[2] = sqrt(n3);
+    }
+
+    // A proven bound on the error of a positive-weight rule exact to degree Degree on [a, b]
+    // (speed_error_bound.hpp).
+    template <int Degree>
+    Real truncation_bound(const Real& a, const Real& b) const {
+        static constexpr Real cap = rho_cap<Real>(Degree);
+        return speed_error_bound<Real, Dim>(d1, d2, d3, zeros, a, b, Degree, cap);
+    }
+
+    // A bound on the rounding error of the computed rule on [a, b] (speed_error_bound.hpp).
+    Real rounding_bound(const Real& a, const Real& b, const Real& resabs) const {
+        return speed_rounding_bound<Real>(norms, a, b, resabs);
     }
 
     Real operator()(const Real& u) const {
