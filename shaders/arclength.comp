@@ -2,6 +2,7 @@
 // (cpu/batch.hpp).  One invocation per curve; the method is specialization constant 0.
 //   binding 0: curves   curve_record (std430, shared with batch.hpp)
 //   binding 1: rule     the Gauss-Kronrod pair (quadrature.glsl)
+//   binding 2: zeros    per curve, the factored speed of its rescaled form (adaptive Gauss)
 //   binding 7: out      scalar_result (value, error estimate, evaluations, status)
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -12,6 +13,7 @@ layout(local_size_x = 64) in;
 layout(constant_id = 0) const int METHOD = METHOD_GAUSS;
 
 layout(std430, binding = 0) readonly buffer Curves { curve_record curves[]; };
+layout(std430, binding = 2) readonly buffer Zeros { speed_zeros zeros[]; };
 layout(std430, binding = 7) writeonly buffer Out { VEC4 results[]; };
 layout(push_constant) uniform Push { uint count; uint first; int n; int max_depth; REAL rel; REAL abs_tol; REAL split_ratio; } pc;
 
@@ -22,7 +24,7 @@ void main() {
     for (uint i = gl_GlobalInvocationID.x + pc.first; i < pc.first + pc.count; i += stride) {
         arclength_options o = arclength_options(METHOD, pc.n, pc.rel, pc.abs_tol, pc.max_depth, pc.split_ratio);
         bool finite;
-        quadrature_result r = segment_arclength(to_cubic(curves[i]), REAL(0), REAL(1), o, finite);
+        quadrature_result r = segment_arclength(to_cubic(curves[i]), zeros[i], REAL(0), REAL(1), o, finite);
         if (!finite) {
             // A NaN or infinite coefficient: no length, flagged (status 2), never a silent NaN.
             results[i] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2));

@@ -13,7 +13,8 @@
 //                        cumulative over the curve's segments (n M + 1 nodes)
 //   binding 4: indices   uint curve index per query;  binding 5: s per query
 //   binding 6: pieces    per segment: the rescaled segment of the piece integrals and
-//                        (minimum 0, minimum 1, count, e) (arclength_inverse::piece_setup)
+//                        (minimum 0, minimum 1, count, e) and its factored speed
+//                        (arclength_inverse::piece_setup)
 //   binding 7: out       scalar_result (U, residual, evaluations, status)
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -30,7 +31,7 @@ layout(std430, binding = 2) readonly buffer Info { inverse_info infos[]; };
 layout(std430, binding = 3) readonly buffer Nodes { REAL nodes[]; };
 layout(std430, binding = 4) readonly buffer Indices { uint indices[]; };
 layout(std430, binding = 5) readonly buffer Distances { REAL distances[]; };
-struct piece_info { curve_record s; VEC4 m; };
+struct piece_info { curve_record s; VEC4 m; speed_zeros z; };
 layout(std430, binding = 6) readonly buffer Pieces { piece_info pieces[]; };
 layout(std430, binding = 7) writeonly buffer Out { VEC4 results[]; };
 layout(push_constant) uniform Push { uint count; uint first; int n; int max_depth; REAL rel; REAL abs_tol; REAL split_ratio; } pc;
@@ -52,7 +53,7 @@ quadrature_result integrate(int segment, REAL a, REAL b, REAL tol) {
         precise REAL bound = pc.split_ratio * (b - a) * norm3(acceleration(s, x));
         if (x > a && x < b && speed(s, x) < bound) breaks[nb++] = x;
     }
-    r = adaptive_gauss_kronrod(s, a, b, REAL(0), e == 0 ? tol : ldexp(tol, -e), breaks, nb, pc.max_depth);
+    r = adaptive_gauss_kronrod(s, pieces[segment].z, a, b, REAL(0), e == 0 ? tol : ldexp(tol, -e), breaks, nb, pc.max_depth);
     if (e != 0) {
         r.value = ldexp(r.value, e);
         r.error = ldexp(r.error, e);

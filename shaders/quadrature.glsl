@@ -6,13 +6,14 @@
 //   rule[0, N)    offsets (centre, then -node[j], then +node[j]), zero-padded to N
 //   rule[N, 2N)   Kronrod weights;  rule[2N, 3N) Gauss weights (zero at Kronrod-only nodes)
 // with RULE_POINTS Kronrod points and N = RULE_PADDED (a multiple of 4), specialization constants.
+// Adaptive Gauss also needs the segment's factored speed (struct speed_zeros below).
 layout(constant_id = 1) const int RULE_POINTS = 61;
 layout(constant_id = 2) const int RULE_PADDED = 64;
 layout(std430, binding = 1) readonly buffer Rule { REAL rule[]; };
 
 const int METHOD_SIMPSON = 0, METHOD_SIMPSON_QUARTIC = 1, METHOD_GAUSS = 2, METHOD_CHORD = 3, METHOD_CHORD_RICHARDSON = 4;
 const int STATUS_CONVERGED = 0, STATUS_ROUNDOFF = 1, STATUS_MAX_DEPTH = 2, STATUS_NOT_ADAPTIVE = 3;
-const int ROUNDOFF_FLOOR_ULPS = 8, QUADPACK_SCALE = 200, STACK_SIZE = 64;
+const int STACK_SIZE = 64, MAX_SUBDIVISIONS = 1000;
 
 struct quadrature_result { REAL value; REAL error; uint evaluations; int status; };
 
@@ -196,10 +197,124 @@ int speed_minima(cubic c, REAL a, REAL b, out REAL m0, out REAL m1) {
     return n;
 }
 
+// speed_error_bound.hpp: the factored speed of the rescaled segment, computed on the CPU
+// (find_speed_zeros) and uploaded: z = (x0, y0, x1, y1), m = (scale, count, squared, residual 4),
+// r = (residual 0..3).
+struct speed_zeros { VEC4 z; VEC4 m; VEC4 r; };
+
+REAL power_of(REAL rho, int n) {
+    precise REAL result = REAL(1), base = rho;
+    for (int e = n; e > 0; e >>= 1) {
+        if ((e & 1) != 0) result = result * base;
+        base = base * base;
+    }
+    return result;
+}
+
+REAL rho_cap(int n) {
+    const int e = (MAX_EXPONENT - 16) / n;
+    REAL cap = REAL(1);
+    for (int i = 0; i < e; ++i) cap = cap * REAL(2);
+    return cap;
+}
+
+REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
+    precise REAL rho = A + sqrt((A - REAL(1)) * (A + REAL(1)));
+    precise REAL v = REAL(8) * M * h / (power_of(rho, degree) * (rho - REAL(1)));
+    return v;
+}
+
+// speed_error_bound, for the rescaled segment c.
+REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL cap, out REAL irreducible) {
+    precise REAL cc = (a + b) / REAL(2), h = (b - a) / REAL(2);
+    precise REAL cap_axis = (cap + REAL(1) / cap) / REAL(2);
+    precise VEC3 d2 = REAL(2) * c.p2, d3 = REAL(3) * c.p3;
+    precise VEC3 q1 = c.p1 + cc * (d2 + cc * d3);
+    precise VEC3 q2 = d2 + (REAL(2) * cc) * d3;
+    precise REAL v0 = dot3(q1, q1), v1 = dot3(q2, q2), v2 = dot3(d3, d3);
+    precise REAL bound = REAL(2) * h * (sqrt(v0) + h * (sqrt(v1) + h * sqrt(v2)));
+    const int count = int(z.m.y);
+    const REAL scale = z.m.x;
+    const REAL re[2] = REAL[2](z.z.x, z.z.z), im[2] = REAL[2](z.z.y, z.z.w);
+    REAL dist[2], sup[2], axis[2];
+    bool projectable[2];
+    precise REAL sup_f0 = scale, min_f0 = scale;
+    for (int k = 0; k < count; ++k) {
+        const REAL x = re[k], y = im[k];
+        precise REAL dk = sqrt((cc - x) * (cc - x) + y * y);
+        dist[k] = dk;
+        precise REAL sk = dk + h;
+        sup[k] = sk;
+        precise REAL wx = (x - cc) / h, wy = y / h;
+        precise REAL ax = (sqrt((wx - REAL(1)) * (wx - REAL(1)) + wy * wy) + sqrt((wx + REAL(1)) * (wx + REAL(1)) + wy * wy)) / REAL(2);
+        axis[k] = ax;
+        projectable[k] = !(x > a && x < b);
+        precise REAL gap = x < a ? a - x : (x > b ? x - b : REAL(0));
+        precise REAL low = sqrt(gap * gap + y * y);
+        sup_f0 = sup_f0 * sk;
+        min_f0 = min_f0 * low;
+    }
+    precise REAL r = abs(cc) + h;
+    precise REAL R = (((z.m.w * r + z.r.w) * r + z.r.z) * r + z.r.y) * r + z.r.x;
+    precise REAL residual = R;
+    if (z.m.z != REAL(0)) {
+        residual = sqrt(R);
+        precise REAL q = R / min_f0;
+        if (min_f0 > REAL(0) && q < residual) residual = q;
+    }
+    residual = residual + REAL(2) * EPSILON * sup_f0;
+    for (int keep = 0; keep < (1 << count); ++keep) {
+        precise REAL projection = REAL(0), A = cap_axis;
+        bool usable = true;
+        for (int k = 0; k < count; ++k) {
+            if ((keep & (1 << k)) != 0) {
+                A = axis[k] < A ? axis[k] : A;
+            } else {
+                usable = usable && projectable[k];
+                precise REAL others = scale;
+                for (int j = 0; j < count; ++j)
+                    if (j != k) others = others * sup[j];
+                projection = projection + others * im[k];
+            }
+        }
+        if (!usable) continue;
+        precise REAL analytic = REAL(0);
+        if (keep != 0) {
+            if (!(A > REAL(1))) continue;
+            precise REAL M = scale;
+            for (int k = 0; k < count; ++k) {
+                precise REAL f = (keep & (1 << k)) != 0 ? dist[k] + h * A : abs(cc - re[k]) + h * A;
+                M = M * f;
+            }
+            analytic = ellipse_bound(A, M, h, degree);
+        }
+        precise REAL candidate = REAL(4) * h * (residual + projection) + analytic;
+        bound = candidate < bound ? candidate : bound;
+    }
+    if (count == 2) {
+        precise REAL dx = (re[0] - re[1]) / REAL(2), dy = (im[0] - im[1]) / REAL(2);
+        precise REAL candidate = REAL(4) * h * (residual + scale * (dx * dx + dy * dy));
+        bound = candidate < bound ? candidate : bound;
+    }
+    precise REAL floor_part = REAL(4) * h * residual;
+    irreducible = floor_part < bound ? floor_part : bound;
+    return bound;
+}
+
+// speed_rounding_bound; n = (|d1|, |d2|, |d3|).
+REAL speed_rounding_bound(VEC3 n, REAL a, REAL b, REAL resabs) {
+    precise REAL r = abs(a) > abs(b) ? abs(a) : abs(b);
+    precise REAL cc = abs((a + b) / REAL(2)), h = (b - a) / REAL(2);
+    precise REAL terms = n.x + r * (n.y + r * n.z);
+    precise REAL curvature = n.y + REAL(2) * r * n.z;
+    precise REAL v = EPSILON * (REAL(6) * resabs + (b - a) * (REAL(3) * terms + (cc + REAL(3) * h + r) * curvature / REAL(2)));
+    return v;
+}
+
 // adaptive_gauss_kronrod.hpp: one rule application, and the adaptive driver.  (The driver has
 // no `precise`: it has no product feeding a sum, so nothing to contract, and glslang's precise
 // propagation does not finish on it.)
-struct interval { REAL a, b, value, error, floor_; int depth; };
+struct interval { REAL a, b, value, error, floor_, truncation; int depth; };
 
 void two_sum(inout REAL s, inout REAL e, REAL b) {
     precise REAL a = s;
@@ -210,7 +325,8 @@ void two_sum(inout REAL s, inout REAL e, REAL b) {
     e = ne;
 }
 
-interval gauss_kronrod_rule(cubic c, REAL a, REAL b) {
+// The error is the a-priori bound plus the rounding bound, as on the CPU for speed_function.
+interval gauss_kronrod_rule(cubic c, speed_zeros z, VEC3 norms, REAL cap, REAL a, REAL b) {
     const int N = RULE_PADDED;
     precise REAL centre = (a + b) / REAL(2), half_width = (b - a) / REAL(2);
     REAL fv[RULE_PADDED];
@@ -218,37 +334,24 @@ interval gauss_kronrod_rule(cubic c, REAL a, REAL b) {
         precise REAL x = centre + half_width * rule[i];
         fv[i] = i < RULE_POINTS ? speed(c, x) : REAL(0);
     }
-    precise VEC4 ks = VEC4(0), kc = VEC4(0), gs = VEC4(0), ra = VEC4(0);
+    precise VEC4 ks = VEC4(0), kc = VEC4(0), ra = VEC4(0);
     for (int i = 0; i < N; i += 4) {
         VEC4 f = VEC4(fv[i], fv[i + 1], fv[i + 2], fv[i + 3]);
         VEC4 wk = VEC4(rule[N + i], rule[N + i + 1], rule[N + i + 2], rule[N + i + 3]);
-        VEC4 wg = VEC4(rule[2 * N + i], rule[2 * N + i + 1], rule[2 * N + i + 2], rule[2 * N + i + 3]);
         precise VEC4 t = wk * f;
         precise VEC4 s = ks + t;
         precise VEC4 bp = s - ks;
         kc = kc + ((ks - (s - bp)) + (t - bp));
         ks = s;
-        gs = gs + wg * f;
         ra = ra + wk * abs(f);
     }
-    precise REAL ksum = ks[0], kcomp = kc[0], gauss = gs[0], resabs = ra[0];
+    precise REAL ksum = ks[0], kcomp = kc[0], resabs = ra[0];
     for (int l = 1; l < 4; ++l) {
         kcomp = kcomp + kc[l];
         two_sum(ksum, kcomp, ks[l]);
-        gauss = gauss + gs[l];
         resabs = resabs + ra[l];
     }
     precise REAL kronrod = ksum + kcomp;
-    precise REAL mean = kronrod / REAL(2);
-    precise VEC4 rs = VEC4(0);
-    for (int i = 0; i < N; i += 4) {
-        VEC4 f = VEC4(fv[i], fv[i + 1], fv[i + 2], fv[i + 3]);
-        VEC4 wk = VEC4(rule[N + i], rule[N + i + 1], rule[N + i + 2], rule[N + i + 3]);
-        rs = rs + wk * abs(f - VEC4(mean));
-    }
-    precise REAL resasc = rs[0];
-    for (int l = 1; l < 4; ++l) resasc = resasc + rs[l];
-
     precise REAL width = abs(half_width);
     interval r;
     r.depth = 0;
@@ -257,24 +360,27 @@ interval gauss_kronrod_rule(cubic c, REAL a, REAL b) {
     precise REAL value = kronrod * half_width;
     r.value = value;
     resabs = resabs * width;
-    resasc = resasc * width;
-    precise REAL err = abs((kronrod - gauss) * half_width);
-    if (resasc != REAL(0) && err != REAL(0)) {
-        precise REAL t = REAL(QUADPACK_SCALE) * err / resasc;
-        precise REAL scaled = resasc * t * sqrt(t);
-        err = t < REAL(1) ? scaled : resasc;
-    }
-    precise REAL fl = REAL(ROUNDOFF_FLOOR_ULPS) * EPSILON * resabs;
+    const int degree = 3 * ((RULE_POINTS - 1) / 2) + 1;
+    REAL irreducible;
+    precise REAL tr = speed_error_bound(c, z, a, b, degree, cap, irreducible);
+    precise REAL rounding = speed_rounding_bound(norms, a, b, resabs);
+    precise REAL fl = rounding + irreducible;
+    r.truncation = tr;
     r.floor_ = fl;
-    r.error = err > fl ? err : fl;
+    precise REAL e = tr + rounding;
+    r.error = e;
     return r;
 }
 
-quadrature_result adaptive_gauss_kronrod(cubic c, REAL a, REAL b, REAL rel, REAL abs_tol, REAL breaks[2], int count,
+quadrature_result adaptive_gauss_kronrod(cubic c, speed_zeros z, REAL a, REAL b, REAL rel, REAL abs_tol, REAL breaks[2], int count,
                                          int max_depth) {
     quadrature_result result = quadrature_result(REAL(0), REAL(0), 0u, STATUS_CONVERGED);
     if (!(b > a)) return result;
     max_depth = clamp(max_depth, 0, STACK_SIZE - 8);
+    // speed_function's norms: |d1|, |d2|, |d3|.
+    precise VEC3 d2 = REAL(2) * c.p2, d3 = REAL(3) * c.p3;
+    precise VEC3 norms = VEC3(sqrt(dot3(c.p1, c.p1)), sqrt(dot3(d2, d2)), sqrt(dot3(d3, d3)));
+    const REAL cap = rho_cap(3 * ((RULE_POINTS - 1) / 2) + 1);
     interval stack_[STACK_SIZE];
     int top = 0;
     REAL first_estimate = REAL(0);
@@ -282,7 +388,7 @@ quadrature_result adaptive_gauss_kronrod(cubic c, REAL a, REAL b, REAL rel, REAL
         REAL lo = k == 0 ? a : breaks[k - 1];
         REAL hi = k == count ? b : breaks[k];
         if (!(hi > lo)) continue;
-        stack_[top] = gauss_kronrod_rule(c, lo, hi);
+        stack_[top] = gauss_kronrod_rule(c, z, norms, cap, lo, hi);
         first_estimate = first_estimate + stack_[top].value;
         ++top;
         result.evaluations += uint(RULE_POINTS);
@@ -292,13 +398,14 @@ quadrature_result adaptive_gauss_kronrod(cubic c, REAL a, REAL b, REAL rel, REAL
     REAL unvisited = b - a;
     compensated sum = compensated(0, 0), error = compensated(0, 0);
     bool hit_floor = false, hit_depth = false;
+    int subdivisions = 0;
     while (top > 0) {
         interval iv = stack_[--top];
         REAL width = iv.b - iv.a;
         REAL allowance = unvisited > REAL(0) ? budget * (width / unvisited) : budget;
         REAL mid = (iv.a + iv.b) / REAL(2);
-        bool at_floor = iv.error <= iv.floor_;
-        bool too_deep = iv.depth >= max_depth || !(mid > iv.a && mid < iv.b);
+        bool at_floor = iv.truncation <= iv.floor_;
+        bool too_deep = iv.depth >= max_depth || subdivisions >= MAX_SUBDIVISIONS || !(mid > iv.a && mid < iv.b);
         if (iv.error <= allowance || at_floor || too_deep) {
             if (iv.error > allowance) {
                 if (at_floor) hit_floor = true; else hit_depth = true;
@@ -310,13 +417,14 @@ quadrature_result adaptive_gauss_kronrod(cubic c, REAL a, REAL b, REAL rel, REAL
             unvisited = unvisited - width;
             continue;
         }
-        interval left = gauss_kronrod_rule(c, iv.a, mid);
-        interval right = gauss_kronrod_rule(c, mid, iv.b);
+        interval left = gauss_kronrod_rule(c, z, norms, cap, iv.a, mid);
+        interval right = gauss_kronrod_rule(c, z, norms, cap, mid, iv.b);
         left.depth = iv.depth + 1;
         right.depth = iv.depth + 1;
         stack_[top++] = right;
         stack_[top++] = left;
         result.evaluations += uint(2 * RULE_POINTS);
+        ++subdivisions;
     }
     result.value = value_of(sum);
     result.error = value_of(error);
@@ -327,7 +435,7 @@ quadrature_result adaptive_gauss_kronrod(cubic c, REAL a, REAL b, REAL rel, REAL
 
 // arclength.hpp's segment_arclength: rescale by 2^-e, drop p0, measure, scale back.  `finite`
 // is false for a NaN or infinite coefficient (the CPU throws; the batch reports status 2).
-quadrature_result segment_arclength(cubic c, REAL a, REAL b, arclength_options o, out bool finite) {
+quadrature_result segment_arclength(cubic c, speed_zeros z, REAL a, REAL b, arclength_options o, out bool finite) {
     quadrature_result r = quadrature_result(REAL(0), REAL(0), 0u, o.method == METHOD_GAUSS ? STATUS_CONVERGED : STATUS_NOT_ADAPTIVE);
     const int e = scale_exponent(c, finite);
     if (!finite || is_point(c) || !(b > a)) return r;
@@ -343,7 +451,7 @@ quadrature_result segment_arclength(cubic c, REAL a, REAL b, arclength_options o
             precise REAL bound = o.split_ratio * (b - a) * norm3(acceleration(s, m[i]));
             if (speed(s, m[i]) < bound) breaks[nb++] = m[i];
         }
-        r = adaptive_gauss_kronrod(s, a, b, o.rel, ldexp(o.abs_tol, -e), breaks, nb, o.max_depth);
+        r = adaptive_gauss_kronrod(s, z, a, b, o.rel, ldexp(o.abs_tol, -e), breaks, nb, o.max_depth);
     } else {
         r = chord_sum(s, a, b, o.n, o.method == METHOD_CHORD_RICHARDSON);
     }

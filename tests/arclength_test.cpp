@@ -40,7 +40,9 @@ double measured_order(const cubic<double, 3>& c, arclength_method m, std::initia
 
 // Adaptive Gauss meets its relative tolerance against the reference on every hard curve, for
 // tolerances from 1e-6 down to 1e-14, and its error estimate bounds the true error: the count of
-// exceptions is kept at zero.
+// exceptions is kept at zero.  Down to 1e-12 every curve converges; at 1e-14 the proven rounding
+// bound (speed_error_bound.hpp) exceeds the tolerance on curves whose power-basis terms are
+// much larger than their length, and the status says roundoff_limited there.
 TEST(arclength_test, gauss_meets_tolerance_on_hard_curves) {
     int exceptions = 0, checked = 0;
     for (const auto& h : test::hard_curves()) {
@@ -51,7 +53,10 @@ TEST(arclength_test, gauss_meets_tolerance_on_hard_curves) {
             const double err = std::fabs(double(reference_real(r.value) - ref));
             const double L = double(ref);
             EXPECT_LE(err, tol * L) << h.name << " tol " << tol << " length " << r.value << " status " << to_string(r.status);
-            EXPECT_EQ(r.status, quadrature_status::converged) << h.name << " tol " << tol;
+            if (tol >= 1e-12)
+                EXPECT_EQ(r.status, quadrature_status::converged) << h.name << " tol " << tol;
+            else
+                EXPECT_NE(r.status, quadrature_status::max_depth) << h.name << " tol " << tol;
             EXPECT_TRUE(std::isfinite(r.value));
             ++checked;
             if (err > r.error_estimate) {

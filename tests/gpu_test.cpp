@@ -159,7 +159,9 @@ void compare_arclength(gpu::vulkan_context& ctx, arclength_method method, int n,
         const double ref = static_cast<double>(checked_reference_arclength(c));
         const double allowance = 16 * double(std::numeric_limits<Real>::epsilon()) * ref * double(std::max<Real>(cpu[i].evaluations, 1));
         EXPECT_LE(std::fabs(double(gpu[i].value) - ref), std::fabs(double(cpu[i].value) - ref) + allowance)
-            << to_string(method) << " curve " << i << ": gpu " << gpu[i].value << " cpu " << cpu[i].value << " reference " << ref;
+            << to_string(method) << " curve " << i << ": gpu " << gpu[i].value << " (" << gpu[i].evaluations << " evals, status "
+            << gpu[i].status << ") cpu " << cpu[i].value << " (" << cpu[i].evaluations << " evals, status " << cpu[i].status
+            << ") reference " << ref;
     }
     if (!rounds_like_the_cpu(ctx)) return;
     std::size_t differ = 0;

@@ -67,14 +67,44 @@ struct alignas(4 * sizeof(Real)) inverse_info {
 };
 static_assert(sizeof(inverse_info<double>) == 64 && sizeof(inverse_info<float>) == 48, "std430 inverse_info");
 
+// The `speed_zeros` of shaders/quadrature.glsl (std430): the factored speed of
+// speed_error_bound.hpp as (x0, y0, x1, y1), (scale, count, squared, residual 4), (residual 0..3).
+template <class Real>
+struct alignas(4 * sizeof(Real)) speed_zeros_record {
+    Real d[3][4];
+    static speed_zeros_record of(const speed_zeros<Real>& z) {
+        return {{{z.re[0], z.im[0], z.re[1], z.im[1]},
+                 {z.scale, Real(z.count), Real(z.squared ? 1 : 0), z.residual[4]},
+                 {z.residual[0], z.residual[1], z.residual[2], z.residual[3]}}};
+    }
+};
+static_assert(sizeof(speed_zeros_record<double>) == 96 && sizeof(speed_zeros_record<float>) == 48, "std430 speed_zeros");
+
+// What segment_arclength integrates for a record: its form rescaled by 2^-e with p0 dropped, and
+// that form's factored speed (none for a record that is not finite, which the shader flags).
+template <class Real>
+speed_zeros_record<Real> speed_zeros_of(const curve_record<Real>& record) {
+    cubic<Real, 3> c = record.to_cubic();
+    int e = 0;
+    try {
+        e = scale_exponent(c);
+    } catch (const std::domain_error&) {
+        return speed_zeros_record<Real>::of(speed_zeros<Real>{});
+    }
+    c = c.times_power_of_two(-e);
+    c.p[0] = vec<Real, 3>{};
+    return speed_zeros_record<Real>::of(speed_function<Real, 3>(c).zeros);
+}
+
 // One per segment of an inversion batch, the `piece_info` of shaders/inverse.comp (std430): the
-// piece integrals' rescaled segment and (minimum 0, minimum 1, count, e).
+// piece integrals' rescaled segment, (minimum 0, minimum 1, count, e) and its factored speed.
 template <class Real>
 struct alignas(4 * sizeof(Real)) piece_info {
     curve_record<Real> s;
     Real m[4];
+    speed_zeros_record<Real> z;
 };
-static_assert(sizeof(piece_info<double>) == 160 && sizeof(piece_info<float>) == 80, "std430 piece_info");
+static_assert(sizeof(piece_info<double>) == 256 && sizeof(piece_info<float>) == 128, "std430 piece_info");
 
 constexpr std::uint32_t binding_count = 8;
 constexpr std::uint32_t workgroup = 64;
@@ -388,16 +418,21 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
     gpu_timing timing;
     const std::size_t n = curves.size();
     if (n == 0) return timing;
-    const std::size_t chunk = chunk_items(n, sizeof(curve_record<Real>));
+    const std::size_t chunk = chunk_items(n, std::max(sizeof(curve_record<Real>), sizeof(speed_zeros_record<Real>)));
     buffer &curve_buf = impl_->slot(0, chunk * sizeof(curve_record<Real>)), &rule_buf = impl_->slot(1, rule.size() * sizeof(Real)),
+           &zeros_buf = impl_->slot(2, chunk * sizeof(speed_zeros_record<Real>)),
            &out_buf = impl_->slot(7, chunk * sizeof(scalar_result<Real>));
     std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
-    impl_->bind({&curve_buf, &rule_buf, nullptr, nullptr, nullptr, nullptr, nullptr, &out_buf});
+    impl_->bind({&curve_buf, &rule_buf, &zeros_buf, nullptr, nullptr, nullptr, nullptr, &out_buf});
     const VkPipeline pipe = impl_->pipeline(shader::arclength, std::is_same_v<Real, double>,
                                             {int(opt.method), points, int(rule.size() / 3)});
     run_chunks(impl_->dispatcher(pipe), n, chunk,
                [&](std::size_t first, std::size_t k) {
                    std::memcpy(curve_buf.mapped, curves.data() + first, k * sizeof(curve_record<Real>));
+                   // The factored speed of each rescaled curve, for the error bound (adaptive Gauss).
+                   auto* zeros = static_cast<speed_zeros_record<Real>*>(zeros_buf.mapped);
+                   if (opt.method == m::gauss)
+                       for (std::size_t q = 0; q < k; ++q) zeros[q] = speed_zeros_of(curves[first + q]);
                },
                [&](std::size_t k) {
                    return push_constants<Real>{std::uint32_t(k), 0, opt.n, opt.max_depth, opt.tol.relative, opt.tol.absolute, opt.split_ratio};
@@ -446,7 +481,8 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
             throw gpu_error("the inversion tables are too large for one dispatch");
         for (const auto& seg : st.curve.segments) curves.push_back(curve_record<Real>::from(seg));
         for (const auto& p : st.pieces)
-            pieces.push_back({curve_record<Real>::from(p.s), {p.minima[0], p.minima[1], Real(p.count), Real(p.e)}});
+            pieces.push_back({curve_record<Real>::from(p.s), {p.minima[0], p.minima[1], Real(p.count), Real(p.e)},
+                              speed_zeros_record<Real>::of(p.f.zeros)});
         nodes.insert(nodes.end(), st.nodes.begin(), st.nodes.end());
         infos.push_back(info);
     }

@@ -12,7 +12,10 @@
 //                (checked when the tables are built) and which integrates polynomials of degree
 //                3m + 1 exactly (Kronrod 1965; 3m + 2 for odd m, so 3m + 1 is safe);
 //   floor      = the bound on the rounding of the computed K (speed_rounding_bound, same file),
-//                which includes the rounding of each speed evaluation.
+//                which includes the rounding of each speed evaluation;
+// and the interval is at its floor, where halving cannot help, when the truncation bound is at
+// most the floor plus its own irreducible part (the bound on |f - f0|, which like the rounding
+// bound is proportional to the width).
 // So an accepted interval's error is proven, to within the rounding of the bound's own
 // arithmetic (relative, a few ulps of the bound), and the sum of the intervals' errors bounds the
 // error of the result: the status converged means the tolerance is met.
@@ -235,11 +238,13 @@ gauss_kronrod_interval<Real> gauss_kronrod_rule(F& f, const Real& a, const Real&
     r.b = b;
     r.value = kronrod * half;
     resabs *= width;
-    if constexpr (requires { f.template truncation_bound<1>(a, b); }) {
+    if constexpr (requires(Real& out) { f.template truncation_bound<1>(a, b, out); }) {
         constexpr int degree = 3 * pair_rule::gauss_count + 1;
-        r.truncation = f.template truncation_bound<degree>(a, b);
-        r.floor = f.rounding_bound(a, b, resabs);
-        r.error = r.truncation + r.floor;
+        Real irreducible(0);
+        r.truncation = f.template truncation_bound<degree>(a, b, irreducible);
+        const Real rounding = f.rounding_bound(a, b, resabs);
+        r.floor = rounding + irreducible;
+        r.error = r.truncation + rounding;
     } else {
         const Real resasc = lane_resasc<Real, L>(rule, fv, N, kronrod / Real(2)) * width;
         Real err = abs((kronrod - gauss) * half);

@@ -145,12 +145,12 @@ struct speed_function {
         norms[0] = sqrt(n1), norms[1] = sqrt(n2), norms[2] = sqrt(n3);
     }
 
-    // A proven bound on the error of a positive-weight rule exact to degree Degree on [a, b]
-    // (speed_error_bound.hpp).
+    // A proven bound on the error of a positive-weight rule exact to degree Degree on [a, b],
+    // and its part that halving cannot reduce (speed_error_bound.hpp).
     template <int Degree>
-    Real truncation_bound(const Real& a, const Real& b) const {
+    Real truncation_bound(const Real& a, const Real& b, Real& irreducible) const {
         static constexpr Real cap = rho_cap<Real>(Degree);
-        return speed_error_bound<Real, Dim>(d1, d2, d3, zeros, a, b, Degree, cap);
+        return speed_error_bound<Real, Dim>(d1, d2, d3, zeros, a, b, Degree, cap, irreducible);
     }
 
     // A bound on the rounding error of the computed rule on [a, b] (speed_error_bound.hpp).

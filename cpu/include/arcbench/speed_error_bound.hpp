@@ -53,12 +53,14 @@
 //   Q'(x)      by Horner, at most gamma_4 = 4u times the sizes of its terms, |d1| + r |d2| + r^2 |d3|
 //              (what cancels near a cusp), plus u r^2 |d3| from d3 = 3 p3: under 2.5 eps times
 //              the sizes, 3 eps with margin;
-//   |Q'|       the squares, their sum and the square root: under 1.25 eps relative;
+//   |Q'|       the squares and their sum: under 0.75 eps relative; the square root 0.5 eps
+//              where it is correctly rounded, and at most 2.5 eps (5 ulps) on a Vulkan device,
+//              which need not round it correctly (sqrt is specified as 1 / inversesqrt);
 //   the sum    the rounded weights, the products, the compensated sum and the scaling by h:
 //              under 2.5 eps of resabs = h sum_k w_k |f_k|;
-// so the rounding error is at most
-//   eps (4 resabs + (b - a) (3 (|d1| + r |d2| + r^2 |d3|) + (|c| + 3 h + r) (|d2| + 2 r |d3|) / 2)).
-// (A GPU need not round sqrt and division correctly; its twin takes larger multiples.)
+// so the rounding error is at most, on the CPU and on the GPU alike (the GLSL twin uses the
+// same expression, so that both give the same bits where the device rounds like the CPU),
+//   eps (6 resabs + (b - a) (3 (|d1| + r |d2| + r^2 |d3|) + (|c| + 3 h + r) (|d2| + 2 r |d3|) / 2)).
 //
 // The bound is computed in the working precision; its own rounding is a few ulps of the bound
 // (relative), far inside the slack of the inequalities above.  rho is capped so that rho^n stays
@@ -90,56 +92,124 @@ struct speed_zeros {
 
 namespace detail {
 
-// The Aberth-Ehrlich iteration of quartic_zeros without Smith's radii, started the same way; it
-// stops when no zero moves by more than a few ulps.  Any accuracy would do (the residual accounts
-// for it); this one is for the bound's sharpness.
+// The zeros of c0 + c1 z + c2 z^2 (complex coefficients, c2 != 0), in the stable form
+// t = -(c1 + sign sqrt(c1^2 - 4 c2 c0)) / 2, zeros t / c2 and c0 / t.
 template <class Real>
-void quartic_zeros_only(const std::array<Real, 5>& c, cplx<Real>* z) {
+void complex_quadratic_zeros(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, cplx<Real>* z) {
+    const cplx<Real> sq = complex_sqrt(c1 * c1 - cplx<Real>{Real(4), Real(0)} * c2 * c0);
+    const bool plus = c1.x * sq.x + c1.y * sq.y >= Real(0);
+    const cplx<Real> s = plus ? c1 + sq : c1 - sq;
+    const cplx<Real> t{-s.x / Real(2), -s.y / Real(2)};
+    z[0] = t / c2;
+    z[1] = (t.x == Real(0) && t.y == Real(0)) ? cplx<Real>{Real(0), Real(0)} : c0 / t;
+}
+
+// The largest real root of m^3 + a m^2 + b m + c (Cardano's formula, or the trigonometric form
+// when all three roots are real), refined by two Newton steps.
+template <class Real>
+Real largest_cubic_root(const Real& a, const Real& b, const Real& c) {
+    using std::abs;
+    using std::acos;
+    using std::cbrt;
+    using std::cos;
+    using std::sqrt;
+    const Real P = b - a * a / Real(3), Q = Real(2) * a * a * a / Real(27) - a * b / Real(3) + c;
+    const Real delta = Q * Q / Real(4) + P * P * P / Real(27);
+    Real t;
+    if (delta > Real(0)) {
+        const Real A = cbrt(-Q / Real(2) - (Q < Real(0) ? -sqrt(delta) : sqrt(delta)));
+        t = A == Real(0) ? Real(0) : A - P / (Real(3) * A);
+    } else {
+        const Real k = sqrt(-P / Real(3));
+        Real arg = k == Real(0) ? Real(0) : -Q / (Real(2) * k * k * k);
+        arg = arg > Real(1) ? Real(1) : (arg < Real(-1) ? Real(-1) : arg);
+        t = Real(2) * k * cos(acos(arg) / Real(3));
+    }
+    Real m = t - a / Real(3);
+    for (int i = 0; i < 2; ++i) {
+        const Real f = ((m + a) * m + b) * m + c, df = (Real(3) * m + Real(2) * a) * m + b;
+        if (!(df != Real(0))) break;
+        const Real next = m - f / df;
+        if (!(abs(((next + a) * next + b) * next + c) < abs(f))) break;
+        m = next;
+    }
+    return m;
+}
+
+// Newton steps on the real quartic sum_k c[k] z^k from z, each kept only where it reduces |p|.
+template <class Real>
+cplx<Real> polish_zero(const std::array<Real, 5>& c, cplx<Real> z, int steps) {
+    auto eval = [&](const cplx<Real>& x, cplx<Real>& dp) {
+        cplx<Real> p{c[4], Real(0)};
+        dp = {Real(0), Real(0)};
+        for (int j = 3; j >= 0; --j) {
+            dp = dp * x + p;
+            p = p * x + cplx<Real>{c[j], Real(0)};
+        }
+        return p;
+    };
+    cplx<Real> dp;
+    cplx<Real> p = eval(z, dp);
+    for (int i = 0; i < steps; ++i) {
+        if ((p.x == Real(0) && p.y == Real(0)) || (dp.x == Real(0) && dp.y == Real(0))) break;
+        const cplx<Real> next = z - p / dp;
+        cplx<Real> dn;
+        const cplx<Real> pn = eval(next, dn);
+        if (!(modulus(pn) < modulus(p))) break;
+        z = next, p = pn, dp = dn;
+    }
+    return z;
+}
+
+// One zero of each conjugate pair (Im >= 0) of the real quartic sum_k c[k] z^k, c[4] > 0, which
+// is >= 0 on the real line: Ferrari's factorization into two real quadratics through the largest
+// root of the resolvent cubic (M. Abramowitz and I. A. Stegun, "Handbook of Mathematical
+// Functions", 1964, 3.8.3), then a Newton step on the quartic.  A quadratic factor with real
+// roots (the two halves of a double real zero, a cusp, split by rounding) gives their midpoint.
+template <class Real>
+void quartic_pair_zeros(const std::array<Real, 5>& c, cplx<Real>* rep) {
     using std::abs;
     using std::sqrt;
-    const Real centre = -c[3] / (Real(4) * c[4]);
-    Real pc = c[4];
-    for (int k = 3; k >= 0; --k) pc = pc * centre + c[k];
-    Real radius = sqrt(sqrt(abs(pc) / c[4]));
-    if (!(radius > Real(0))) radius = Real(1);
-    const Real angle_cos[4] = {Real(0.8253356149096783), Real(-0.5646424733950354), Real(-0.8253356149096783), Real(0.5646424733950354)};
-    const Real angle_sin[4] = {Real(0.5646424733950354), Real(0.8253356149096783), Real(-0.5646424733950354), Real(-0.8253356149096783)};
-    for (int k = 0; k < 4; ++k) z[k] = {centre + radius * angle_cos[k], radius * angle_sin[k]};
-    for (int iteration = 0; iteration < 60; ++iteration) {
-        bool moved = false;
-        for (int k = 0; k < 4; ++k) {
-            cplx<Real> p{c[4], Real(0)}, dp{Real(0), Real(0)};
-            for (int j = 3; j >= 0; --j) {
-                dp = dp * z[k] + p;
-                p = p * z[k] + cplx<Real>{c[j], Real(0)};
-            }
-            if (p.x == Real(0) && p.y == Real(0)) continue;
-            const cplx<Real> w = p / dp;
-            cplx<Real> sum{Real(0), Real(0)};
-            for (int j = 0; j < 4; ++j)
-                if (j != k) sum = sum + cplx<Real>{Real(1), Real(0)} / (z[k] - z[j]);
-            const cplx<Real> step = w / (cplx<Real>{Real(1), Real(0)} - w * sum);
-            if (!(std::isfinite(double(step.x)) && std::isfinite(double(step.y)))) continue;
-            z[k] = z[k] - step;
-            moved = moved || modulus(step) > Real(4) * std::numeric_limits<Real>::epsilon() * (modulus(z[k]) + Real(1));
+    const Real B = c[3] / c[4], C = c[2] / c[4], D = c[1] / c[4], E = c[0] / c[4];
+    const Real B2 = B * B;
+    const Real p = C - Real(3) * B2 / Real(8), q = D - B * C / Real(2) + B2 * B / Real(8),
+               r = E - B * D / Real(4) + B2 * C / Real(16) - Real(3) * B2 * B2 / Real(256);
+    const Real shift = -B / Real(4);
+    // y^2 + b y + k = 0: the root with Im >= 0, or the midpoint of two real roots.
+    auto pair_of = [&](const Real& b, const Real& k) {
+        const Real disc = b * b - Real(4) * k;
+        return cplx<Real>{-b / Real(2) + shift, disc < Real(0) ? sqrt(-disc) / Real(2) : Real(0)};
+    };
+    Real m = largest_cubic_root(p, p * p / Real(4) - r, -q * q / Real(8));
+    m = m > Real(0) ? m : Real(0);
+    if (m <= Real(16) * std::numeric_limits<Real>::epsilon() * (abs(p) + sqrt(abs(r)))) {
+        // q = 0 to rounding: y^4 + p y^2 + r, biquadratic; w = y^2 solves w^2 + p w + r = 0.
+        cplx<Real> w[2];
+        complex_quadratic_zeros(cplx<Real>{r, Real(0)}, cplx<Real>{p, Real(0)}, cplx<Real>{Real(1), Real(0)}, w);
+        for (int k = 0; k < 2; ++k) {
+            cplx<Real> y = complex_sqrt(w[k]);
+            if (y.y < Real(0)) y = {-y.x, -y.y};
+            rep[k] = {y.x + shift, y.y};
         }
-        if (!moved) break;
+    } else {
+        const Real s = sqrt(Real(2) * m), h = p / Real(2) + m, g = q / (Real(2) * s);
+        rep[0] = pair_of(-s, h + g);
+        rep[1] = pair_of(s, h - g);
+    }
+    for (int k = 0; k < 2; ++k) {
+        rep[k] = polish_zero(c, rep[k], 1);
+        rep[k].y = abs(rep[k].y);
     }
 }
 
-}  // namespace detail
-
-namespace detail {
-
-// x rounded to Real, upwards (for majorants).
+// x >= 0 rounded to Real, upwards (for majorants): rounded to nearest, then raised by 2 ulps,
+// which is cheaper than nextafter and covers the rounding.
 template <class Real, class W>
 Real round_up(const W& x) {
-    Real r = Real(x);
-    if (W(r) < x) r = std::nextafter(r, std::numeric_limits<Real>::infinity());
-    return r;
+    return Real(x) * (Real(1) + Real(2) * std::numeric_limits<Real>::epsilon()) + std::numeric_limits<Real>::denorm_min();
 }
 
-// The factored speed computed in W (wider than Real where possible), stored in Real.
+// The factored speed: zeros in Real, residuals in W (wider than Real where possible).
 template <class Real, class W, int Dim>
 speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim]) {
     using std::abs;
@@ -148,41 +218,47 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     const W ulp16 = W(16) * std::numeric_limits<W>::epsilon();
     bool planar = true;
     for (int i = 2; i < Dim; ++i) planar = planar && d1[i] == Real(0) && d2[i] == Real(0) && d3[i] == Real(0);
-    auto store = [&](int k, const cplx<W>& z) {
-        out.re[k] = Real(z.x);
-        out.im[k] = Real(abs(z.y));
+    auto widen = [](const cplx<Real>& z) { return cplx<W>{W(z.x), W(z.y)}; };
+    // |x| + |y| >= |z|: a majorant without a square root.
+    auto size = [](const cplx<W>& z) { return abs(z.x) + abs(z.y); };
+    auto store = [&](int k, const cplx<Real>& z) {
+        out.re[k] = z.x;
+        out.im[k] = abs(z.y);
     };
     if (planar) {
-        const cplx<W> f0{W(d1[0]), Dim > 1 ? W(d1[1]) : W(0)}, f1{W(d2[0]), Dim > 1 ? W(d2[1]) : W(0)},
-            f2{W(d3[0]), Dim > 1 ? W(d3[1]) : W(0)};
-        if (f2.x != W(0) || f2.y != W(0)) {
-            cplx<W> w[2];
-            W r[2];
-            quadratic_zeros<W>(f0, f1, f2, {W(0), W(0), W(0)}, w, r);
-            const cplx<W> w0{W(Real(w[0].x)), W(Real(w[0].y))}, w1{W(Real(w[1].x)), W(Real(w[1].y))};
-            const cplx<W> e0 = f0 - f2 * (w0 * w1), e1 = f1 + f2 * (w0 + w1);
-            const W a = modulus(f2);
-            out.residual[0] = round_up<Real>(modulus(e0) + ulp16 * (modulus(f0) + a * modulus(w0) * modulus(w1)));
-            out.residual[1] = round_up<Real>(modulus(e1) + ulp16 * (modulus(f1) + a * (modulus(w0) + modulus(w1))));
+        const Real y1 = Dim > 1 ? d1[1] : Real(0), y2 = Dim > 1 ? d2[1] : Real(0), y3 = Dim > 1 ? d3[1] : Real(0);
+        const cplx<Real> f0{d1[0], y1}, f1{d2[0], y2}, f2{d3[0], y3};
+        const cplx<W> F0 = widen(f0), F1 = widen(f1), F2 = widen(f2);
+        if (f2.x != Real(0) || f2.y != Real(0)) {
+            cplx<Real> w[2];
+            complex_quadratic_zeros(f0, f1, f2, w);
+            const cplx<W> w0 = widen(w[0]), w1 = widen(w[1]);
+            const cplx<W> e0 = F0 - F2 * (w0 * w1), e1 = F1 + F2 * (w0 + w1);
+            const W a = size(F2);
+            out.residual[0] = round_up<Real>(size(e0) + ulp16 * (size(F0) + a * size(w0) * size(w1)));
+            out.residual[1] = round_up<Real>(size(e1) + ulp16 * (size(F1) + a * (size(w0) + size(w1))));
             out.count = 2;
-            out.scale = Real(a);
-            store(0, w0);
-            store(1, w1);
-        } else if (f1.x != W(0) || f1.y != W(0)) {
-            const cplx<W> w = cplx<W>{-f0.x, -f0.y} / f1;
-            const cplx<W> w0{W(Real(w.x)), W(Real(w.y))};
-            const cplx<W> e0 = f0 + f1 * w0;
-            out.residual[0] = round_up<Real>(modulus(e0) + ulp16 * (modulus(f0) + modulus(f1) * modulus(w0)));
+            out.scale = modulus(f2);
+            store(0, w[0]);
+            store(1, w[1]);
+        } else if (f1.x != Real(0) || f1.y != Real(0)) {
+            const cplx<Real> w = cplx<Real>{-f0.x, -f0.y} / f1;
+            const cplx<W> w0 = widen(w);
+            const cplx<W> e0 = F0 + F1 * w0;
+            out.residual[0] = round_up<Real>(size(e0) + ulp16 * (size(F0) + size(F1) * size(w0)));
             out.count = 1;
-            out.scale = Real(modulus(f1));
-            store(0, w0);
+            out.scale = modulus(f1);
+            store(0, w);
         } else {
-            out.scale = Real(modulus(f0));
+            out.scale = modulus(f0);
         }
         return out;
     }
     out.squared = true;
-    std::array<W, 5> c{}, m{};
+    // P's coefficients in W; the sizes of the products that make them up, for the rounding
+    // terms only, in Real.
+    std::array<W, 5> c{};
+    std::array<Real, 5> m{};
     for (int i = 0; i < Dim; ++i) {
         const W e1 = d1[i], e2 = d2[i], e3 = d3[i];
         c[4] += e3 * e3;
@@ -190,51 +266,46 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         c[2] += e2 * e2 + W(2) * e3 * e1;
         c[1] += W(2) * e2 * e1;
         c[0] += e1 * e1;
-        m[4] += e3 * e3;
-        m[3] += W(2) * abs(e3 * e2);
-        m[2] += e2 * e2 + W(2) * abs(e3 * e1);
-        m[1] += W(2) * abs(e2 * e1);
-        m[0] += e1 * e1;
+        m[4] += d3[i] * d3[i];
+        m[3] += Real(2) * abs(d3[i] * d2[i]);
+        m[2] += d2[i] * d2[i] + Real(2) * abs(d3[i] * d1[i]);
+        m[1] += Real(2) * abs(d2[i] * d1[i]);
+        m[0] += d1[i] * d1[i];
     }
-    // prod of the quadratic factors (u - z)(u - conj z) = u^2 - 2 x u + |z|^2, with sizes.
-    std::array<W, 5> q{W(1)}, qm{W(1)};
-    int degree = 0;
-    auto multiply = [&](const cplx<W>& z) {
-        const W t1 = W(-2) * z.x, t0 = z.x * z.x + z.y * z.y;
-        std::array<W, 5> r{}, rm{};
-        for (int j = 0; j <= degree; ++j) {
-            r[j] += q[j] * t0, rm[j] += qm[j] * abs(t0);
-            r[j + 1] += q[j] * t1, rm[j + 1] += qm[j] * abs(t1);
-            r[j + 2] += q[j], rm[j + 2] += qm[j];
-        }
-        q = r, qm = rm, degree += 2;
-    };
+    // The product of the quadratic factors (u - z)(u - conj z) = u^2 + t1 u + t0, t1 = -2 x,
+    // t0 = |z|^2, in W; its terms' sizes in Real.
+    std::array<W, 5> q{W(1)};
+    std::array<Real, 5> qm{Real(1)};
     W lead = c[0];
     if (c[4] > W(0)) {
-        cplx<W> z[4];
-        quartic_zeros_only<W>(c, z);
-        // The two zeros farthest from the real axis' lower half: one of each conjugate pair.
-        std::sort(z, z + 4, [](const cplx<W>& x, const cplx<W>& y) { return x.y > y.y; });
-        for (int k = 0; k < 2; ++k) {
-            const cplx<W> r{W(Real(z[k].x)), W(Real(abs(z[k].y)))};
-            store(k, r);
-            multiply(r);
-        }
+        std::array<Real, 5> cr;
+        for (int j = 0; j < 5; ++j) cr[j] = Real(c[j]);
+        cplx<Real> z[2];
+        quartic_pair_zeros(cr, z);
+        store(0, z[0]);
+        store(1, z[1]);
+        const W a1 = W(-2) * W(out.re[0]), b1 = W(out.re[0]) * W(out.re[0]) + W(out.im[0]) * W(out.im[0]);
+        const W a2 = W(-2) * W(out.re[1]), b2 = W(out.re[1]) * W(out.re[1]) + W(out.im[1]) * W(out.im[1]);
+        q = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)};
+        const Real A1 = Real(abs(a1)), B1 = Real(b1), A2 = Real(abs(a2)), B2 = Real(b2);
+        qm = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
         out.count = 2;
         lead = c[4];
     } else if (c[2] > W(0)) {
         // d3 = 0: P = c2 u^2 + c1 u + c0 with c1^2 <= 4 c0 c2 (Cauchy-Schwarz).
         const W disc = W(4) * c[0] * c[2] - c[1] * c[1];
-        const cplx<W> z{-c[1] / (W(2) * c[2]), sqrt(disc > W(0) ? disc : W(0)) / (W(2) * c[2])};
-        const cplx<W> r{W(Real(z.x)), W(Real(z.y))};
-        store(0, r);
-        multiply(r);
+        const cplx<Real> z{Real(-c[1] / (W(2) * c[2])), Real(sqrt(disc > W(0) ? disc : W(0)) / (W(2) * c[2]))};
+        store(0, z);
+        const W a1 = W(-2) * W(z.x), b1 = W(z.x) * W(z.x) + W(z.y) * W(z.y);
+        q = {b1, a1, W(1), W(0), W(0)};
+        qm = {Real(b1), Real(abs(a1)), Real(1), Real(0), Real(0)};
         out.count = 1;
         lead = c[2];
     }
+    const Real lead_size = Real(lead);
     for (int j = 0; j <= 4; ++j) {
         const W e = c[j] - lead * q[j];
-        out.residual[j] = round_up<Real>(abs(e) + ulp16 * (m[j] + lead * qm[j]));
+        out.residual[j] = round_up<Real>(abs(e)) + Real(ulp16) * Real(2) * (m[j] + lead_size * qm[j]);
     }
     out.scale = Real(sqrt(lead));
     return out;
@@ -286,10 +357,11 @@ Real ellipse_bound(const Real& A, const Real& M, const Real& h, int degree) {
 
 // The bound of the file comment, for a rule with positive weights exact to degree `degree`, on
 // [a, b], for the speed with derivative coefficients d1, d2, d3 and factored speed z;
-// cap = rho_cap(degree).
+// cap = rho_cap(degree).  `irreducible` receives the part of the bound that halving the panel
+// cannot reduce (4 h ||f - f0||, proportional to the width, as the rounding bound is).
 template <class Real, int Dim>
 Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
-                       const Real& a, const Real& b, int degree, const Real& cap) {
+                       const Real& a, const Real& b, int degree, const Real& cap, Real& irreducible) {
     using std::abs;
     using std::sqrt;
     const Real eps = std::numeric_limits<Real>::epsilon();
@@ -361,6 +433,8 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
         const Real candidate = Real(4) * h * (residual + z.scale * (dx * dx + dy * dy));
         bound = candidate < bound ? candidate : bound;
     }
+    const Real floor_part = Real(4) * h * residual;
+    irreducible = floor_part < bound ? floor_part : bound;
     return bound;
 }
 
@@ -373,7 +447,7 @@ Real speed_rounding_bound(const Real (&norms)[3], const Real& a, const Real& b, 
     const Real c = abs((a + b) / Real(2)), h = (b - a) / Real(2);
     const Real terms = norms[0] + r * (norms[1] + r * norms[2]);
     const Real curvature = norms[1] + Real(2) * r * norms[2];
-    return eps * (Real(4) * resabs + (b - a) * (Real(3) * terms + (c + Real(3) * h + r) * curvature / Real(2)));
+    return eps * (Real(6) * resabs + (b - a) * (Real(3) * terms + (c + Real(3) * h + r) * curvature / Real(2)));
 }
 
 }  // namespace arcbench
