@@ -8,6 +8,7 @@
 #define VEC4 dvec4
 #define EPSILON 2.220446049250313080847263336181640625e-16LF  // 2^-52
 #define QUIET_NAN packDouble2x32(uvec2(0u, 0x7ff80000u))
+#define POSITIVE_INFINITY packDouble2x32(uvec2(0u, 0x7ff00000u))
 #define MAX_EXPONENT 1024  // std::numeric_limits<double>::max_exponent
 #else
 #define REAL float
@@ -15,6 +16,7 @@
 #define VEC4 vec4
 #define EPSILON 1.1920928955078125e-7  // 2^-23
 #define QUIET_NAN uintBitsToFloat(0x7fc00000u)
+#define POSITIVE_INFINITY uintBitsToFloat(0x7f800000u)
 #define MAX_EXPONENT 128  // std::numeric_limits<float>::max_exponent
 #endif
 

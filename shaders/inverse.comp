@@ -88,7 +88,7 @@ void main() {
         }
         REAL U = REAL(0), residual = REAL(0);
         uint evaluations = 0u;
-        bool met = true;
+        bool met = true, complete = true;  // complete: no piece hit the device's loop limit
         if (s <= REAL(0)) {
             U = REAL(0);
         } else if (s >= L) {
@@ -121,6 +121,7 @@ void main() {
                     ++iterations;
                     quadrature_result piece = integrate(g, b_lo, mid, piece_tol);
                     evaluations += piece.evaluations;
+                    complete = complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
                     precise REAL s_mid = s_lo + piece.value;
                     if (s_mid < s) { b_lo = mid; s_lo = s_mid; }
                     else { b_hi = mid; s_hi = s_mid; }
@@ -128,6 +129,7 @@ void main() {
                 U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
                 quadrature_result piece = integrate(g, b_lo, U, piece_tol);
                 evaluations += piece.evaluations;
+                complete = complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
                 precise REAL res = abs(s_lo + piece.value - s);
                 residual = res;
                 met = residual <= target_width;
@@ -136,6 +138,7 @@ void main() {
                 REAL u = interpolate(b_lo, b_hi, s_lo, s_hi, s);
                 quadrature_result first = integrate(g, b_lo, u, piece_tol);
                 evaluations += first.evaluations;
+                complete = complete && first.status != STATUS_DEVICE_LOOP_LIMIT;
                 precise REAL su = s_lo + first.value;
                 for (;;) {
                     precise REAL f = su - s;
@@ -151,6 +154,7 @@ void main() {
                     ++iterations;
                     quadrature_result piece = next > u ? integrate(g, u, next, piece_tol) : integrate(g, next, u, piece_tol);
                     evaluations += piece.evaluations;
+                    complete = complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
                     precise REAL nsu = next > u ? su + piece.value : su - piece.value;
                     su = nsu;
                     u = next;
@@ -163,6 +167,7 @@ void main() {
             U = REAL(segment) + U;
             if (U > REAL(segments)) U = REAL(segments);
         }
-        results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && !clamped) ? REAL(0) : REAL(1));
+        if (!complete) residual = POSITIVE_INFINITY;
+        results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && complete && !clamped) ? REAL(0) : REAL(1));
     }
 }

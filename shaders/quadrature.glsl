@@ -13,9 +13,19 @@ layout(std430, binding = 1) readonly buffer Rule { REAL rule[]; };
 
 const int METHOD_SIMPSON = 0, METHOD_SIMPSON_QUARTIC = 1, METHOD_GAUSS = 2, METHOD_CHORD = 3, METHOD_CHORD_RICHARDSON = 4;
 const int STATUS_CONVERGED = 0, STATUS_ROUNDOFF = 1, STATUS_MAX_DEPTH = 2, STATUS_NOT_ADAPTIVE = 3;
+// Not a CPU status: the device stopped the invocation's loops before the work was done (below).
+const int STATUS_DEVICE_LOOP_LIMIT = 4;
 const int STACK_SIZE = 64, MAX_SUBDIVISIONS = 1000;
 
 struct quadrature_result { REAL value; REAL error; uint evaluations; int status; };
+
+// A result whose loops the device stopped early (see adaptive_gauss_kronrod): no value, flagged.
+quadrature_result device_loop_limit(quadrature_result r) {
+    r.value = QUIET_NAN;
+    r.error = POSITIVE_INFINITY;
+    r.status = STATUS_DEVICE_LOOP_LIMIT;
+    return r;
+}
 
 struct arclength_options { int method; int n; REAL rel; REAL abs_tol; int max_depth; REAL split_ratio; };
 
@@ -41,7 +51,9 @@ quadrature_result simpson(cubic c, bool use_quartic, REAL a, REAL b, int n) {
     precise REAL h = (b - a) / REAL(n);
     precise REAL ends = integrand(c, q, use_quartic, a) + integrand(c, q, use_quartic, b);
     compensated odd = compensated(0, 0), even2 = compensated(0, 0), even4 = compensated(0, 0);
+    int done = 0;  // the iterations run: fewer than asked only under a device loop limit
     for (int i = 1; i < n; ++i) {
+        ++done;
         precise REAL x = a + h * REAL(i);
         REAL fi = integrand(c, q, use_quartic, x);
         if (i % 2 == 1) add(odd, fi);
@@ -63,6 +75,7 @@ quadrature_result simpson(cubic c, bool use_quartic, REAL a, REAL b, int n) {
     }
     r.evaluations = uint(n) + 1u;
     r.status = STATUS_NOT_ADAPTIVE;
+    if (done != n - 1) r = device_loop_limit(r);
     return r;
 }
 
@@ -71,7 +84,9 @@ quadrature_result chord_sum(cubic c, REAL a, REAL b, int n, bool richardson) {
     compensated fine = compensated(0, 0), coarse = compensated(0, 0), quarter = compensated(0, 0);
     VEC3 prev = position(c, a);
     VEC3 prev2 = prev, prev4 = prev;
+    int done = 0;  // as in simpson
     for (int j = 1; j <= n; ++j) {
+        ++done;
         precise REAL x = a + h * REAL(j);
         VEC3 q = position(c, j == n ? b : x);
         precise VEC3 d = q - prev;
@@ -91,6 +106,7 @@ quadrature_result chord_sum(cubic c, REAL a, REAL b, int n, bool richardson) {
     quadrature_result r;
     r.evaluations = uint(n) + 1u;
     r.status = STATUS_NOT_ADAPTIVE;
+    if (done != n) return device_loop_limit(r);
     precise REAL cn = value_of(fine);
     if (!richardson) {
         r.value = cn;
@@ -430,6 +446,14 @@ quadrature_result adaptive_gauss_kronrod(cubic c, speed_zeros z, REAL a, REAL b,
     result.error = value_of(error);
     if (result.error > total_tol)
         result.status = hit_depth ? STATUS_MAX_DEPTH : (hit_floor ? STATUS_ROUNDOFF : STATUS_CONVERGED);
+    if (top > 0) {
+        // The loop ended with intervals left: only a device that stops loops can do that.  Mesa's
+        // llvmpipe (lavapipe) ends every loop of an invocation once all its loops together have
+        // run 65535 iterations (gallivm's LP_MAX_TGSI_LOOP_ITERATIONS), so a segment that needs
+        // more than a few hundred subdivisions would come back as a partial sum.  It comes back
+        // flagged instead (status 3, no value, an infinite error estimate).
+        result = device_loop_limit(result);
+    }
     return result;
 }
 
@@ -460,7 +484,8 @@ quadrature_result segment_arclength(cubic c, speed_zeros z, REAL a, REAL b, arcl
     return r;
 }
 
-// batch.hpp's batch_status_code: 0 converged or not adaptive, 1 roundoff floor, 3 maximum depth.
+// batch.hpp's batch_status_code: 0 converged or not adaptive, 1 roundoff floor, 3 maximum depth
+// (which the device's loop limit is reported as, with an infinite error estimate).
 REAL batch_status(quadrature_result r) {
     if (r.status == STATUS_CONVERGED || r.status == STATUS_NOT_ADAPTIVE) return REAL(0);
     return r.status == STATUS_ROUNDOFF ? REAL(1) : REAL(3);

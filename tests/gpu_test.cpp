@@ -351,3 +351,32 @@ TEST(gpu_test, spline_inversion_equals_cpu_bitwise) {
     EXPECT_GT(inverses.back().curve().size(), 1u);
     EXPECT_EQ(ctx->validation_messages(), 0u);
 }
+
+// A fixed rule with more steps than Mesa's llvmpipe lets one invocation's loops run (65535
+// iterations, gallivm's LP_MAX_TGSI_LOOP_ITERATIONS): on lavapipe the result comes back flagged
+// (status 3, no value, an infinite error estimate), never as a partial sum; on a device without
+// such a limit it is the CPU's, within the rounding allowance of compare_arclength.
+TEST(gpu_test, a_loop_limit_of_the_device_is_flagged_not_summed) {
+    REQUIRE_DEVICE(ctx);
+    auto records = comparison_records<double>(false);
+    records.resize(2);
+    for (arclength_method method : {arclength_method::chord, arclength_method::simpson}) {
+        arclength_options<double> o;
+        o.method = method;
+        o.n = 100000;
+        std::vector<scalar_result<double>> cpu(records.size()), gpu(records.size());
+        batch_arclength<double>(records, o, cpu, 1);
+        gpu::gpu_batch batch(*ctx, 0);
+        batch.arclength<double>(records, o, gpu);
+        for (std::size_t i = 0; i < records.size(); ++i) {
+            if (gpu[i].status == 3.0) {
+                EXPECT_TRUE(std::isnan(gpu[i].value)) << i;
+                EXPECT_TRUE(std::isinf(gpu[i].error_estimate)) << i;
+            } else {
+                EXPECT_EQ(gpu[i].status, 0.0) << i;
+                EXPECT_NEAR(gpu[i].value, cpu[i].value, 16 * 2.220446049250313e-16 * cpu[i].value * 1e5) << i;
+            }
+            if (rounds_like_the_cpu(*ctx)) EXPECT_EQ(gpu[i].status, 3.0) << "lavapipe's limit is not detected, " << to_string(method);
+        }
+    }
+}
