@@ -164,10 +164,12 @@ struct lanes_of<Real, L> {
     typedef Real type __attribute__((vector_size(L * sizeof(Real))));
     type v{};
     static lanes_of load(const Real* p) { lanes_of r; std::memcpy(&r.v, p, sizeof r.v); return r; }
-    friend lanes_of operator+(lanes_of a, const lanes_of& b) { a.v += b.v; return a; }
-    friend lanes_of operator-(lanes_of a, const lanes_of& b) { a.v -= b.v; return a; }
-    friend lanes_of operator*(lanes_of a, const lanes_of& b) { a.v *= b.v; return a; }
-    friend lanes_of abs(lanes_of a) { a.v = a.v < 0 ? -a.v : a.v; return a; }
+    // Operands by reference: a vector type passed by value draws GCC's -Wpsabi note in a
+    // consumer built without the vector unit (-march=native off).
+    friend lanes_of operator+(const lanes_of& a, const lanes_of& b) { lanes_of r; r.v = a.v + b.v; return r; }
+    friend lanes_of operator-(const lanes_of& a, const lanes_of& b) { lanes_of r; r.v = a.v - b.v; return r; }
+    friend lanes_of operator*(const lanes_of& a, const lanes_of& b) { lanes_of r; r.v = a.v * b.v; return r; }
+    friend lanes_of abs(const lanes_of& a) { lanes_of r; r.v = a.v < 0 ? -a.v : a.v; return r; }
     Real operator[](int l) const { return v[l]; }
 };
 #endif
