@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <cstdlib>
 #include <string>
@@ -24,14 +25,22 @@ using namespace arcbench;
 
 namespace {
 
+// The sets: "random" (256 Beziers in [-1, 1]^3), "random2d" (the same with z = 0: Boost's
+// standing differs between 2D and 3D) and "hard" (curve_sets.hpp).
 const std::vector<cubic<double, 3>>& curve_set(const std::string& name) {
     static const auto random = random_beziers(1, 256);
+    static const auto random2d = [] {
+        auto v = random_beziers(1, 256);
+        for (auto& c : v)
+            for (auto& p : c.p) p[2] = 0;
+        return v;
+    }();
     static const auto hard = [] {
         std::vector<cubic<double, 3>> v;
         for (const auto& h : hard_curves()) v.push_back(h.curve.segments[0]);
         return v;
     }();
-    return name == "hard" ? hard : random;
+    return name == "hard" ? hard : (name == "random2d" ? random2d : random);
 }
 
 // The 50-digit lengths, kept in long double (64-bit significand), so that an error is measured
@@ -177,27 +186,67 @@ void arclength_scalar_loop(benchmark::State& state, arclength_method method, int
     report_error(state, set, out);
 }
 
-// Baseline: Boost.Math's adaptive gauss_kronrod<double, 15>::integrate on |Q'(u)| at the same
-// relative tolerance (its default maximum depth, 15).
+// Boost's maximum depth for its adaptive gauss_kronrod in every baseline: its default is 15; 30
+// is never what stops it at these tolerances (the counter `unconverged` counts the curves whose
+// returned estimate is above the tolerance, which a depth limit would show).
+constexpr unsigned boost_max_depth = 30;
+
+// Baseline: Boost.Math's adaptive gauss_kronrod<double, Points>::integrate on |Q'(u)| at the same
+// relative tolerance; max_rel_error is its true error against the reference.
+template <int Points>
 void boost_gauss_kronrod(benchmark::State& state, double tol, std::string set) {
     std::vector<cubic<double, 3>> curves;
     for (const auto& r : records_of<double>(set)) curves.push_back(r.to_cubic());
     std::vector<scalar_result<double>> out(curves.size());
-    for (auto _ : state)
+    double unconverged = 0;
+    for (auto _ : state) {
+        unconverged = 0;
         for (std::size_t i = 0; i < curves.size(); ++i) {
             std::size_t evals = 0;
             const auto& c = curves[i];
             double err = 0;
-            const double v = boost::math::quadrature::gauss_kronrod<double, 15>::integrate(
+            const double v = boost::math::quadrature::gauss_kronrod<double, Points>::integrate(
                 [&](double u) {
                     ++evals;
                     return c.speed(u);
                 },
-                0.0, 1.0, 15, tol, &err);
+                0.0, 1.0, boost_max_depth, tol, &err);
             out[i] = {v, err, double(evals), 0};
+            unconverged += err > tol * std::fabs(v);
         }
+    }
     state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
     report_error(state, set, out);
+    state.counters["unconverged"] = unconverged;
+}
+
+// Baseline: Boost.Math's tanh_sinh on |Q'(u)| at the same relative tolerance (its defaults: 15
+// refinement levels), constructed once (its abscissas are set-up a user pays once).
+void boost_tanh_sinh(benchmark::State& state, double tol, std::string set) {
+    std::vector<cubic<double, 3>> curves;
+    for (const auto& r : records_of<double>(set)) curves.push_back(r.to_cubic());
+    std::vector<scalar_result<double>> out(curves.size());
+    boost::math::quadrature::tanh_sinh<double> rule;  // (its integrate is not a const member)
+    double unconverged = 0;
+    for (auto _ : state) {
+        unconverged = 0;
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            std::size_t evals = 0;
+            const auto& c = curves[i];
+            double err = 0;
+            const double v = rule.integrate(
+                [&](double u) {
+                    ++evals;
+                    return c.speed(u);
+                },
+                0.0, 1.0, tol, &err);
+            out[i] = {v, err, double(evals), 0};
+            unconverged += err > tol * std::fabs(v);
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
+    report_error(state, set, out);
+    state.counters["unconverged"] = unconverged;
 }
 
 struct query_set {
@@ -236,38 +285,106 @@ void invert(benchmark::State& state, inversion_method method, double tol, std::s
     state.counters["not_met"] = failed;
 }
 
-// Baseline: Boost's toms748_solve on s(u) - s, with s(u) from Boost's gauss_kronrod<double, 15>
-// (from 0 to u at every evaluation), stopping when the bracket is 2^-40 relative.
-void boost_toms748(benchmark::State& state, double tol, std::string set) {
-    const auto curves = records_of<double>(set);
+// The queries of the set-up-included rows: q per curve, at s_j = (j + 1/2) / q of its length.
+// Items are queries; the time includes everything a user pays for them: for arcbench the
+// inversion's set-up (tables and piece set-up) of every curve, for Boost the length L of every
+// curve (the bracket's end), both at the same tolerance.
+void invert_with_setup(benchmark::State& state, inversion_method method, double tol, std::string set, int per_curve) {
+    std::vector<curve_record<double>> curves;  // the set once (256 random curves), not the 4096-curve batch
+    for (const auto& c : curve_set(set)) curves.push_back(curve_record<double>::from(c));
+    const auto& ref = reference_lengths(set);
     inversion_options<double> o;
+    o.method = method;
     o.tol = {tol, 0};
-    const batch_inverse<double> inv(curves, o, 1);
-    const auto q = queries_for(inv);
-    double evals = 0;
-    for (auto _ : state) {
-        evals = 0;
-        for (std::size_t i = 0; i < q.s.size(); ++i) {
-            const auto c = curves[q.index[i]].to_cubic();
-            const double target = q.s[i], L = inv.curve(q.index[i]).length();
-            auto f = [&](double u) {
-                return boost::math::quadrature::gauss_kronrod<double, 15>::integrate(
-                           [&](double x) {
-                               ++evals;
-                               return c.speed(x);
-                           },
-                           0.0, u, 15, tol) -
-                       target;
-            };
-            std::uintmax_t iterations = 100;
-            if (target <= 0 || target >= L) continue;
-            auto r = boost::math::tools::toms748_solve(f, 0.0, 1.0, -target, L - target,
-                                                       boost::math::tools::eps_tolerance<double>(40), iterations);
-            benchmark::DoNotOptimize(r);
+    query_set q;
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        for (int j = 0; j < per_curve; ++j) {
+            q.index.push_back(std::uint32_t(c));
+            q.s.push_back(double(ref[c % ref.size()]) * ((j + 0.5) / per_curve));
         }
+    std::vector<scalar_result<double>> out(q.s.size());
+    double evals = 0, setup_evals = 0;
+    for (auto _ : state) {
+        const batch_inverse<double> inv(curves, o, 1);
+        inv.invert(q.index, q.s, out, method);
+        benchmark::DoNotOptimize(out.data());
+        setup_evals = 0;
+        for (std::size_t c = 0; c < inv.size(); ++c) setup_evals += double(inv.curve(c).setup_evaluations());
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
-    state.counters["evaluations_per_item"] = evals / double(q.s.size());
+    double failed = 0;
+    for (const auto& r : out) evals += r.evaluations, failed += r.status;
+    state.counters["evaluations_per_item"] = (evals + setup_evals) / double(out.size());
+    state.counters["setup_evaluations_per_curve"] = setup_evals / double(curves.size());
+    state.counters["not_met"] = failed;
+}
+
+// The inversion's set-up alone (items are curves).
+void invert_setup(benchmark::State& state, inversion_method method, double tol, std::string set) {
+    std::vector<curve_record<double>> curves;
+    for (const auto& c : curve_set(set)) curves.push_back(curve_record<double>::from(c));
+    inversion_options<double> o;
+    o.method = method;
+    o.tol = {tol, 0};
+    double setup_evals = 0;
+    for (auto _ : state) {
+        const batch_inverse<double> inv(curves, o, 1);
+        benchmark::DoNotOptimize(&inv);
+        setup_evals = 0;
+        for (std::size_t c = 0; c < inv.size(); ++c) setup_evals += double(inv.curve(c).setup_evaluations());
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
+    state.counters["evaluations_per_item"] = setup_evals / double(curves.size());
+}
+
+// Baseline: Boost's toms748_solve on s(u) - s, with s(u) from Boost's gauss_kronrod<double, 61>
+// (from 0 to u at every evaluation) at the same tolerance, stopping as arcbench does: once the
+// last |s(u) - s| is at most tol L, or the bracket is 2^-50 relative.  The set-up is each
+// curve's length L by the same rule.  Items are queries; q per curve as in invert_with_setup.
+// s(u) uses Boost's default maximum depth, 15: on a short [0, u] Boost 1.74's estimate is not
+// scaled by the half-width (docs/numerics.md), so with depth 30 it recursed for minutes on the
+// first query of 256 per curve; 15 bounds that (and `max_rel_residual` shows the accuracy).
+constexpr unsigned boost_root_max_depth = 15;
+void boost_toms748(benchmark::State& state, double tol, std::string set, int per_curve) {
+    std::vector<curve_record<double>> curves;  // as invert_with_setup
+    for (const auto& c : curve_set(set)) curves.push_back(curve_record<double>::from(c));
+    const auto& ref = reference_lengths(set);
+    double evals = 0, worst = 0;
+    for (auto _ : state) {
+        evals = 0;
+        worst = 0;
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            const auto c = curves[i].to_cubic();
+            auto s_of = [&](double u) {
+                return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+                    [&](double x) {
+                        ++evals;
+                        return c.speed(x);
+                    },
+                    0.0, u, boost_root_max_depth, tol);
+            };
+            const double L = s_of(1.0), T = tol * L;
+            for (int j = 0; j < per_curve; ++j) {
+                const double target = L * ((j + 0.5) / per_curve);
+                double last = L;
+                auto f = [&](double u) {
+                    const double v = s_of(u) - target;
+                    last = std::fabs(v);
+                    return v;
+                };
+                auto stop = [&](double a, double b) {
+                    return last <= T || std::fabs(b - a) <= 0x1.0p-50 * std::max(std::fabs(a), std::fabs(b));
+                };
+                std::uintmax_t iterations = 100;
+                auto r = boost::math::tools::toms748_solve(f, 0.0, 1.0, -target, L - target, stop, iterations);
+                benchmark::DoNotOptimize(r);
+                worst = std::max(worst, last / double(ref[i % ref.size()]));
+            }
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size() * std::size_t(per_curve)));
+    state.counters["evaluations_per_item"] = evals / double(curves.size() * std::size_t(per_curve));
+    state.counters["max_rel_residual"] = worst;
 }
 
 // The GPU twins, on the device arcbench picks (ARCBENCH_VULKAN_DEVICE overrides): lavapipe here.
@@ -390,8 +507,27 @@ void register_all() {
         RegisterBenchmark(("baseline/scalar_loop/method:gauss/tol:1e-12/set:" + set).c_str(), arclength_scalar_loop, arclength_method::gauss, 0, 1e-12, set);
         RegisterBenchmark(("baseline/scalar_loop/method:simpson/n:64/set:" + set).c_str(), arclength_scalar_loop, arclength_method::simpson, 64, 0.0, set);
         for (double tol : {1e-6, 1e-9, 1e-12})
-            RegisterBenchmark(("baseline/boost_gauss_kronrod15/tol:" + fmt(tol) + "/set:" + set).c_str(), boost_gauss_kronrod, tol, set);
-        RegisterBenchmark(("baseline/boost_toms748/tol:1e-12/set:" + set).c_str(), boost_toms748, 1e-12, set);
+            RegisterBenchmark(("baseline/boost_gauss_kronrod15/tol:" + fmt(tol) + "/set:" + set).c_str(), boost_gauss_kronrod<15>, tol, set);
+        RegisterBenchmark(("baseline/boost_gauss_kronrod31/tol:1e-12/set:" + set).c_str(), boost_gauss_kronrod<31>, 1e-12, set);
+        RegisterBenchmark(("baseline/boost_gauss_kronrod61/tol:1e-12/set:" + set).c_str(), boost_gauss_kronrod<61>, 1e-12, set);
+        RegisterBenchmark(("baseline/boost_tanh_sinh/tol:1e-12/set:" + set).c_str(), boost_tanh_sinh, 1e-12, set);
+        for (int q : {1, 16, 256}) {
+            const std::string tail = "/tol:1e-12/queries_per_curve:" + std::to_string(q) + "/set:" + set;
+            RegisterBenchmark(("baseline/boost_toms748_gk61" + tail).c_str(), boost_toms748, 1e-12, set, q);
+            RegisterBenchmark(("invert_with_setup/method:newton" + tail).c_str(), invert_with_setup, inversion_method::newton, 1e-12, set, q);
+            RegisterBenchmark(("invert_with_setup/method:bisection" + tail).c_str(), invert_with_setup, inversion_method::bisection, 1e-12, set, q);
+        }
+        RegisterBenchmark(("invert_setup/method:newton/tol:1e-12/set:" + set).c_str(), invert_setup, inversion_method::newton, 1e-12, set);
+    }
+    // Planar curves, where Boost's standing differs: adaptive Gauss against every Boost rule.
+    {
+        const std::string set = "random2d", tail = "/set:random2d/threads:1";
+        for (int rule : {15, 31, 61})
+            RegisterBenchmark(("arclength/method:gauss/rule:" + std::to_string(rule) + "/tol:1e-12" + tail).c_str(), arclength, arclength_method::gauss, 0, 1e-12, set, 1, rule)->UseRealTime();
+        RegisterBenchmark("baseline/boost_gauss_kronrod15/tol:1e-12/set:random2d", boost_gauss_kronrod<15>, 1e-12, set);
+        RegisterBenchmark("baseline/boost_gauss_kronrod31/tol:1e-12/set:random2d", boost_gauss_kronrod<31>, 1e-12, set);
+        RegisterBenchmark("baseline/boost_gauss_kronrod61/tol:1e-12/set:random2d", boost_gauss_kronrod<61>, 1e-12, set);
+        RegisterBenchmark("baseline/boost_tanh_sinh/tol:1e-12/set:random2d", boost_tanh_sinh, 1e-12, set);
     }
     RegisterBenchmark("gpu/stream_write/precision:double/time:kernel", gpu_stream_write<double>)->UseManualTime();
     RegisterBenchmark("gpu/stream_write/precision:float/time:kernel", gpu_stream_write<float>)->UseManualTime();
