@@ -43,7 +43,7 @@ if(ARCBENCH_BUILD_BENCHMARKS)
   if(ARCBENCH_BUILD_TESTS)
     # A short smoke run, so that the benchmarks cannot rot.
     add_test(NAME benchmark_test.smoke_run
-      COMMAND arcbench_benchmarks --benchmark_min_time=0.001 --benchmark_filter=threads:1|baseline|gpu/)
+      COMMAND arcbench_benchmarks --benchmark_min_time=0.001 --benchmark_filter=threads:1|baseline|invert_setup|invert_with_setup|gpu/)
     set_tests_properties(benchmark_test.smoke_run PROPERTIES TIMEOUT 600
       ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache.txt)
   endif()

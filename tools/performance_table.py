@@ -79,19 +79,48 @@ def main(path):
         lo, hi = min(ratios), max(ratios)
         rows.append((f"all {len(ratios)} arclength, cumulative and inversion rows, 2 threads vs 1", "",
                      f"{lo[0]:.2f}x to {hi[0]:.2f}x (least: {lo[1]})", ""))
-    boost = "baseline/boost_gauss_kronrod15/tol:1e-12/set:"
-    for pair, stem in (("(30, 61)", "arclength/method:gauss/tol:1e-12"), ("(15, 31)", "arclength/method:gauss/rule:31/tol:1e-12"),
-                       ("(7, 15)", "arclength/method:gauss/rule:15/tol:1e-12")):
-        for s in ("random", "hard"):
-            if pair == "(7, 15)" and s == "hard":
+    # Against Boost: for each set, the fastest Boost configuration whose true error (against the
+    # 50-digit reference) meets the accuracy asked of both, 1e-12 relative, named in the row;
+    # every Boost configuration is listed too, with its error, evaluations and the number of
+    # curves whose own estimate stayed above the tolerance (unconverged).
+    boost_configs = (("gauss_kronrod<double, 15>", "boost_gauss_kronrod15"), ("gauss_kronrod<double, 31>", "boost_gauss_kronrod31"),
+                     ("gauss_kronrod<double, 61>", "boost_gauss_kronrod61"), ("tanh_sinh<double>", "boost_tanh_sinh"))
+    for s in ("random", "random2d", "hard"):
+        best = None
+        for label, key in boost_configs:
+            name = f"baseline/{key}/tol:1e-12/set:{s}"
+            if name not in med:
                 continue
-            row(f"gauss 1e-12 {pair} vs Boost `gauss_kronrod<double, 15>` 1e-12, {s}, 1 thread",
-                f"{stem}/set:{s}/threads:1{rt}", boost + s)
+            b = med[name]
+            ok = b.get("max_rel_error", 1) <= 1e-12
+            evals = b.get("evaluations_per_item")
+            unconverged = b.get("unconverged", 0) / 5 if b.get("aggregate_name") == "median" else b.get("unconverged", 0)
+            depth = "" if "tanh_sinh" in key else " (depth 30)"
+            rows.append((f"Boost `{label}` 1e-12, {s}, 1 thread{depth}", si(rate(name)), "meets 1e-12" if ok else "**misses 1e-12**",
+                         err(name) + (f", {evals:.0f} evaluations" if evals else "") + f", {b.get('unconverged', 0):.0f} unconverged"))
+            if ok and (best is None or rate(name) > rate(best[1])):
+                best = (label, name)
+        if best is None:
+            continue
+        for pair, stem in (("(30, 61)", "arclength/method:gauss/tol:1e-12"), ("(15, 31)", "arclength/method:gauss/rule:31/tol:1e-12"),
+                           ("(7, 15)", "arclength/method:gauss/rule:15/tol:1e-12")):
+            a = f"{stem}/set:{s}/threads:1{rt}"
+            if s == "random2d" and pair == "(30, 61)":
+                a = f"arclength/method:gauss/rule:61/tol:1e-12/set:{s}/threads:1{rt}"
+            row(f"gauss 1e-12 {pair} vs the fastest Boost that meets 1e-12, `{best[0]}`, {s}, 1 thread", a, best[1])
     for s in ("random", "hard"):
-        row(f"newton vs bisection, 1e-12, {s}, 1 thread", f"invert/method:newton/tol:1e-12/set:{s}/threads:1{rt}",
+        row(f"newton vs bisection, 1e-12, queries alone, {s}, 1 thread", f"invert/method:newton/tol:1e-12/set:{s}/threads:1{rt}",
             f"invert/method:bisection/tol:1e-12/set:{s}/threads:1{rt}")
-        row(f"newton vs Boost `toms748` on Boost-integrated s(u), {s}", f"invert/method:newton/tol:1e-12/set:{s}/threads:1{rt}",
-            f"baseline/boost_toms748/tol:1e-12/set:{s}")
+        name = f"invert_setup/method:newton/tol:1e-12/set:{s}"
+        if name in med:
+            rows.append((f"newton 1e-12 set-up alone, {s} (curves/s)", si(rate(name)), "",
+                         f"{med[name].get('evaluations_per_item', 0):.0f} evaluations per curve"))
+        for q in (1, 16, 256):
+            tail = f"/tol:1e-12/queries_per_curve:{q}/set:{s}"
+            row(f"newton vs bisection, 1e-12, set-up + {q} queries per curve, {s}", f"invert_with_setup/method:newton{tail}",
+                f"invert_with_setup/method:bisection{tail}")
+            row(f"newton vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
+                f"invert_with_setup/method:newton{tail}", f"baseline/boost_toms748_gk61{tail}")
     gpu = ["gpu/evaluate/precision:double/time:kernel/manual_time", "gpu/stream_write/precision:double/time:kernel/manual_time"]
     device = next((med[g].get("label") for g in gpu if g in med), None)
     for p in ("double", "float"):
