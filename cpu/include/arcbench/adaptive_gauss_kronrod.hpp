@@ -299,9 +299,6 @@ quadrature_result<Real> adaptive_gauss_kronrod(F&& f, const Real& a, const Real&
         const bool at_floor = iv.truncation <= iv.floor;
         const bool too_deep = iv.depth >= max_depth || result.subdivisions >= std::size_t(gauss_kronrod_max_subdivisions) ||
                               !(mid > iv.a && mid < iv.b);
-#ifdef ARCBENCH_TRACE_GK
-        std::fprintf(stderr, "[%.17g, %.17g] depth %d value %g trunc %g floor %g allow %g\n", double(iv.a), double(iv.b), iv.depth, double(iv.value), double(iv.truncation), double(iv.floor), double(allowance));
-#endif
         if (iv.error <= allowance || at_floor || too_deep) {
             if (iv.error > allowance) (at_floor ? hit_floor : hit_depth) = true;
             sum.add(iv.value);
