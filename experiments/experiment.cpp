@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "arcbench/input_error.hpp"
+#include "arcbench/input_limits.hpp"
 
 namespace arcbench {
 namespace {
@@ -51,6 +52,21 @@ struct reader {
         if (!n->is_integer()) fail(n, section + "." + key + ": expected an integer");
         const long long v = *n->value<long long>();
         if (v < lo) fail(n, section + "." + key + ": must be at least " + std::to_string(lo));
+        return v;
+    }
+
+    // "file:line" of a key, or of its table where the key is absent.
+    std::string where(const toml::table& t, const char* key) const {
+        const toml::node* n = t.get(key);
+        const toml::node* at = n ? n : &t;
+        return at->source().begin.line > 0 ? file + ":" + std::to_string(at->source().begin.line) : file;
+    }
+
+    // integer() within a size limit (input_limits.hpp).
+    long long size(const toml::table& t, const char* key, const std::string& section, long long fallback, long long lo,
+                   const size_limit& limit, double multiplier = 1) const {
+        const long long v = integer(t, key, section, fallback, lo);
+        check_size(where(t, key), section == "the experiment" ? std::string(key) : section + "." + key, v, limit, multiplier);
         return v;
     }
 
@@ -148,7 +164,7 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
     ex.file = path;
     const std::string unnamed = "experiment";
     ex.name = r.string(doc, "name", "the experiment", &unnamed);
-    ex.repetitions = r.integer(doc, "repetitions", "the experiment", 3, 1);
+    ex.repetitions = r.size(doc, "repetitions", "the experiment", 3, 1, repetitions_limit);
 
     const toml::node* sets = doc.get("curve_set");
     if (!sets) r.fail(nullptr, "no [[curve_set]]: the experiment measures nothing");
@@ -166,8 +182,8 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         if (std::find(kinds.begin(), kinds.end(), cs.kind) == kinds.end())
             r.fail(t.get("kind"), sec + ".kind: unknown kind '" + cs.kind + "' (expected random_bezier, catmull_rom, kochanek_bartels, hard or file)");
         cs.seed = static_cast<unsigned long long>(r.integer(t, "seed", sec, 1, 0));
-        cs.count = r.integer(t, "count", sec, 16, 1);
-        cs.keys = r.integer(t, "keys", sec, 6, 2);
+        cs.count = r.size(t, "count", sec, 16, 1, curves_per_set_limit);
+        cs.keys = r.size(t, "keys", sec, 6, 2, keys_per_path_limit, double(cs.count));
         cs.box = r.number(t, "box", sec, 1.0);
         if (cs.kind == "file") {
             cs.path = r.string(t, "path", sec);
@@ -194,13 +210,17 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         op.methods = r.strings(t, "methods", sec, methods, op.kind == "evaluation" ? std::vector<std::string>{"horner"} : std::vector<std::string>{});
         op.precisions = r.strings(t, "precisions", sec, {"float", "double"}, {"double"});
         op.backends = r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"});
-        op.queries = r.integer(t, "queries", sec, 16, 1);
+        long long most_curves = 1;
+        for (const auto& cs : ex.curve_sets) most_curves = std::max(most_curves, cs.count);
+        op.queries = r.size(t, "queries", sec, 16, 1, queries_per_curve_limit, double(most_curves));
         const bool needs_n = std::any_of(op.methods.begin(), op.methods.end(), [&](const std::string& m) { return op.kind == "arclength" && m != "gauss"; });
         const bool needs_tol = op.kind == "inversion" || std::find(op.methods.begin(), op.methods.end(), "gauss") != op.methods.end();
         if (const toml::array* a = r.array(t, "n", sec, needs_n)) {
             for (auto&& v : *a) {
                 if (!v.is_integer() || *v.value<long long>() < 1) r.fail(&v, sec + ".n: expected positive integers");
                 const long long n = *v.value<long long>();
+                check_size(v.source().begin.line > 0 ? path + ":" + std::to_string(v.source().begin.line) : path, sec + ".n", n,
+                           steps_per_segment_limit);
                 if (n % 2 != 0 && std::any_of(op.methods.begin(), op.methods.end(), [](const std::string& m) { return m == "simpson" || m == "simpson-quartic" || m == "chord-richardson"; }))
                     r.fail(&v, sec + ".n: " + std::to_string(n) + " is odd; Simpson and the extrapolated chord sum need even n");
                 op.n.push_back(n);

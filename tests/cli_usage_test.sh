@@ -32,6 +32,10 @@ expect_usage_error --shard run /dev/null --shard 3/2
 expect_usage_error --threads run /dev/null --threads -1
 expect_usage_error --out merge /tmp
 expect_usage_error frobnicate frobnicate
+# Sizes beyond their documented limits (input_limits.hpp): refused before anything runs.
+expect_usage_error "option --samples: 100000000000 samples; the limit here is 10000000000 samples" eval --curves "$curves" --samples 100000000000
+expect_usage_error "--frames: Value 1000000000 not in range 1 to 100000000" animate --curves "$curves" --kinetic "$kinetic" --frames 1000000000
+expect_usage_error "option --dt: 4000000000005 frames need about 256 TB; the limit here is 100000000 frames" animate --curves "$curves" --kinetic "$kinetic" --dt 1e-12
 out=$("$bin" --version); rc=$?
 if [ "$rc" -ne 0 ] || ! grep -Eq '^arcbench [0-9]+\.[0-9]+\.[0-9]+ \(revision [0-9a-f]{7,}|unknown' <<<"$out"; then
   echo "FAIL: --version printed '$out' (exit $rc)"; fail=1

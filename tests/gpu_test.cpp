@@ -376,7 +376,9 @@ TEST(gpu_test, a_loop_limit_of_the_device_is_flagged_not_summed) {
                 EXPECT_EQ(gpu[i].status, 0.0) << i;
                 EXPECT_NEAR(gpu[i].value, cpu[i].value, 16 * 2.220446049250313e-16 * cpu[i].value * 1e5) << i;
             }
-            if (rounds_like_the_cpu(*ctx)) EXPECT_EQ(gpu[i].status, 3.0) << "lavapipe's limit is not detected, " << to_string(method);
+            if (rounds_like_the_cpu(*ctx)) {
+                EXPECT_EQ(gpu[i].status, 3.0) << "lavapipe's limit is not detected, " << to_string(method);
+            }
         }
     }
 }

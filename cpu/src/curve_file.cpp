@@ -10,6 +10,7 @@
 
 #include "arcbench/bases.hpp"
 #include "arcbench/input_error.hpp"
+#include "arcbench/input_limits.hpp"
 #include "arcbench/kochanek_bartels.hpp"
 #include "json_fields.hpp"
 
@@ -220,6 +221,7 @@ curve_set parse_curve_text(const std::string& text, const std::string& file) {
     const json& list = doc["curves"];
     if (!list.is_array()) top.fail("curves", "expected an array of curves, found " + type_name(list));
     if (list.empty()) top.fail("curves", "the file holds no curves");
+    check_size(file, "field 'curves'", static_cast<long long>(list.size()), curves_per_file_limit);
 
     curve_set set;
     set.file = file;

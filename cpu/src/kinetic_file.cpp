@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arcbench/input_error.hpp"
+#include "arcbench/input_limits.hpp"
 #include "json_fields.hpp"
 
 namespace arcbench {
@@ -28,6 +29,7 @@ double number(const context& ctx, const json& j, const std::string& field) { ret
 std::vector<std::vector<double>> key_rows(const context& ctx, const json& j, const std::string& field, std::size_t width) {
     if (!j.is_array()) ctx.fail(field, std::string("expected an array of keys, found ") + j.type_name());
     if (j.size() < 2) ctx.fail(field, "needs at least 2 keys, found " + std::to_string(j.size()));
+    check_size(ctx.file, "field '" + field + "'", static_cast<long long>(j.size()), keys_per_kinetic_file_limit);
     std::vector<std::vector<double>> rows;
     for (std::size_t k = 0; k < j.size(); ++k) {
         const std::string f = field + "[" + std::to_string(k) + "]";

@@ -5,8 +5,10 @@
 // CSV: t,s,U,x,y,z,vx,vy,vz,speed, then ax,ay,az with --acceleration, then with orientation keys
 // r00..r22 (the rotation matrix, row by row) and qw,qx,qy,qz.
 #include <iostream>
+#include <limits>
 #include <memory>
 
+#include "arcbench/input_limits.hpp"
 #include "arcbench/kinetic_file.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -40,9 +42,11 @@ void run_animate(const animate_options& o, bool by_dt) {
     std::vector<double> times;
     if (by_dt) {
         const double steps = std::floor((t1 - t0) / o.dt * (1 + 1e-12));
-        if (steps > 1e8) throw input_error("option --dt: more than 1e8 frames");
+        check_size("", "option --dt", steps > 9e18 ? std::numeric_limits<long long>::max() : static_cast<long long>(steps) + 1,
+                   frames_limit);
         for (double k = 0; k <= steps; ++k) times.push_back(t0 + k * o.dt);
     } else {
+        check_size("", "option --frames", o.frames, frames_limit);
         for (int k = 0; k < o.frames; ++k) times.push_back(o.frames == 1 ? t0 : k + 1 == o.frames ? t1 : t0 + (t1 - t0) * k / (o.frames - 1));
     }
 

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "arcbench/input_limits.hpp"
 #include "arcbench/batch.hpp"
 #include "arcbench/gpu/gpu_batch.hpp"
 
@@ -46,6 +47,7 @@ void run_eval(const eval_options& o) {
             if (!(U >= 0 && U <= double(n)))
                 throw input_error("option --u: U = " + format_number(U) + " is outside [0, " + std::to_string(n) +
                                   "] for curve '" + c->name + "'");
+        if (o.samples >= 2) check_size("", "option --samples", o.samples, samples_limit);
         const long long total = o.samples >= 2 ? o.samples : static_cast<long long>(us.size());
         for (long long start = 0; start < total; start += static_cast<long long>(batch_chunk_size)) {
             const long long stop = std::min(total, start + static_cast<long long>(batch_chunk_size));

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "arcbench/input_limits.hpp"
 #include "arcbench/inversion.hpp"
 #include "arcbench/reference.hpp"
 #include "cli_support.hpp"
@@ -106,6 +107,7 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
     if (reference && o.backend != "cpu") throw input_error("option --backend: the reference runs on the CPU only");
     const auto backend = open_backend(o.backend, o.device);
     const auto queries = parse_number_list(by_fraction ? o.fractions : o.distances, by_fraction ? "--fractions" : "--s");
+    check_size("", by_fraction ? "option --fractions" : "option --s", static_cast<long long>(queries.size()), distances_limit);
 
     const auto set = load_curve_file(o.curves);
     const auto selected = select_curves(set, o.curve);

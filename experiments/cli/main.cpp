@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "arcbench/gpu/vulkan_context.hpp"
+#include "arcbench/input_limits.hpp"
 #include "arcbench/reference.hpp"
 #include "arcbench_provenance.hpp"
 #include "arcbench/input_error.hpp"
@@ -61,6 +63,13 @@ int main(int argc, char** argv) {
     } catch (const arcbench::input_error& e) {
         std::cout.flush();
         std::cerr << "arcbench: " << e.what() << "\n";
+        return arcbench::exit_code_bad_input;
+    } catch (const std::bad_alloc&) {
+        // Every size an input can set is checked first (input_limits.hpp); memory can still run
+        // out when several sizes are large together, or when other programs take it meanwhile.
+        std::cout.flush();
+        std::cerr << "arcbench: out of memory: the input needs more memory than this machine has now; use fewer or "
+                     "smaller items (the size limits are in docs/file-formats.md)\n";
         return arcbench::exit_code_bad_input;
     } catch (const std::exception& e) {
         std::cout.flush();
