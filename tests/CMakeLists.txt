@@ -62,3 +62,9 @@ add_test(NAME cli_test.usage_errors_name_the_option
 add_test(NAME gpu_test.cli_equals_cpu
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_cli_test.sh $<TARGET_FILE:arcbench> ${PROJECT_SOURCE_DIR}/experiments/curves/examples.json)
 set_tests_properties(gpu_test.cli_equals_cpu PROPERTIES SKIP_RETURN_CODE 77)
+
+# The experiment parser's size limits (experiments/experiment.cpp, compiled in).
+find_package(tomlplusplus REQUIRED)
+arcbench_test(experiment_limits_test ${PROJECT_SOURCE_DIR}/experiments/experiment.cpp)
+target_link_libraries(experiment_limits_test PRIVATE tomlplusplus::tomlplusplus)
+target_include_directories(experiment_limits_test PRIVATE ${PROJECT_SOURCE_DIR}/experiments)
