@@ -279,10 +279,14 @@ void invert(benchmark::State& state, inversion_method method, double tol, std::s
         benchmark::DoNotOptimize(out.data());
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
-    double evals = 0, failed = 0;
+    double evals = 0, failed = 0, entries = 0;
     for (const auto& r : out) evals += r.evaluations, failed += r.status;
+    for (std::size_t c = 0; c < inv.size(); ++c) entries += double(inv.curve(c).table_size());
     state.counters["evaluations_per_item"] = evals / double(out.size());
     state.counters["not_met"] = failed;
+    // The table per segment (all curves here are one segment): its entries, and (invert_setup
+    // rows) its build time.
+    state.counters["table_entries_per_curve"] = entries / double(inv.size());
 }
 
 // The queries of the set-up-included rows: q per curve, at s_j = (j + 1/2) / q of its length.
@@ -326,15 +330,17 @@ void invert_setup(benchmark::State& state, inversion_method method, double tol, 
     inversion_options<double> o;
     o.method = method;
     o.tol = {tol, 0};
-    double setup_evals = 0;
+    double setup_evals = 0, entries = 0;
     for (auto _ : state) {
         const batch_inverse<double> inv(curves, o, 1);
         benchmark::DoNotOptimize(&inv);
-        setup_evals = 0;
-        for (std::size_t c = 0; c < inv.size(); ++c) setup_evals += double(inv.curve(c).setup_evaluations());
+        setup_evals = 0, entries = 0;
+        for (std::size_t c = 0; c < inv.size(); ++c)
+            setup_evals += double(inv.curve(c).setup_evaluations()), entries += double(inv.curve(c).table_size());
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
     state.counters["evaluations_per_item"] = setup_evals / double(curves.size());
+    state.counters["table_entries_per_curve"] = entries / double(curves.size());
 }
 
 // Baseline: Boost's toms748_solve on s(u) - s, with s(u) from Boost's gauss_kronrod<double, 61>
@@ -518,6 +524,7 @@ void register_all() {
             RegisterBenchmark(("invert_with_setup/method:bisection" + tail).c_str(), invert_with_setup, inversion_method::bisection, 1e-12, set, q);
         }
         RegisterBenchmark(("invert_setup/method:newton/tol:1e-12/set:" + set).c_str(), invert_setup, inversion_method::newton, 1e-12, set);
+        RegisterBenchmark(("invert_setup/method:table/tol:1e-08/set:" + set).c_str(), invert_setup, inversion_method::table, 1e-8, set);
     }
     // Planar curves, where Boost's standing differs: adaptive Gauss against every Boost rule.
     {

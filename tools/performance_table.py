@@ -115,6 +115,11 @@ def main(path):
         if name in med:
             rows.append((f"newton 1e-12 set-up alone, {s} (curves/s)", si(rate(name)), "",
                          f"{med[name].get('evaluations_per_item', 0):.0f} evaluations per curve"))
+        name = f"invert_setup/method:table/tol:1e-08/set:{s}"
+        if name in med:
+            b = med[name]
+            rows.append((f"table 1e-8 build alone, {s} (curves/s)", si(rate(name)), f"{1e6 / rate(name):.3g} us per curve",
+                         f"{b.get('table_entries_per_curve', 0):.0f} entries, {b.get('evaluations_per_item', 0):.0f} evaluations per curve"))
         for q in (1, 16, 256):
             tail = f"/tol:1e-12/queries_per_curve:{q}/set:{s}"
             row(f"newton vs bisection, 1e-12, set-up + {q} queries per curve, {s}", f"invert_with_setup/method:newton{tail}",
