@@ -191,10 +191,11 @@ void arclength_scalar_loop(benchmark::State& state, arclength_method method, int
 // returned estimate is above the tolerance, which a depth limit would show).
 constexpr unsigned boost_max_depth = 30;
 
-// Baseline: Boost.Math's adaptive gauss_kronrod<double, Points>::integrate on |Q'(u)| at the same
-// relative tolerance; max_rel_error is its true error against the reference.
-template <int Points>
-void boost_gauss_kronrod(benchmark::State& state, double tol, std::string set) {
+// One Boost baseline: integrate(speed, tol, &err) -> value on every curve of the set, timed;
+// max_rel_error is its true error against the reference, `unconverged` counts the curves whose
+// returned estimate is above the tolerance.
+template <class Integrate>
+void boost_baseline(benchmark::State& state, double tol, const std::string& set, Integrate&& integrate) {
     std::vector<cubic<double, 3>> curves;
     for (const auto& r : records_of<double>(set)) curves.push_back(r.to_cubic());
     std::vector<scalar_result<double>> out(curves.size());
@@ -205,12 +206,12 @@ void boost_gauss_kronrod(benchmark::State& state, double tol, std::string set) {
             std::size_t evals = 0;
             const auto& c = curves[i];
             double err = 0;
-            const double v = boost::math::quadrature::gauss_kronrod<double, Points>::integrate(
+            const double v = integrate(
                 [&](double u) {
                     ++evals;
                     return c.speed(u);
                 },
-                0.0, 1.0, boost_max_depth, tol, &err);
+                tol, &err);
             out[i] = {v, err, double(evals), 0};
             unconverged += err > tol * std::fabs(v);
         }
@@ -220,33 +221,32 @@ void boost_gauss_kronrod(benchmark::State& state, double tol, std::string set) {
     state.counters["unconverged"] = unconverged;
 }
 
+// Baseline: Boost.Math's adaptive gauss_kronrod<double, Points>::integrate on |Q'(u)| at the same
+// relative tolerance.
+template <int Points>
+void boost_gauss_kronrod(benchmark::State& state, double tol, std::string set) {
+    boost_baseline(state, tol, set, [](const auto& f, double t, double* err) {
+        return boost::math::quadrature::gauss_kronrod<double, Points>::integrate(f, 0.0, 1.0, boost_max_depth, t, err);
+    });
+}
+
 // Baseline: Boost.Math's tanh_sinh on |Q'(u)| at the same relative tolerance (its defaults: 15
 // refinement levels), constructed once (its abscissas are set-up a user pays once).
 void boost_tanh_sinh(benchmark::State& state, double tol, std::string set) {
-    std::vector<cubic<double, 3>> curves;
-    for (const auto& r : records_of<double>(set)) curves.push_back(r.to_cubic());
-    std::vector<scalar_result<double>> out(curves.size());
     boost::math::quadrature::tanh_sinh<double> rule;  // (its integrate is not a const member)
-    double unconverged = 0;
-    for (auto _ : state) {
-        unconverged = 0;
-        for (std::size_t i = 0; i < curves.size(); ++i) {
-            std::size_t evals = 0;
-            const auto& c = curves[i];
-            double err = 0;
-            const double v = rule.integrate(
-                [&](double u) {
-                    ++evals;
-                    return c.speed(u);
-                },
-                0.0, 1.0, tol, &err);
-            out[i] = {v, err, double(evals), 0};
-            unconverged += err > tol * std::fabs(v);
+    boost_baseline(state, tol, set, [&rule](const auto& f, double t, double* err) { return rule.integrate(f, 0.0, 1.0, t, err); });
+}
+
+// The per-curve set-up of adaptive Gauss's error bound alone: speed_function, whose
+// constructor factors |Q'|^2 (speed_error_bound.hpp).  Items are curves.
+void speed_factorization(benchmark::State& state, std::string set) {
+    const auto& curves = curve_set(set);
+    for (auto _ : state)
+        for (const auto& c : curves) {
+            const speed_function<double, 3> f(c);
+            benchmark::DoNotOptimize(f.zeros);
         }
-    }
     state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
-    report_error(state, set, out);
-    state.counters["unconverged"] = unconverged;
 }
 
 struct query_set {
@@ -523,6 +523,7 @@ void register_all() {
             RegisterBenchmark(("invert_with_setup/method:newton" + tail).c_str(), invert_with_setup, inversion_method::newton, 1e-12, set, q);
             RegisterBenchmark(("invert_with_setup/method:bisection" + tail).c_str(), invert_with_setup, inversion_method::bisection, 1e-12, set, q);
         }
+        RegisterBenchmark(("baseline/speed_factorization/set:" + set).c_str(), speed_factorization, set);
         RegisterBenchmark(("invert_setup/method:newton/tol:1e-12/set:" + set).c_str(), invert_setup, inversion_method::newton, 1e-12, set);
         RegisterBenchmark(("invert_setup/method:table/tol:1e-08/set:" + set).c_str(), invert_setup, inversion_method::table, 1e-8, set);
     }
@@ -535,6 +536,7 @@ void register_all() {
         RegisterBenchmark("baseline/boost_gauss_kronrod31/tol:1e-12/set:random2d", boost_gauss_kronrod<31>, 1e-12, set);
         RegisterBenchmark("baseline/boost_gauss_kronrod61/tol:1e-12/set:random2d", boost_gauss_kronrod<61>, 1e-12, set);
         RegisterBenchmark("baseline/boost_tanh_sinh/tol:1e-12/set:random2d", boost_tanh_sinh, 1e-12, set);
+        RegisterBenchmark("baseline/speed_factorization/set:random2d", speed_factorization, set);
     }
     RegisterBenchmark("gpu/stream_write/precision:double/time:kernel", gpu_stream_write<double>)->UseManualTime();
     RegisterBenchmark("gpu/stream_write/precision:float/time:kernel", gpu_stream_write<float>)->UseManualTime();

@@ -1,5 +1,5 @@
 // arclength_test: every arclength method against the 50-digit reference (reference.hpp), on the
-// hard set of issue 3 and on smooth curves.
+// hard set and on smooth curves.
 #include <gtest/gtest.h>
 
 #include <cmath>

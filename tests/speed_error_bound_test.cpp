@@ -162,7 +162,7 @@ TEST(speed_error_bound_test, each_panel_bound_holds) {
 
 // The hairpin with legs 1e-4 apart that an estimate gets wrong: converged at relative 1e-9 now
 // means an error below 1e-9 L, with the estimate above the error.
-TEST(speed_error_bound_test, hairpin_no_longer_converges_falsely) {
+TEST(speed_error_bound_test, hairpin_converges_only_within_its_tolerance) {
     const auto c = bezier({0, 0, 0}, {1, 0, 0}, {1, 1e-4, 0}, {0, 1e-4, 0});
     const double L = double(checked_reference_arclength(c));
     for (double tol : {1e-9, 1e-10, 1e-12, 1e-13}) {

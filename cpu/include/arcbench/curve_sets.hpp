@@ -2,7 +2,7 @@
 //
 //   random_beziers(seed, count, box)   cubic Beziers with control points uniform in [-box, box]^3
 //   random_paths(seed, count, keys)    Catmull-Rom / Kochanek-Bartels paths through random keys
-//   hard_curves()                      the hard set of issue 3: cusps, coincident control points,
+//   hard_curves()                      the hard set: cusps, coincident control points,
 //                                      backtracking, loops, hairpins, extreme scales and the
 //                                      Pythagorean-hodograph family (exact length 1/3 + d^2)
 // Generators use std::mt19937_64 and take the value of each draw in a fixed order, so a seed

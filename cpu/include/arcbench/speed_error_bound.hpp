@@ -92,18 +92,6 @@ struct speed_zeros {
 
 namespace detail {
 
-// The zeros of c0 + c1 z + c2 z^2 (complex coefficients, c2 != 0), in the stable form
-// t = -(c1 + sign sqrt(c1^2 - 4 c2 c0)) / 2, zeros t / c2 and c0 / t.
-template <class Real>
-void complex_quadratic_zeros(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, cplx<Real>* z) {
-    const cplx<Real> sq = complex_sqrt(c1 * c1 - cplx<Real>{Real(4), Real(0)} * c2 * c0);
-    const bool plus = c1.x * sq.x + c1.y * sq.y >= Real(0);
-    const cplx<Real> s = plus ? c1 + sq : c1 - sq;
-    const cplx<Real> t{-s.x / Real(2), -s.y / Real(2)};
-    z[0] = t / c2;
-    z[1] = (t.x == Real(0) && t.y == Real(0)) ? cplx<Real>{Real(0), Real(0)} : c0 / t;
-}
-
 // The largest real root of m^3 + a m^2 + b m + c (Cardano's formula, or the trigonometric form
 // when all three roots are real), refined by two Newton steps.
 template <class Real>

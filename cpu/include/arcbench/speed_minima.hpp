@@ -4,7 +4,7 @@
 // kink, |Q'| ~ k |u - u0|), and it is nearly singular where the speed has a small minimum (its
 // complex singularities approach the real axis at distance ~ min speed / |Q''|).  Splitting the
 // integral at the minima of |Q'|^2 puts those points at the ends of the pieces, where every rule
-// here is at its best (issue 3; a standard device, see e.g. Piessens et al., QUADPACK, 1983,
+// here is at its best (a standard device, see e.g. Piessens et al., QUADPACK, 1983,
 // the "points" variant qagp).
 //
 // The minima are the roots of g(u) = Q'(u).Q''(u) = (|Q'|^2)'/2 where g goes from negative to

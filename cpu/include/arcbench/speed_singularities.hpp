@@ -94,6 +94,18 @@ Real smith_radius(const std::array<cplx<Real>, N + 1>& c, const std::array<Real,
     return numerator / denominator * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon());
 }
 
+// The zeros of c0 + c1 z + c2 z^2 (complex coefficients, c2 != 0), in the stable form
+// t = -(c1 + sign sqrt(c1^2 - 4 c2 c0)) / 2, zeros t / c2 and c0 / t.
+template <class Real>
+void complex_quadratic_zeros(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, cplx<Real>* z) {
+    const cplx<Real> sq = complex_sqrt(c1 * c1 - cplx<Real>{Real(4), Real(0)} * c2 * c0);
+    const bool plus = c1.x * sq.x + c1.y * sq.y >= Real(0);
+    const cplx<Real> s = plus ? c1 + sq : c1 - sq;
+    const cplx<Real> t{-s.x / Real(2), -s.y / Real(2)};
+    z[0] = t / c2;
+    z[1] = (t.x == Real(0) && t.y == Real(0)) ? cplx<Real>{Real(0), Real(0)} : c0 / t;
+}
+
 // The roots of c0 + c1 z + c2 z^2 (complex coefficients; c2 or c1 nonzero) and their radii.
 template <class Real>
 int quadratic_zeros(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, const std::array<Real, 3>& m, cplx<Real>* z, Real* r) {
@@ -104,13 +116,7 @@ int quadratic_zeros(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, const std::arra
         r[0] = smith_radius<Real, 1>(c, {m[0], m[1]}, z, 0);
         return 1;
     }
-    const cplx<Real> sq = complex_sqrt(c1 * c1 - cplx<Real>{Real(4), Real(0)} * c2 * c0);
-    // The sign that avoids cancellation: sq in the half-plane of c1.
-    const bool plus = c1.x * sq.x + c1.y * sq.y >= Real(0);
-    const cplx<Real> s = plus ? c1 + sq : c1 - sq;
-    const cplx<Real> t{-s.x / Real(2), -s.y / Real(2)};
-    z[0] = t / c2;
-    z[1] = (t.x == Real(0) && t.y == Real(0)) ? cplx<Real>{Real(0), Real(0)} : c0 / t;
+    complex_quadratic_zeros(c0, c1, c2, z);
     const std::array<cplx<Real>, 3> c{c0, c1, c2};
     r[0] = smith_radius<Real, 2>(c, m, z, 0);
     r[1] = smith_radius<Real, 2>(c, m, z, 1);
