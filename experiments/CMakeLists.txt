@@ -43,9 +43,15 @@ if(ARCBENCH_BUILD_BENCHMARKS)
   if(ARCBENCH_BUILD_TESTS)
     # A short smoke run, so that the benchmarks cannot rot.
     add_test(NAME benchmark_test.smoke_run
-      COMMAND arcbench_benchmarks --benchmark_min_time=0.001 --benchmark_filter=threads:1|baseline|invert_setup|invert_with_setup|gpu/)
-    set_tests_properties(benchmark_test.smoke_run PROPERTIES TIMEOUT 600
+      COMMAND arcbench_benchmarks --benchmark_min_time=0.001 --benchmark_filter=threads:1|baseline|invert_setup|invert_with_setup|gpu/
+              --benchmark_out=${CMAKE_CURRENT_BINARY_DIR}/benchmark-smoke.json --benchmark_out_format=json)
+    set_tests_properties(benchmark_test.smoke_run PROPERTIES TIMEOUT 600 FIXTURES_SETUP benchmark_smoke
       ENVIRONMENT ARCBENCH_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/arcbench-reference-cache.txt)
+    # The rows and counters the performance claims rest on, and the table made from them.
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)
+    add_test(NAME benchmark_test.rows_and_counters
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/benchmark_rows_test.py ${CMAKE_CURRENT_BINARY_DIR}/benchmark-smoke.json)
+    set_tests_properties(benchmark_test.rows_and_counters PROPERTIES FIXTURES_REQUIRED benchmark_smoke)
   endif()
 endif()
 

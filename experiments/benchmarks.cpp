@@ -5,7 +5,10 @@
 //   evaluations_per_item   integrand (speed) evaluations, or position evaluations for chord sums
 //   max_rel_error          worst relative error against the 50-digit reference on the set
 //                          (computed once, outside the timed loop; references cached on disk in
-//                          $ARCBENCH_REFERENCE_CACHE, default arcbench-reference-cache.txt)
+//                          $ARCBENCH_REFERENCE_CACHE, default arcbench-reference-cache.txt); for
+//                          inversion the distance error |s_ref(U) - s| / L of the answers U
+//   tolerance_missed       inversion: answers whose true distance error exceeds the tolerance
+//   not_met                inversion: answers the method itself reports as not converged
 // Multi-threaded benchmarks use real time.  Sets: "random" (256 random cubic Beziers in
 // [-1, 1]^3, seed 1) and "hard" (curve_sets.hpp), each repeated to 4096 curves per batch.
 #include <benchmark/benchmark.h>
@@ -14,6 +17,7 @@
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 #include "arcbench/batch.hpp"
@@ -266,6 +270,73 @@ query_set queries_for(const batch_inverse<double>& inv) {
     return q;
 }
 
+// The true distance error of inversion answers, outside the timed loop: for the query (curve c,
+// distance s) answered by U, |s_ref(U) - s| / L with s_ref and L the 50-digit reference
+// (reference_lengths_to, every answer of a curve in one pass).  Query c indexes the set's curves
+// modulo their count (the batch repeats the set).  max_rel_error is the worst; tolerance_missed
+// counts the answers whose true error exceeds tol, or that are not numbers: a row with misses is
+// marked in the performance table, not left out.
+void report_distance_error(benchmark::State& state, const std::string& set, const std::vector<std::uint32_t>& index,
+                           const std::vector<double>& s, const std::vector<double>& U, double tol) {
+    // The repetitions of a row give the same answers: their errors are computed once.
+    struct distance_error {
+        std::string set;
+        std::vector<std::uint32_t> index;
+        std::vector<double> s, U;
+        double tol, worst, missed;
+    };
+    static std::vector<distance_error> known;
+    for (const auto& k : known)
+        if (k.set == set && k.tol == tol && k.index == index && k.s == s && k.U == U) {
+            state.counters["max_rel_error"] = k.worst;
+            state.counters["tolerance_missed"] = k.missed;
+            return;
+        }
+    const auto& curves = curve_set(set);
+    const auto& ref = reference_lengths(set);
+    std::vector<std::vector<std::size_t>> of_curve(curves.size());
+    for (std::size_t i = 0; i < index.size(); ++i) of_curve[index[i] % curves.size()].push_back(i);
+    std::vector<double> error(index.size(), std::numeric_limits<double>::infinity());
+    const std::ptrdiff_t n = std::ptrdiff_t(curves.size());
+#pragma omp parallel for schedule(dynamic)
+    for (std::ptrdiff_t c = 0; c < n; ++c) {
+        std::vector<double> u;
+        std::vector<std::size_t> which;
+        for (std::size_t i : of_curve[std::size_t(c)])
+            if (U[i] >= 0 && U[i] <= 1) u.push_back(U[i]), which.push_back(i);
+        const auto at = reference_lengths_to(curves[std::size_t(c)], u);
+        const long double L = ref[std::size_t(c)];
+        for (std::size_t k = 0; k < which.size(); ++k) {
+            const long double d = std::fabs(static_cast<long double>(at[k]) - static_cast<long double>(s[which[k]]));
+            error[which[k]] = L > 0 ? double(d / L) : double(d);
+        }
+    }
+    double worst = 0, missed = 0;
+    for (double e : error) worst = std::max(worst, e), missed += !(e <= tol);
+    known.push_back({set, index, s, U, tol, worst, missed});
+    state.counters["max_rel_error"] = worst;
+    state.counters["tolerance_missed"] = missed;
+}
+
+std::vector<double> values_of(const std::vector<scalar_result<double>>& out) {
+    std::vector<double> v;
+    for (const auto& r : out) v.push_back(r.value);
+    return v;
+}
+
+// The queries of the set-up-included rows: q per curve of the set (once, not repeated to a
+// batch), at s_j = (j + 1/2) / q of its reference length.
+query_set queries_per_curve(const std::string& set, int per_curve) {
+    const auto& ref = reference_lengths(set);
+    query_set q;
+    for (std::size_t c = 0; c < ref.size(); ++c)
+        for (int j = 0; j < per_curve; ++j) {
+            q.index.push_back(std::uint32_t(c));
+            q.s.push_back(double(ref[c]) * ((j + 0.5) / per_curve));
+        }
+    return q;
+}
+
 void invert(benchmark::State& state, inversion_method method, double tol, std::string set, int threads) {
     const auto curves = records_of<double>(set);
     inversion_options<double> o;
@@ -284,28 +355,22 @@ void invert(benchmark::State& state, inversion_method method, double tol, std::s
     for (std::size_t c = 0; c < inv.size(); ++c) entries += double(inv.curve(c).table_size());
     state.counters["evaluations_per_item"] = evals / double(out.size());
     state.counters["not_met"] = failed;
+    report_distance_error(state, set, q.index, q.s, values_of(out), tol);
     // The table per segment (all curves here are one segment): its entries, and (invert_setup
     // rows) its build time.
     state.counters["table_entries_per_curve"] = entries / double(inv.size());
 }
 
-// The queries of the set-up-included rows: q per curve, at s_j = (j + 1/2) / q of its length.
-// Items are queries; the time includes everything a user pays for them: for arcbench the
+// Set-up plus queries (queries_per_curve).  Items are queries; the time includes everything a user pays for them: for arcbench the
 // inversion's set-up (tables and piece set-up) of every curve, for Boost the length L of every
 // curve (the bracket's end), both at the same tolerance.
 void invert_with_setup(benchmark::State& state, inversion_method method, double tol, std::string set, int per_curve) {
     std::vector<curve_record<double>> curves;  // the set once (256 random curves), not the 4096-curve batch
     for (const auto& c : curve_set(set)) curves.push_back(curve_record<double>::from(c));
-    const auto& ref = reference_lengths(set);
     inversion_options<double> o;
     o.method = method;
     o.tol = {tol, 0};
-    query_set q;
-    for (std::size_t c = 0; c < curves.size(); ++c)
-        for (int j = 0; j < per_curve; ++j) {
-            q.index.push_back(std::uint32_t(c));
-            q.s.push_back(double(ref[c % ref.size()]) * ((j + 0.5) / per_curve));
-        }
+    const query_set q = queries_per_curve(set, per_curve);
     std::vector<scalar_result<double>> out(q.s.size());
     double evals = 0, setup_evals = 0;
     for (auto _ : state) {
@@ -321,6 +386,7 @@ void invert_with_setup(benchmark::State& state, inversion_method method, double 
     state.counters["evaluations_per_item"] = (evals + setup_evals) / double(out.size());
     state.counters["setup_evaluations_per_curve"] = setup_evals / double(curves.size());
     state.counters["not_met"] = failed;
+    report_distance_error(state, set, q.index, q.s, values_of(out), tol);
 }
 
 // The inversion's set-up alone (items are curves).
@@ -345,20 +411,22 @@ void invert_setup(benchmark::State& state, inversion_method method, double tol, 
 
 // Baseline: Boost's toms748_solve on s(u) - s, with s(u) from Boost's gauss_kronrod<double, 61>
 // (from 0 to u at every evaluation) at the same tolerance, stopping as arcbench does: once the
-// last |s(u) - s| is at most tol L, or the bracket is 2^-50 relative.  The set-up is each
-// curve's length L by the same rule.  Items are queries; q per curve as in invert_with_setup.
+// last |s(u) - s| is at most tol L, or the bracket is 2^-50 relative; the answer is the last u
+// evaluated.  The queries are those of invert_with_setup (the same distances); the set-up is each
+// curve's length L by the same rule (the bracket's end).  Items are queries.
 // s(u) uses Boost's default maximum depth, 15: on a short [0, u] Boost 1.74's estimate is not
 // scaled by the half-width (docs/numerics.md), so with depth 30 it recursed for minutes on the
-// first query of 256 per curve; 15 bounds that (and `max_rel_residual` shows the accuracy).
+// first query of 256 per curve; 15 bounds that (and max_rel_error, the true distance error,
+// shows the accuracy it reaches).
 constexpr unsigned boost_root_max_depth = 15;
 void boost_toms748(benchmark::State& state, double tol, std::string set, int per_curve) {
     std::vector<curve_record<double>> curves;  // as invert_with_setup
     for (const auto& c : curve_set(set)) curves.push_back(curve_record<double>::from(c));
-    const auto& ref = reference_lengths(set);
-    double evals = 0, worst = 0;
+    const query_set q = queries_per_curve(set, per_curve);
+    std::vector<double> answer(q.s.size());
+    double evals = 0;
     for (auto _ : state) {
         evals = 0;
-        worst = 0;
         for (std::size_t i = 0; i < curves.size(); ++i) {
             const auto c = curves[i].to_cubic();
             auto s_of = [&](double u) {
@@ -371,11 +439,12 @@ void boost_toms748(benchmark::State& state, double tol, std::string set, int per
             };
             const double L = s_of(1.0), T = tol * L;
             for (int j = 0; j < per_curve; ++j) {
-                const double target = L * ((j + 0.5) / per_curve);
-                double last = L;
+                const std::size_t k = i * std::size_t(per_curve) + std::size_t(j);
+                const double target = q.s[k];
+                double last = L, last_u = 1;
                 auto f = [&](double u) {
                     const double v = s_of(u) - target;
-                    last = std::fabs(v);
+                    last = std::fabs(v), last_u = u;
                     return v;
                 };
                 auto stop = [&](double a, double b) {
@@ -384,13 +453,13 @@ void boost_toms748(benchmark::State& state, double tol, std::string set, int per
                 std::uintmax_t iterations = 100;
                 auto r = boost::math::tools::toms748_solve(f, 0.0, 1.0, -target, L - target, stop, iterations);
                 benchmark::DoNotOptimize(r);
-                worst = std::max(worst, last / double(ref[i % ref.size()]));
+                answer[k] = last_u;
             }
         }
     }
-    state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size() * std::size_t(per_curve)));
-    state.counters["evaluations_per_item"] = evals / double(curves.size() * std::size_t(per_curve));
-    state.counters["max_rel_residual"] = worst;
+    state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
+    state.counters["evaluations_per_item"] = evals / double(q.s.size());
+    report_distance_error(state, set, q.index, q.s, answer, tol);
 }
 
 // The GPU twins, on the device arcbench picks (ARCBENCH_VULKAN_DEVICE overrides): lavapipe here.
@@ -463,9 +532,11 @@ void gpu_invert(benchmark::State& state, inversion_method method, double tol, st
     std::vector<scalar_result<double>> out(q.s.size());
     for (auto _ : state) set_time(state, g->invert<double>(inv, q.index, q.s, method, out), kernel);
     state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
-    double evals = 0;
-    for (const auto& r : out) evals += r.evaluations;
+    double evals = 0, failed = 0;
+    for (const auto& r : out) evals += r.evaluations, failed += r.status;
     state.counters["evaluations_per_item"] = evals / double(out.size());
+    state.counters["not_met"] = failed;
+    report_distance_error(state, set, q.index, q.s, values_of(out), tol);
 }
 
 std::string fmt(double x) {

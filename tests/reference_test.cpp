@@ -6,7 +6,9 @@
 #include <complex>
 #include <cstdio>
 #include <fstream>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "arcbench/speed_singularities.hpp"
 #include "test_support.hpp"
@@ -99,6 +101,43 @@ TEST(reference_test, cache_entries_are_validated_when_loaded) {
     EXPECT_EQ(header, std::string("# ") + reference_version);
     std::remove(file.c_str());
     std::remove((file + ".stale").c_str());
+}
+
+// reference_lengths_to reproduces the partial lengths of closed forms to 40 digits, at points in
+// any order, repeated, and at both ends: the parabola (u, u^2), s(u) = u sqrt(1 + 4u^2) / 2 +
+// asinh(2u) / 4, and the cusp ((u - a)^2, (u - a)^3) at a = 3/8 (inside, where the speed is
+// |u - a| sqrt(4 + 9 (u - a)^2)), s(u) = F(a) -+ F(|u - a|) with F(x) = ((4 + 9x^2)^(3/2) - 8) / 27.
+// On a random cubic it agrees with reference_arclength_between, piece by piece.
+TEST(reference_test, lengths_to_many_points_reproduce_closed_forms) {
+    using boost::multiprecision::asinh;
+    using boost::multiprecision::sqrt;
+    const std::vector<double> u = {0.9, 0.1, 0.375, 0, 1, 0.5, 0.1, 0.374, 0.376, 0.75};
+    cubic<double, 3> parabola, cusp;
+    parabola.p[1] = {1, 0, 0};
+    parabola.p[2] = {0, 1, 0};
+    const double a = 0.375;  // exact, and so is every coefficient below
+    cusp.p[0] = {a * a, -a * a * a, 0};
+    cusp.p[1] = {-2 * a, 3 * a * a, 0};
+    cusp.p[2] = {1, -3 * a, 0};
+    cusp.p[3] = {0, 1, 0};
+    auto F = [](const reference_real& x) { return (pow(4 + 9 * x * x, reference_real(1.5)) - 8) / 27; };
+    auto s_parabola = [](const reference_real& x) { return x * sqrt(1 + 4 * x * x) / 2 + asinh(2 * x) / 4; };
+    auto s_cusp = [&](const reference_real& x) { return x >= a ? F(reference_real(a)) + F(x - a) : F(reference_real(a)) - F(a - x); };
+    const auto p = reference_lengths_to(parabola, u), k = reference_lengths_to(cusp, u);
+    ASSERT_EQ(p.size(), u.size());
+    ASSERT_EQ(k.size(), u.size());
+    const reference_real tol("1e-40");
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        EXPECT_LE(abs(p[i] - s_parabola(reference_real(u[i]))), tol * s_parabola(1)) << "parabola, u = " << u[i];
+        EXPECT_LE(abs(k[i] - s_cusp(reference_real(u[i]))), tol * s_cusp(1)) << "cusp, u = " << u[i];
+    }
+    const cubic<double, 3> c = bezier({0, 0, 0}, {1, 2, 0}, {3, 2, 0}, {4, 0, 1});
+    const auto r = reference_lengths_to(c, u);
+    const reference_real L = checked_reference_arclength(c);
+    for (std::size_t i = 0; i < u.size(); ++i)
+        EXPECT_LE(abs(r[i] - reference_arclength_between(c, 0, reference_real(u[i]))), tol * L) << "u = " << u[i];
+    EXPECT_THROW(reference_lengths_to(c, {0.5, 1.5}), std::domain_error);
+    EXPECT_THROW(reference_lengths_to(c, {std::nan("")}), std::domain_error);
 }
 
 }  // namespace

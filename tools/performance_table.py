@@ -35,8 +35,14 @@ def main(path):
         return med[name]["items_per_second"] if name in med else None
 
     def err(name):
-        e = med.get(name, {}).get("max_rel_error")
-        return "-" if e is None else f"{e:.3g}"
+        b = med.get(name, {})
+        e = b.get("max_rel_error")
+        if e is None:
+            return "-"
+        # An inversion row whose answers miss their tolerance (true distance error against the
+        # 50-digit reference) is marked, with how many.
+        missed = b.get("tolerance_missed", 0)
+        return f"{e:.3g}" + (f" (**{missed:.0f} answers miss the tolerance**)" if missed else "")
 
     rows = []
 

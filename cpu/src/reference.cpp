@@ -330,6 +330,31 @@ reference_real reference_arclength_between(const cubic<double, 3>& c, const refe
     return gauss_kronrod_length(cr, split_at_minima(cr, a, b));
 }
 
+std::vector<reference_real> reference_lengths_to(const cubic<double, 3>& c, const std::vector<double>& u) {
+    for (double x : u)
+        if (!(x >= 0 && x <= 1)) throw std::domain_error("reference_lengths_to needs every u in [0, 1]");
+    std::vector<reference_real> out(u.size());
+    if (c.is_point() || u.empty()) return out;
+    const reference_real length = checked_reference_arclength(c);
+    const auto cr = c.cast<reference_real>();
+    // The knots: the whole curve's split points, then every distinct u, in order.
+    const pieces p = split_at_minima(cr, reference_real(0), reference_real(1));
+    std::vector<reference_real> knots(p.knots.begin(), p.knots.begin() + p.count + 1);
+    for (double x : u) knots.emplace_back(x);
+    std::sort(knots.begin(), knots.end());
+    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    reference_real term_size = 0;
+    for (int k = 1; k < 4; ++k)
+        for (int d = 0; d < 3; ++d) term_size += k * abs(c.p[k][d]);
+    // The whole length's tolerance shared in proportion to width, as gauss_kronrod_length does.
+    const gauss_kronrod_61_driver drive{cr, requested_tolerance * length / 10, term_size, nullptr};
+    std::vector<reference_real> at(knots.size());
+    for (std::size_t i = 1; i < knots.size(); ++i) at[i] = at[i - 1] + drive(knots[i - 1], knots[i], gauss_kronrod_depth);
+    for (std::size_t i = 0; i < u.size(); ++i)
+        out[i] = at[std::size_t(std::lower_bound(knots.begin(), knots.end(), reference_real(u[i])) - knots.begin())];
+    return out;
+}
+
 reference_real reference_spline_length(const spline<double, 3>& s) {
     reference_real total = 0;
     for (const auto& seg : s.segments) total += checked_reference_arclength(seg);

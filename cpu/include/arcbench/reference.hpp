@@ -22,6 +22,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
@@ -63,6 +64,13 @@ reference_real checked_reference_arclength(const cubic<double, 3>& c, double a =
 // Length between parameters given in 50 digits, by the Gauss-Kronrod rule alone (not cached;
 // the inverse's Newton iteration calls it).
 reference_real reference_arclength_between(const cubic<double, 3>& c, const reference_real& a, const reference_real& b);
+
+// s(0, u_i) for every u_i in [0, 1] (any order, repeats allowed), in one pass: [0, 1] is cut at
+// the split points of the whole curve and at every distinct u_i, and each piece is integrated by
+// the Gauss-Kronrod rule (not cached) with the whole length's tolerance shared in proportion to
+// width.  The whole length is the checked reference.  The true distance error of many inversion
+// answers U_i for distances s_i on one curve is |reference_lengths_to(c, U)_i - s_i|.
+std::vector<reference_real> reference_lengths_to(const cubic<double, 3>& c, const std::vector<double>& u);
 
 // Total length of a spline, the sum of its cached, checked segment references.
 reference_real reference_spline_length(const spline<double, 3>& s);
