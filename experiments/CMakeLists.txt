@@ -19,19 +19,30 @@ add_custom_target(arcbench_provenance ALL
   BYPRODUCTS ${provenance_header}
   COMMENT "Recording the source revision")
 
+# The harness as libraries, linked by the program, the fuzzers and the tests (no source is
+# compiled twice): the experiment file (experiment.cpp, the parser the fuzzers drive) and the
+# runner on top of it.
+add_library(arcbench_experiment STATIC experiment.cpp)
+target_include_directories(arcbench_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arcbench_experiment PUBLIC arcbench::cpu PRIVATE tomlplusplus::tomlplusplus arcbench_warnings)
+if(ARCBENCH_FUZZ)
+  target_compile_options(arcbench_experiment PRIVATE -fsanitize=fuzzer-no-link)
+endif()
+add_library(arcbench_runner STATIC runner.cpp)
+target_link_libraries(arcbench_runner PUBLIC arcbench_experiment arcbench::gpu PRIVATE nlohmann_json::nlohmann_json arcbench_warnings)
+target_include_directories(arcbench_runner PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(arcbench_runner arcbench_provenance)
+
 add_executable(arcbench
   cli/main.cpp
   cli/run_command.cpp
   cli/devices_command.cpp
-  experiment.cpp
-  runner.cpp
-
   cli/eval_command.cpp
   cli/length_command.cpp
   cli/invert_command.cpp
   cli/animate_command.cpp
 )
-target_link_libraries(arcbench PRIVATE arcbench::cpu arcbench::gpu arcbench::reports CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json arcbench_warnings)
+target_link_libraries(arcbench PRIVATE arcbench_runner arcbench::reports CLI11::CLI11 nlohmann_json::nlohmann_json arcbench_warnings)
 target_include_directories(arcbench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(arcbench arcbench_provenance)
 install(TARGETS arcbench EXPORT arcbenchTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

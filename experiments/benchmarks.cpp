@@ -22,7 +22,7 @@
 
 #include "arcbench/batch.hpp"
 #include "arcbench/curve_sets.hpp"
-#include "arcbench/gpu/gpu_batch.hpp"
+#include "arcbench/gpu/vulkan_engine.hpp"
 #include "arcbench/reference.hpp"
 
 using namespace arcbench;
@@ -466,20 +466,18 @@ void boost_toms748(benchmark::State& state, double tol, std::string set, int per
 // Two timings per operation, as manual time: "kernel" (timestamp queries, the dispatches alone)
 // and "end_to_end" (wall clock, with the uploads and downloads).
 gpu::gpu_batch* gpu_engine(benchmark::State& state) {
-    static std::unique_ptr<gpu::vulkan_context> context;
-    static std::unique_ptr<gpu::gpu_batch> batch;
+    static std::unique_ptr<gpu::vulkan_engine> engine;
     static std::string failure;
-    if (!batch && failure.empty()) {
+    if (!engine && failure.empty()) {
         try {
-            context = std::make_unique<gpu::vulkan_context>("");
-            batch = std::make_unique<gpu::gpu_batch>(*context);
+            engine = std::make_unique<gpu::vulkan_engine>("");
         } catch (const gpu::gpu_error& e) {
             failure = e.what();
         }
     }
-    if (!batch) state.SkipWithError(("no Vulkan device: " + failure).c_str());
-    else state.SetLabel(context->info().name);
-    return batch.get();
+    if (!engine) state.SkipWithError(("no Vulkan device: " + failure).c_str());
+    else state.SetLabel(engine->name());
+    return engine ? &engine->batch() : nullptr;
 }
 
 void set_time(benchmark::State& state, const gpu::gpu_timing& t, bool kernel) {

@@ -21,7 +21,8 @@
 #include "arcbench/batch.hpp"
 #include "arcbench/curve_file.hpp"
 #include "arcbench/curve_sets.hpp"
-#include "arcbench/gpu/gpu_batch.hpp"
+#include "arcbench/engine.hpp"
+#include "arcbench/gpu/vulkan_engine.hpp"
 #include "arcbench/input_error.hpp"
 #include "arcbench/reference.hpp"
 
@@ -33,17 +34,16 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-// The Vulkan device of this run, opened at the first configuration with backend "gpu" (the
-// device arcbench picks; ARCBENCH_VULKAN_DEVICE overrides).  A machine without one makes such a
-// configuration fail with gpu_error: a clear message and exit code 2.
-gpu::gpu_batch& gpu_engine() {
-    static std::unique_ptr<gpu::vulkan_context> context;
-    static std::unique_ptr<gpu::gpu_batch> batch;
-    if (!batch) {
-        context = std::make_unique<gpu::vulkan_context>("");
-        batch = std::make_unique<gpu::gpu_batch>(*context);
-    }
-    return *batch;
+// The engine of a backend for this run, opened at the first configuration that needs it and
+// kept (the CPU one with the run's threads; the Vulkan one on the device arcbench picks,
+// ARCBENCH_VULKAN_DEVICE overrides).  A machine without a Vulkan device makes a configuration
+// with backend "gpu" fail with gpu_error: a clear message and exit code 2.
+engine& engine_of(const std::string& backend_name, int threads) {
+    static std::map<std::pair<gpu::backend, int>, std::unique_ptr<engine>> open;
+    const gpu::backend b = gpu::parse_backend(backend_name);
+    auto& e = open[{b, b == gpu::backend::cpu ? threads : 0}];
+    if (!e) e = gpu::open_engine(b, "", threads);
+    return *e;
 }
 
 std::string gpu_device_name() {
@@ -109,29 +109,21 @@ json run_arclength(const configuration& c, const std::vector<spline<double, 3>>&
     o.method = parse_arclength_method(c.method);
     if (c.parameter_name == "n") o.n = int(c.parameter);
     else o.tol = {Real(c.parameter), Real(0)};
-    std::vector<curve_record<Real>> records;
-    std::vector<std::size_t> owner;
-    for (std::size_t i = 0; i < curves.size(); ++i)
-        for (const auto& s : curves[i].segments) records.push_back(curve_record<Real>::from(s.template cast<Real>())), owner.push_back(i);
-    std::vector<scalar_result<Real>> out(records.size());
-    auto body = [&] {
-        if (c.backend == "gpu") gpu_engine().arclength<Real>(records, o, out);
-        else batch_arclength<Real>(records, o, out, threads);
-    };
+    std::vector<spline<Real, 3>> splines;
+    for (const auto& sp : curves) splines.push_back(sp.template cast<Real>());
+    engine& device = engine_of(c.backend, threads);
+    std::vector<quadrature_result<Real>> out;
+    auto body = [&] { out = spline_lengths<Real>(device, splines, o); };
     body();
-    std::vector<double> length(curves.size(), 0.0);
-    for (std::size_t k = 0; k < out.size(); ++k) {
-        length[owner[k]] += double(out[k].value);
-        m.evaluations += double(out[k].evaluations);
-        m.not_converged += out[k].status != Real(0);
-    }
     for (std::size_t i = 0; i < curves.size(); ++i) {
+        m.evaluations += double(out[i].evaluations);
+        m.not_converged += severity(out[i].status) > 0;
         // The reference in long double, not rounded to double first (that alone is half an ulp).
-        const long double ref = static_cast<long double>(reference_spline_length(curves[i].template cast<Real>().template cast<double>()));
-        const double e = double(std::fabs(static_cast<long double>(length[i]) - ref));
-        m.abs_err.push_back(e);
-        m.rel_err.push_back(ref > 0 ? double(e / ref) : e);
-        m.ulps.push_back(ref > 0 ? double(e / ref) / epsilon_of(c.precision) : 0);
+        const long double ref = static_cast<long double>(reference_spline_length(splines[i].template cast<double>()));
+        const double e_abs = double(std::fabs(static_cast<long double>(out[i].value) - ref));
+        m.abs_err.push_back(e_abs);
+        m.rel_err.push_back(ref > 0 ? double(e_abs / ref) : e_abs);
+        m.ulps.push_back(ref > 0 ? double(e_abs / ref) / epsilon_of(c.precision) : 0);
     }
     m.items = (long long)curves.size();
     return time_it(body, reps, m.items);
@@ -183,8 +175,8 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
     }
     const long long q = c.queries;
     std::vector<inversion_result<Real>> out(curves.size() * std::size_t(q));
-    // The GPU answers the same queries from the same set-up (gpu_batch::invert); it reports no
-    // iteration count, so iterations_per_item is 0 for gpu configurations.
+    // Either engine answers the same queries from the same set-up; the Vulkan engine counts no
+    // iterations (-1), so iterations_per_item is 0 for gpu configurations.
     std::vector<const arclength_inverse<Real, 3>*> views;
     std::vector<std::uint32_t> index;
     std::vector<Real> distances;
@@ -195,25 +187,8 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
             distances.push_back(s);
         }
     }
-    std::vector<scalar_result<Real>> device_out(c.backend == "gpu" ? out.size() : 0);
-    auto body = [&] {
-        if (c.backend == "gpu") {
-            gpu_engine().invert<Real>(std::span<const arclength_inverse<Real, 3>* const>(views), index, distances,
-                                      o.method, device_out);
-            for (std::size_t k = 0; k < out.size(); ++k) {
-                out[k].U = device_out[k].value;
-                out[k].s = distances[k];
-                out[k].residual = device_out[k].error_estimate;
-                out[k].evaluations = std::size_t(device_out[k].evaluations);
-                out[k].iterations = 0;
-                out[k].met_tolerance = device_out[k].status == Real(0);
-            }
-            return;
-        }
-        const std::ptrdiff_t n = std::ptrdiff_t(out.size());
-#pragma omp parallel for schedule(dynamic, 16) num_threads(batch_threads(threads))
-        for (std::ptrdiff_t k = 0; k < n; ++k) out[k] = inv[index[k]](distances[k]);
-    };
+    engine& device = engine_of(c.backend, threads);
+    auto body = [&] { device.invert(std::span<const arclength_inverse<Real, 3>* const>(views), index, distances, o.method, out); };
     body();
     for (std::size_t i = 0; i < curves.size(); ++i) {
         const reference_real& L = lengths[i];
@@ -229,7 +204,7 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
             m.ulps.push_back(du / (epsilon_of(c.precision) * std::max(1.0, static_cast<double>(U_ref))));
             m.parameter_err.push_back(du);
             m.evaluations += double(r.evaluations);
-            m.iterations += double(r.iterations);
+            m.iterations += double(std::max(0, r.iterations));
             m.not_converged += !r.met_tolerance;
         }
     }
@@ -255,10 +230,8 @@ json run_evaluation(const configuration& c, const std::vector<spline<double, 3>>
         }
     }
     std::vector<point_record<Real>> out(u.size());
-    auto body = [&] {
-        if (c.backend == "gpu") gpu_engine().evaluate<Real>(records, index, u, 0, out);
-        else batch_evaluate<Real>(records, index, u, 0, out, threads);
-    };
+    engine& device = engine_of(c.backend, threads);
+    auto body = [&] { device.evaluate(std::span<const curve_record<Real>>(records), index, u, 0, out); };
     body();
     for (std::size_t k = 0; k < out.size(); ++k) {
         const auto seg = records[index[k]].to_cubic().template cast<double>().template cast<reference_real>();

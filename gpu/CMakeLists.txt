@@ -12,9 +12,10 @@ function(arcbench_shader name source)
   set(spv ${shader_dir}/${name}.spv)
   add_custom_command(OUTPUT ${spv}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${shader_dir}
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 ${ARGN} -o ${spv} ${PROJECT_SOURCE_DIR}/shaders/${source}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR}/cpu/include/arcbench ${ARGN} -o ${spv} ${PROJECT_SOURCE_DIR}/shaders/${source}
     COMMAND ${SPIRV_VAL} --target-env vulkan1.1 ${spv}
     DEPENDS ${PROJECT_SOURCE_DIR}/shaders/${source} ${PROJECT_SOURCE_DIR}/shaders/cubic.glsl ${PROJECT_SOURCE_DIR}/shaders/quadrature.glsl
+            ${PROJECT_SOURCE_DIR}/cpu/include/arcbench/batch_contract.h
     COMMENT "Compiling and validating shader ${name}")
   set(names ${names} ${name} PARENT_SCOPE)
   set(files ${files} ${spv} PARENT_SCOPE)
@@ -35,7 +36,7 @@ add_custom_command(OUTPUT ${embedded}
   DEPENDS ${files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
   COMMENT "Embedding SPIR-V")
 
-add_library(arcbench_gpu STATIC src/vulkan_context.cpp src/gpu_batch.cpp ${embedded})
+add_library(arcbench_gpu STATIC src/vulkan_context.cpp src/gpu_batch.cpp src/vulkan_engine.cpp ${embedded})
 add_library(arcbench::gpu ALIAS arcbench_gpu)
 target_include_directories(arcbench_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arcbench_gpu PUBLIC arcbench::cpu Vulkan::Vulkan PRIVATE arcbench_warnings)

@@ -1,21 +1,22 @@
 // arclength.comp: the length of every curve of a batch, the GPU twin of batch_arclength
-// (cpu/batch.hpp).  One invocation per curve; the method is specialization constant 0.
-//   binding 0: curves   curve_record (std430, shared with batch.hpp)
-//   binding 1: rule     the Gauss-Kronrod pair (quadrature.glsl)
-//   binding 2: zeros    per curve, the factored speed of its rescaled form (adaptive Gauss)
-//   binding 7: out      scalar_result (value, error estimate, evaluations, status)
+// (cpu/batch.hpp).  One invocation per curve; the method is specialization constant
+// ARCBENCH_SPEC_VARIANT.  Bindings (batch_contract.h):
+//   CURVES  curve_record (std430, shared with batch.hpp)
+//   RULE    the Gauss-Kronrod pair (quadrature.glsl)
+//   ZEROS   per curve, the factored speed of its rescaled form (adaptive Gauss)
+//   OUT     scalar_result (value, error estimate, evaluations, status)
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "cubic.glsl"
 #include "quadrature.glsl"
 
-layout(local_size_x = 64) in;
-layout(constant_id = 0) const int METHOD = METHOD_GAUSS;
+layout(local_size_x = ARCBENCH_WORKGROUP_SIZE) in;
+layout(constant_id = ARCBENCH_SPEC_VARIANT) const int METHOD = METHOD_GAUSS;
 
-layout(std430, binding = 0) readonly buffer Curves { curve_record curves[]; };
-layout(std430, binding = 2) readonly buffer Zeros { speed_zeros zeros[]; };
-layout(std430, binding = 7) writeonly buffer Out { VEC4 results[]; };
-layout(push_constant) uniform Push { uint count; uint first; int n; int max_depth; REAL rel; REAL abs_tol; REAL split_ratio; } pc;
+layout(std430, binding = ARCBENCH_BINDING_CURVES) readonly buffer Curves { curve_record curves[]; };
+layout(std430, binding = ARCBENCH_BINDING_ZEROS) readonly buffer Zeros { speed_zeros zeros[]; };
+layout(std430, binding = ARCBENCH_BINDING_OUT) writeonly buffer Out { VEC4 results[]; };
+layout(push_constant) uniform Push { ARCBENCH_PUSH_CONSTANTS(uint, int, REAL) } pc;
 
 void main() {
     // A grid-stride loop, so that a dispatch may have fewer invocations than items (gpu_batch
@@ -26,8 +27,8 @@ void main() {
         bool finite;
         quadrature_result r = segment_arclength(to_cubic(curves[i]), zeros[i], REAL(0), REAL(1), o, finite);
         if (!finite) {
-            // A NaN or infinite coefficient: no length, flagged (status 2), never a silent NaN.
-            results[i] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2));
+            // A NaN or infinite coefficient: no length, flagged, never a silent NaN.
+            results[i] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT));
             continue;
         }
         results[i] = VEC4(r.value, r.error, REAL(r.evaluations), batch_status(r));

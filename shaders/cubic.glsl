@@ -1,6 +1,8 @@
 // cubic.glsl: the scalar type, the curve record and the cubic's derivatives, shared by the
 // compute shaders.  The GLSL twin of cubic.hpp, operation for operation: every value is declared
 // `precise`, so nothing is fused or reordered, as on the CPU (-ffp-contract=off).
+#include "batch_contract.h"
+
 #ifdef ARCBENCH_DOUBLE
 #extension GL_ARB_gpu_shader_fp64 : require
 #define REAL double

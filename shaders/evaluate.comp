@@ -1,26 +1,27 @@
 // evaluate.comp: batch evaluation of cubic segments, the GPU twin of batch_evaluate (cpu/batch.hpp).
 //
-// Layout (std430, shared with curve_record / point_record of batch.hpp):
-//   binding 0: curves   { VEC4 p[4]; }   p[k] = (x, y, z, 0) of the coefficient of u^k
-//   binding 1: indices  uint
-//   binding 2: params   REAL u
-//   binding 3: out      VEC4 (x, y, z, 0)
+// Layout (std430, shared with curve_record / point_record of batch.hpp; bindings of
+// batch_contract.h):
+//   CURVES   { VEC4 p[4]; }   p[k] = (x, y, z, 0) of the coefficient of u^k
+//   INDICES  uint
+//   PARAMS   REAL u
+//   OUT      VEC4 (x, y, z, 0)
 // Variants: REAL/VEC4 are float/vec4 or double/dvec4 (-DARCBENCH_DOUBLE); the derivative order
-// is specialization constant 0; ORDER -1 is the device's streaming-write roofline (gpu_batch::
+// is specialization constant ARCBENCH_SPEC_VARIANT; ORDER -1 is the device's streaming-write roofline (gpu_batch::
 // stream_write): each item's slot gets (i, i, i, 0), nothing is read or computed.  Every operation is `precise`, so no multiply-add is fused, as on
 // the CPU (-ffp-contract=off): results are the same bits.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "cubic.glsl"
 
-layout(local_size_x = 64) in;
-layout(constant_id = 0) const int ORDER = 0;
+layout(local_size_x = ARCBENCH_WORKGROUP_SIZE) in;
+layout(constant_id = ARCBENCH_SPEC_VARIANT) const int ORDER = 0;
 
-layout(std430, binding = 0) readonly buffer Curves { curve_record curves[]; };
-layout(std430, binding = 1) readonly buffer Indices { uint indices[]; };
-layout(std430, binding = 2) readonly buffer Params { REAL params[]; };
-layout(std430, binding = 3) writeonly buffer Out { VEC4 results[]; };
-layout(push_constant) uniform Push { uint count; uint first; } pc;
+layout(std430, binding = ARCBENCH_BINDING_CURVES) readonly buffer Curves { curve_record curves[]; };
+layout(std430, binding = ARCBENCH_BINDING_INDICES) readonly buffer Indices { uint indices[]; };
+layout(std430, binding = ARCBENCH_BINDING_PARAMS) readonly buffer Params { REAL params[]; };
+layout(std430, binding = ARCBENCH_BINDING_OUT) writeonly buffer Out { VEC4 results[]; };
+layout(push_constant) uniform Push { ARCBENCH_PUSH_CONSTANTS(uint, int, REAL) } pc;
 
 void main() {
     // A grid-stride loop, so that a dispatch may have fewer invocations than items (gpu_batch

@@ -4,37 +4,38 @@
 // answered here by the same steps: rescale s, clamp, binary search of the node table, and
 // bisection, Newton (bracketed, falling back to bisection) or the table's interpolation, each
 // piece integrated by segment_arclength with the (7, 15) pair.  One invocation per query.
-//   binding 0: curves    the rescaled segments (curve_record), each curve's consecutive
-//   binding 1: rule      the (7, 15) pair
-//   binding 2: info      per curve: (T, piece tolerance, L, table bound), (scale, first node, M,
+// Bindings (batch_contract.h):
+//   CURVES   the rescaled segments (curve_record), each curve's consecutive
+//   RULE     the (7, 15) pair
+//   INFO     per curve: (T, piece tolerance, L, table bound), (scale, first node, M,
 //                        max iterations), (out-of-range is an error?, segments n, first
 //                        segment, 0), all rescaled
-//   binding 3: nodes     the node tables, back to back: s at u = j / M of each segment,
+//   NODES    the node tables, back to back: s at u = j / M of each segment,
 //                        cumulative over the curve's segments (n M + 1 nodes)
-//   binding 4: indices   uint curve index per query;  binding 5: s per query
-//   binding 6: pieces    per segment: the rescaled segment of the piece integrals and
+//   INDICES  uint curve index per query;  PARAMS: s per query
+//   PIECES   per segment: the rescaled segment of the piece integrals and
 //                        (minimum 0, minimum 1, count, e) and its factored speed
 //                        (arclength_inverse::piece_setup)
-//   binding 7: out       scalar_result (U, residual, evaluations, status)
+//   OUT      scalar_result (U, residual, evaluations, status)
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "cubic.glsl"
 #include "quadrature.glsl"
 
-layout(local_size_x = 64) in;
-layout(constant_id = 0) const int INVERSION = 1;  // 0 bisection, 1 newton, 2 table
-const int BISECTION = 0, NEWTON = 1, TABLE = 2;
+layout(local_size_x = ARCBENCH_WORKGROUP_SIZE) in;
+layout(constant_id = ARCBENCH_SPEC_VARIANT) const int INVERSION = ARCBENCH_INVERSION_NEWTON;
+const int BISECTION = ARCBENCH_INVERSION_BISECTION, NEWTON = ARCBENCH_INVERSION_NEWTON, TABLE = ARCBENCH_INVERSION_TABLE;
 
 struct inverse_info { VEC4 t; ivec4 i; ivec4 j; };
-layout(std430, binding = 0) readonly buffer Curves { curve_record curves[]; };
-layout(std430, binding = 2) readonly buffer Info { inverse_info infos[]; };
-layout(std430, binding = 3) readonly buffer Nodes { REAL nodes[]; };
-layout(std430, binding = 4) readonly buffer Indices { uint indices[]; };
-layout(std430, binding = 5) readonly buffer Distances { REAL distances[]; };
+layout(std430, binding = ARCBENCH_BINDING_CURVES) readonly buffer Curves { curve_record curves[]; };
+layout(std430, binding = ARCBENCH_BINDING_INFO) readonly buffer Info { inverse_info infos[]; };
+layout(std430, binding = ARCBENCH_BINDING_NODES) readonly buffer Nodes { REAL nodes[]; };
+layout(std430, binding = ARCBENCH_BINDING_INDICES) readonly buffer Indices { uint indices[]; };
+layout(std430, binding = ARCBENCH_BINDING_PARAMS) readonly buffer Distances { REAL distances[]; };
 struct piece_info { curve_record s; VEC4 m; speed_zeros z; };
-layout(std430, binding = 6) readonly buffer Pieces { piece_info pieces[]; };
-layout(std430, binding = 7) writeonly buffer Out { VEC4 results[]; };
-layout(push_constant) uniform Push { uint count; uint first; int n; int max_depth; REAL rel; REAL abs_tol; REAL split_ratio; } pc;
+layout(std430, binding = ARCBENCH_BINDING_PIECES) readonly buffer Pieces { piece_info pieces[]; };
+layout(std430, binding = ARCBENCH_BINDING_OUT) writeonly buffer Out { VEC4 results[]; };
+layout(push_constant) uniform Push { ARCBENCH_PUSH_CONSTANTS(uint, int, REAL) } pc;
 
 REAL node_u(int j, int M) { return j == M ? REAL(1) : REAL(j) / REAL(M); }
 
@@ -79,10 +80,10 @@ void main() {
         const REAL T = info.t.x, piece_tol = info.t.y, L = info.t.z, bound = info.t.w;
         const int scale = info.i.x, first_node = info.i.y, M = info.i.z, max_iterations = info.i.w;
         REAL s = ldexp(distances[q], -scale);
-        if (isnan(s)) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2)); continue; }
+        if (isnan(s)) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT)); continue; }
         bool clamped = false;
         if (s < REAL(0) || s > L) {
-            if (info.j.x != 0) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(2)); continue; }
+            if (info.j.x != 0) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT)); continue; }
             clamped = true;
             s = s < REAL(0) ? REAL(0) : L;
         }
@@ -168,6 +169,6 @@ void main() {
             if (U > REAL(segments)) U = REAL(segments);
         }
         if (!complete) residual = POSITIVE_INFINITY;
-        results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && complete && !clamped) ? REAL(0) : REAL(1));
+        results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && complete && !clamped) ? REAL(ARCBENCH_RECORD_MET) : REAL(ARCBENCH_RECORD_NOT_MET));
     }
 }

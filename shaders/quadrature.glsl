@@ -2,20 +2,24 @@
 // twin of simpson.hpp, chord_sum.hpp, speed_minima.hpp, adaptive_gauss_kronrod.hpp and
 // segment_arclength, in the same order of operations (so that on a device that rounds like the
 // CPU, lavapipe, the results are the same bits; gpu_test checks it).  Needs cubic.glsl, and the
-// Gauss-Kronrod pair in binding 1 (gpu_batch.cpp uploads the CPU's tables):
+// Gauss-Kronrod pair in binding ARCBENCH_BINDING_RULE (gpu_batch.cpp uploads the CPU's tables):
 //   rule[0, N)    offsets (centre, then -node[j], then +node[j]), zero-padded to N
 //   rule[N, 2N)   Kronrod weights;  rule[2N, 3N) Gauss weights (zero at Kronrod-only nodes)
 // with RULE_POINTS Kronrod points and N = RULE_PADDED (a multiple of 4), specialization constants.
 // Adaptive Gauss also needs the segment's factored speed (struct speed_zeros below).
-layout(constant_id = 1) const int RULE_POINTS = 61;
-layout(constant_id = 2) const int RULE_PADDED = 64;
-layout(std430, binding = 1) readonly buffer Rule { REAL rule[]; };
+layout(constant_id = ARCBENCH_SPEC_RULE_POINTS) const int RULE_POINTS = 61;
+layout(constant_id = ARCBENCH_SPEC_RULE_PADDED) const int RULE_PADDED = 64;
+layout(std430, binding = ARCBENCH_BINDING_RULE) readonly buffer Rule { REAL rule[]; };
 
-const int METHOD_SIMPSON = 0, METHOD_SIMPSON_QUARTIC = 1, METHOD_GAUSS = 2, METHOD_CHORD = 3, METHOD_CHORD_RICHARDSON = 4;
-const int STATUS_CONVERGED = 0, STATUS_ROUNDOFF = 1, STATUS_MAX_DEPTH = 2, STATUS_NOT_ADAPTIVE = 3;
+// The codes and limits of batch_contract.h, under the names of this file's CPU twins.
+const int METHOD_SIMPSON = ARCBENCH_METHOD_SIMPSON, METHOD_SIMPSON_QUARTIC = ARCBENCH_METHOD_SIMPSON_QUARTIC,
+          METHOD_GAUSS = ARCBENCH_METHOD_GAUSS, METHOD_CHORD = ARCBENCH_METHOD_CHORD,
+          METHOD_CHORD_RICHARDSON = ARCBENCH_METHOD_CHORD_RICHARDSON;
+const int STATUS_CONVERGED = ARCBENCH_QUADRATURE_CONVERGED, STATUS_ROUNDOFF = ARCBENCH_QUADRATURE_ROUNDOFF_LIMITED,
+          STATUS_MAX_DEPTH = ARCBENCH_QUADRATURE_MAX_DEPTH, STATUS_NOT_ADAPTIVE = ARCBENCH_QUADRATURE_NOT_ADAPTIVE;
 // Not a CPU status: the device stopped the invocation's loops before the work was done (below).
-const int STATUS_DEVICE_LOOP_LIMIT = 4;
-const int STACK_SIZE = 64, MAX_SUBDIVISIONS = 1000;
+const int STATUS_DEVICE_LOOP_LIMIT = ARCBENCH_QUADRATURE_DEVICE_LOOP_LIMIT;
+const int STACK_SIZE = ARCBENCH_GAUSS_KRONROD_STACK_SIZE, MAX_SUBDIVISIONS = ARCBENCH_GAUSS_KRONROD_MAX_SUBDIVISIONS;
 
 struct quadrature_result { REAL value; REAL error; uint evaluations; int status; };
 
@@ -484,9 +488,9 @@ quadrature_result segment_arclength(cubic c, speed_zeros z, REAL a, REAL b, arcl
     return r;
 }
 
-// batch.hpp's batch_status_code: 0 converged or not adaptive, 1 roundoff floor, 3 maximum depth
-// (which the device's loop limit is reported as, with an infinite error estimate).
+// batch.hpp's batch_status_code: met (converged or not adaptive), roundoff limited (not met),
+// maximum depth (which the device's loop limit is reported as, with an infinite error estimate).
 REAL batch_status(quadrature_result r) {
-    if (r.status == STATUS_CONVERGED || r.status == STATUS_NOT_ADAPTIVE) return REAL(0);
-    return r.status == STATUS_ROUNDOFF ? REAL(1) : REAL(3);
+    if (r.status == STATUS_CONVERGED || r.status == STATUS_NOT_ADAPTIVE) return REAL(ARCBENCH_RECORD_MET);
+    return r.status == STATUS_ROUNDOFF ? REAL(ARCBENCH_RECORD_NOT_MET) : REAL(ARCBENCH_RECORD_MAX_DEPTH);
 }

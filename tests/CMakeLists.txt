@@ -22,6 +22,8 @@ arcbench_test(extremes_test)
 arcbench_test(reference_test)
 arcbench_test(gpu_test)
 target_link_libraries(gpu_test PRIVATE arcbench::gpu)
+arcbench_test(engine_test)
+target_link_libraries(engine_test PRIVATE arcbench::gpu)
 
 # Bad-input corpus: each file under bad_input/ with its expected message in NAME.expect; the
 # program must exit with code 2 and print that message.
@@ -63,8 +65,6 @@ add_test(NAME gpu_test.cli_equals_cpu
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_cli_test.sh $<TARGET_FILE:arcbench> ${PROJECT_SOURCE_DIR}/experiments/curves/examples.json)
 set_tests_properties(gpu_test.cli_equals_cpu PROPERTIES SKIP_RETURN_CODE 77)
 
-# The experiment parser's size limits (experiments/experiment.cpp, compiled in).
-find_package(tomlplusplus REQUIRED)
-arcbench_test(experiment_limits_test ${PROJECT_SOURCE_DIR}/experiments/experiment.cpp)
-target_link_libraries(experiment_limits_test PRIVATE tomlplusplus::tomlplusplus)
-target_include_directories(experiment_limits_test PRIVATE ${PROJECT_SOURCE_DIR}/experiments)
+# The experiment parser's size limits (experiments/experiment.cpp).
+arcbench_test(experiment_limits_test)
+target_link_libraries(experiment_limits_test PRIVATE arcbench_experiment)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "arcbench/curve_file.hpp"
-#include "arcbench/gpu/gpu_batch.hpp"
+#include "arcbench/gpu/vulkan_engine.hpp"
 #include "arcbench/input_error.hpp"
 
 namespace arcbench::cli {
@@ -61,19 +61,9 @@ inline std::vector<const named_curve*> select_curves(const curve_set& set, const
     return out;
 }
 
-// --backend cpu|gpu and --device: the GPU batch engine when the backend is gpu, else none.
-struct backend_choice {
-    std::unique_ptr<gpu::vulkan_context> context;
-    std::unique_ptr<gpu::gpu_batch> batch;
-};
-inline backend_choice open_backend(const std::string& backend, const std::string& device) {
-    if (backend != "cpu" && backend != "gpu") throw input_error("option --backend: expected cpu or gpu, got '" + backend + "'");
-    backend_choice b;
-    if (backend == "gpu") {
-        b.context = std::make_unique<gpu::vulkan_context>(device);
-        b.batch = std::make_unique<gpu::gpu_batch>(*b.context);
-    }
-    return b;
+// --backend cpu|gpu, --device and --threads: the engine a command runs on (engine.hpp).
+inline std::unique_ptr<engine> open_backend(const std::string& backend, const std::string& device, int threads = 0) {
+    return gpu::open_engine(parse_option("--backend", [&] { return gpu::parse_backend(backend); }), device, threads);
 }
 
 // Adds --backend and --device to a command.

@@ -10,7 +10,6 @@
 
 #include "arcbench/input_limits.hpp"
 #include "arcbench/batch.hpp"
-#include "arcbench/gpu/gpu_batch.hpp"
 
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -33,8 +32,7 @@ void run_eval(const eval_options& o) {
     const auto selected = select_curves(set, o.curve);
     std::vector<double> us;
     if (!o.u_list.empty()) us = parse_number_list(o.u_list, "--u");
-    const auto backend = open_backend(o.backend, o.device);
-    gpu::gpu_batch* device_batch = backend.batch.get();
+    const auto backend = open_backend(o.backend, o.device, o.threads);
     std::cout << "curve,U,x,y,z,backend\n";
     std::vector<std::uint32_t> index;
     std::vector<double> local, global;
@@ -61,11 +59,7 @@ void run_eval(const eval_options& o) {
                 global.push_back(U);
             }
             out.resize(local.size());
-            if (device_batch) {
-                device_batch->evaluate<double>(records, index, local, o.derivative, out);
-            } else {
-                batch_evaluate<double>(records, index, local, o.derivative, out, o.threads);
-            }
+            backend->evaluate(std::span<const curve_record<double>>(records), index, local, o.derivative, out);
             for (std::size_t i = 0; i < out.size(); ++i)
                 std::cout << c->name << ',' << format_number(global[i]) << ',' << format_number(out[i].x) << ','
                           << format_number(out[i].y) << ',' << (c->dimension == 3 ? format_number(out[i].z) : std::string())

@@ -5,8 +5,8 @@
 //                   [--out-of-range clamp|error] [--backend cpu|gpu] [--device INDEX|NAME]
 // CSV: curve,method,precision,fraction,s,U,residual,iterations,evaluations,status,backend, where
 // fraction = s / L, U is the global parameter and status is ok, clamped or tolerance_not_met.
-// On the GPU the set-up (length, node tables) is the CPU's and each query is solved by the
-// shader twin of the method (the same bits on lavapipe); it reports no iteration count (empty).
+// Either engine answers the queries from the CPU's set-up (length, node tables); on the GPU by
+// the shader twin of the method (the same bits on lavapipe), which counts no iterations (empty).
 #include <iostream>
 #include <memory>
 
@@ -27,47 +27,25 @@ struct invert_options {
 
 template <class Real>
 void print_inversions(const named_curve& c, const invert_options& o, const inversion_options<Real>& opt,
-                      const std::vector<double>& queries, bool by_fraction, int digits, gpu::gpu_batch* device) {
+                      const std::vector<double>& queries, bool by_fraction, int digits, engine& e) {
     const arclength_inverse<Real, 3> inv(c.curve.template cast<Real>(), opt);
     const double L = double(inv.length());
-    auto outside = [&](double q) {
-        return input_error("option " + std::string(by_fraction ? "--fractions" : "--s") + ": " + format_number(q) +
-                           " is outside the curve '" + c.name + "' (length " + format_number(L) + ") and --out-of-range is error");
-    };
     std::vector<Real> distances;
     for (double q : queries) distances.push_back(by_fraction ? Real(q) * inv.length() : Real(q));
-    std::vector<scalar_result<Real>> gpu_out(distances.size());
-    if (device) {
-        const std::vector<std::uint32_t> index(distances.size(), 0);
-        const arclength_inverse<Real, 3>* one[1] = {&inv};
-        device->invert<Real>(std::span<const arclength_inverse<Real, 3>* const>(one), index, distances, opt.method, gpu_out);
-    }
-    for (std::size_t k = 0; k < distances.size(); ++k) {
-        const Real s = distances[k];
-        inversion_result<Real> r;
-        std::string iterations;
-        if (device) {
-            const auto& g = gpu_out[k];
-            if (g.status == Real(2)) throw outside(queries[k]);
-            r.clamped = s < Real(0) || s > inv.length();
-            r.s = s < Real(0) ? Real(0) : (s > inv.length() ? inv.length() : s);
-            r.U = g.value;
-            r.residual = g.error_estimate;
-            r.evaluations = std::size_t(g.evaluations);
-            r.met_tolerance = g.status == Real(0) || r.clamped;
-        } else {
-            try {
-                r = inv(s);
-            } catch (const std::domain_error&) {
-                throw outside(queries[k]);
-            }
-            iterations = std::to_string(r.iterations);
-        }
+    const std::vector<std::uint32_t> index(distances.size(), 0);
+    const arclength_inverse<Real, 3>* one[1] = {&inv};
+    std::vector<inversion_result<Real>> out(distances.size());
+    e.invert(std::span<const arclength_inverse<Real, 3>* const>(one), index, distances, opt.method, out);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        const auto& r = out[k];
+        if (r.invalid_input)
+            throw input_error("option " + std::string(by_fraction ? "--fractions" : "--s") + ": " + format_number(queries[k]) +
+                              " is outside the curve '" + c.name + "' (length " + format_number(L) + ") and --out-of-range is error");
         std::cout << c.name << ',' << o.method << ',' << o.precision << ','
                   << format_number(L > 0 ? double(r.s) / L : 0.0, digits) << ',' << format_number(double(r.s), digits) << ','
-                  << format_number(double(r.U), digits) << ',' << format_number(double(r.residual), 3) << ',' << iterations
-                  << ',' << r.evaluations << ',' << (r.clamped ? "clamped" : r.met_tolerance ? "ok" : "tolerance_not_met") << ','
-                  << o.backend << '\n';
+                  << format_number(double(r.U), digits) << ',' << format_number(double(r.residual), 3) << ','
+                  << (r.iterations >= 0 ? std::to_string(r.iterations) : std::string()) << ',' << r.evaluations << ','
+                  << (r.clamped ? "clamped" : r.met_tolerance ? "ok" : "tolerance_not_met") << ',' << o.backend << '\n';
     }
 }
 
@@ -120,9 +98,9 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
             f.method = opt.method;
             f.tol = {float(opt.tol.relative), float(opt.tol.absolute)};
             f.out_of_range = opt.out_of_range;
-            print_inversions<float>(*c, o, f, queries, by_fraction, 9, backend.batch.get());
+            print_inversions<float>(*c, o, f, queries, by_fraction, 9, *backend);
         } else {
-            print_inversions<double>(*c, o, opt, queries, by_fraction, 17, backend.batch.get());
+            print_inversions<double>(*c, o, opt, queries, by_fraction, 17, *backend);
         }
     }
 }

@@ -2,16 +2,16 @@
 //
 //   arcbench length --curves FILE [--curve NAME] --method M [--n N] [--tol T | --abs-tol T]
 //                   [--precision float|double] [--backend cpu|gpu] [--device INDEX|NAME]
-// CSV: curve,method,precision,length,error_estimate,evaluations,status,backend.  On the GPU each
-// segment is measured by the shader twin of the same method (the same bits on lavapipe) and the
-// segments are summed as on the CPU, and the status is the CPU's: that of the last segment that
-// missed the tolerance (roundoff_limited or max_depth), else converged / not_adaptive.  Double
+// CSV: curve,method,precision,length,error_estimate,evaluations,status,backend.  Either engine
+// measures the segments (on the GPU by the shader twin of the same method, the same bits on
+// lavapipe) and spline_lengths adds them (segment_sum: the status is the worst segment's).  Double
 // results carry 17 significant digits, float 9, the 50-digit reference 40 (its error estimate is
 // the difference between its two rules).
 #include <iostream>
 #include <memory>
 
 #include "arcbench/arclength.hpp"
+#include "arcbench/engine.hpp"
 #include "arcbench/reference.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -27,36 +27,12 @@ struct length_options {
 };
 
 template <class Real>
-void print_length(const named_curve& c, const length_options& o, arclength_options<Real> opt, int digits, gpu::gpu_batch* device) {
-    const auto sp = c.curve.template cast<Real>();
-    std::string status;
-    Real total, error;
-    std::size_t evaluations = 0;
-    if (device) {
-        std::vector<cubic<Real, 3>> segments(sp.segments.begin(), sp.segments.end());
-        const auto records = to_records(segments);
-        std::vector<scalar_result<Real>> out(records.size());
-        device->arclength<Real>(records, per_segment_options(sp, opt), out);
-        compensated_sum<Real> t, e;  // in segment order, as spline_arclength
-        Real worst(0);               // as spline_arclength: the last segment that missed
-        for (const auto& r : out) {
-            t.add(r.value);
-            e.add(r.error_estimate);
-            evaluations += std::size_t(r.evaluations);
-            if (r.status != Real(0)) worst = r.status;
-        }
-        total = t.value();
-        error = e.value();
-        status = std::string(to_string(quadrature_status_of(double(worst), opt.method == arclength_method::gauss)));
-    } else {
-        const auto t = spline_arclength(sp, opt);
-        total = t.total;
-        error = t.error_estimate;
-        evaluations = t.evaluations;
-        status = std::string(to_string(t.status));
-    }
-    std::cout << c.name << ',' << o.method << ',' << o.precision << ',' << format_number(double(total), digits) << ','
-              << format_number(double(error), 3) << ',' << evaluations << ',' << status << ',' << o.backend << '\n';
+void print_length(const named_curve& c, const length_options& o, const arclength_options<Real>& opt, int digits, engine& e) {
+    const spline<Real, 3> sp = c.curve.template cast<Real>();
+    const auto r = spline_lengths<Real>(e, std::span(&sp, 1), opt).front();
+    std::cout << c.name << ',' << o.method << ',' << o.precision << ',' << format_number(double(r.value), digits) << ','
+              << format_number(double(r.error_estimate), 3) << ',' << r.evaluations << ',' << to_string(r.status) << ','
+              << o.backend << '\n';
 }
 
 void run_length(const length_options& o, bool tol_given, bool abs_given) {
@@ -101,9 +77,9 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
                       << (digits >= 40 ? "converged" : "rules_disagree") << ",cpu\n";
         } else if (o.precision == "float") {
             arclength_options<float> f{opt.method, opt.n, {float(opt.tol.relative), float(opt.tol.absolute)}, opt.max_depth};
-            print_length<float>(*c, o, f, 9, backend.batch.get());
+            print_length<float>(*c, o, f, 9, *backend);
         } else {
-            print_length<double>(*c, o, opt, 17, backend.batch.get());
+            print_length<double>(*c, o, opt, 17, *backend);
         }
     }
 }

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <functional>
 #include <array>
+#include <cstddef>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -50,13 +52,14 @@ struct buffer {
 // One dispatch of a bound pipeline: (push constants, their size, items) -> kernel seconds.
 using gpu_batch_dispatch = std::function<double(const void*, std::uint32_t, std::size_t)>;
 
-// The push constants of every shader (the `Push` block of shaders/*.comp).
+// The push constants of every shader (the `Push` block of shaders/*.comp), from the one field
+// list of batch_contract.h.
 template <class Real>
 struct push_constants {
-    std::uint32_t count, first;
-    std::int32_t n, max_depth;
-    Real rel, abs_tol, split_ratio;
+    ARCBENCH_PUSH_CONSTANTS(std::uint32_t, std::int32_t, Real)
 };
+static_assert(sizeof(push_constants<double>) == 40 && offsetof(push_constants<double>, rel) == 16, "std430 Push (double)");
+static_assert(sizeof(push_constants<float>) == 28 && offsetof(push_constants<float>, rel) == 16, "std430 Push (float)");
 
 // One per curve of an inversion batch, the `inverse_info` of shaders/inverse.comp (std430).
 template <class Real>
@@ -106,8 +109,8 @@ struct alignas(4 * sizeof(Real)) piece_info {
 };
 static_assert(sizeof(piece_info<double>) == 256 && sizeof(piece_info<float>) == 128, "std430 piece_info");
 
-constexpr std::uint32_t binding_count = 8;
-constexpr std::uint32_t workgroup = 64;
+constexpr std::uint32_t binding_count = ARCBENCH_BINDING_COUNT;
+constexpr std::uint32_t workgroup = ARCBENCH_WORKGROUP_SIZE;
 
 enum class shader { evaluate, arclength, inverse };
 
@@ -226,7 +229,8 @@ struct gpu_batch::impl {
         if (set_layout) vkDestroyDescriptorSetLayout(device, set_layout, nullptr);
     }
 
-    // The pipeline of `s` in the given precision, with specialization constants 0, 1, ... = values.
+    // The pipeline of `s` in the given precision, with specialization constants 0, 1, ... = values
+    // (ARCBENCH_SPEC_VARIANT, ARCBENCH_SPEC_RULE_POINTS, ARCBENCH_SPEC_RULE_PADDED).
     VkPipeline pipeline(shader s, bool dbl, const std::vector<std::int32_t>& values) {
         const int id = int(s) * 2 + int(dbl);
         const auto key = std::make_pair(id, values);
@@ -252,8 +256,10 @@ struct gpu_batch::impl {
         return p;
     }
 
-    // Points the bindings at these buffers (null: a dummy buffer, for bindings a shader ignores).
-    void bind(const std::array<const buffer*, binding_count>& buffers) {
+    // Points the bindings named at these buffers, and every other binding at a dummy buffer.
+    void bind(std::initializer_list<std::pair<std::uint32_t, const buffer*>> named) {
+        std::array<const buffer*, binding_count> buffers{};
+        for (const auto& [binding, b] : named) buffers[binding] = b;
         VkDescriptorBufferInfo bi[binding_count];
         VkWriteDescriptorSet w[binding_count]{};
         for (std::uint32_t i = 0; i < binding_count; ++i) {
@@ -372,10 +378,13 @@ gpu_timing gpu_batch::evaluate(std::span<const curve_record<Real>> curves, std::
     if (n == 0) return timing;
     require_one_binding(curves.size_bytes(), context_.info(), "the curve table");
     const std::size_t chunk = chunk_items(n, sizeof(point_record<Real>));
-    buffer &curve_buf = impl_->slot(0, curves.size_bytes()), &index_buf = impl_->slot(1, chunk * sizeof(std::uint32_t)),
-           &param_buf = impl_->slot(2, chunk * sizeof(Real)), &out_buf = impl_->slot(3, chunk * sizeof(point_record<Real>));
+    buffer &curve_buf = impl_->slot(ARCBENCH_BINDING_CURVES, curves.size_bytes()),
+           &index_buf = impl_->slot(ARCBENCH_BINDING_INDICES, chunk * sizeof(std::uint32_t)),
+           &param_buf = impl_->slot(ARCBENCH_BINDING_PARAMS, chunk * sizeof(Real)),
+           &out_buf = impl_->slot(ARCBENCH_BINDING_OUT, chunk * sizeof(point_record<Real>));
     std::memcpy(curve_buf.mapped, curves.data(), curves.size_bytes());
-    impl_->bind({&curve_buf, &index_buf, &param_buf, &out_buf, nullptr, nullptr, nullptr, nullptr});
+    impl_->bind({{ARCBENCH_BINDING_CURVES, &curve_buf}, {ARCBENCH_BINDING_INDICES, &index_buf}, {ARCBENCH_BINDING_PARAMS, &param_buf},
+                 {ARCBENCH_BINDING_OUT, &out_buf}});
     const VkPipeline pipe = impl_->pipeline(shader::evaluate, std::is_same_v<Real, double>, {order});
     run_chunks(impl_->dispatcher(pipe), n, chunk,
                [&](std::size_t first, std::size_t m) {
@@ -396,8 +405,8 @@ gpu_timing gpu_batch::stream_write(std::span<point_record<Real>> out) {
     const std::size_t n = out.size();
     if (n == 0) return timing;
     const std::size_t chunk = chunk_items(n, sizeof(point_record<Real>));
-    buffer& out_buf = impl_->slot(3, chunk * sizeof(point_record<Real>));
-    impl_->bind({nullptr, nullptr, nullptr, &out_buf, nullptr, nullptr, nullptr, nullptr});
+    buffer& out_buf = impl_->slot(ARCBENCH_BINDING_OUT, chunk * sizeof(point_record<Real>));
+    impl_->bind({{ARCBENCH_BINDING_OUT, &out_buf}});
     const VkPipeline pipe = impl_->pipeline(shader::evaluate, std::is_same_v<Real, double>, {-1});
     run_chunks(impl_->dispatcher(pipe), n, chunk, [](std::size_t, std::size_t) {},
                [](std::size_t m) { return push_constants<Real>{std::uint32_t(m), 0, 0, 0, Real(0), Real(0), Real(0)}; },
@@ -419,11 +428,13 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
     const std::size_t n = curves.size();
     if (n == 0) return timing;
     const std::size_t chunk = chunk_items(n, std::max(sizeof(curve_record<Real>), sizeof(speed_zeros_record<Real>)));
-    buffer &curve_buf = impl_->slot(0, chunk * sizeof(curve_record<Real>)), &rule_buf = impl_->slot(1, rule.size() * sizeof(Real)),
-           &zeros_buf = impl_->slot(2, chunk * sizeof(speed_zeros_record<Real>)),
-           &out_buf = impl_->slot(7, chunk * sizeof(scalar_result<Real>));
+    buffer &curve_buf = impl_->slot(ARCBENCH_BINDING_CURVES, chunk * sizeof(curve_record<Real>)),
+           &rule_buf = impl_->slot(ARCBENCH_BINDING_RULE, rule.size() * sizeof(Real)),
+           &zeros_buf = impl_->slot(ARCBENCH_BINDING_ZEROS, chunk * sizeof(speed_zeros_record<Real>)),
+           &out_buf = impl_->slot(ARCBENCH_BINDING_OUT, chunk * sizeof(scalar_result<Real>));
     std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
-    impl_->bind({&curve_buf, &rule_buf, &zeros_buf, nullptr, nullptr, nullptr, nullptr, &out_buf});
+    impl_->bind({{ARCBENCH_BINDING_CURVES, &curve_buf}, {ARCBENCH_BINDING_RULE, &rule_buf}, {ARCBENCH_BINDING_ZEROS, &zeros_buf},
+                 {ARCBENCH_BINDING_OUT, &out_buf}});
     const VkPipeline pipe = impl_->pipeline(shader::arclength, std::is_same_v<Real, double>,
                                             {int(opt.method), points, int(rule.size() / 3)});
     run_chunks(impl_->dispatcher(pipe), n, chunk,
@@ -492,17 +503,22 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
     require_one_binding(pieces.size() * sizeof(piece_info<Real>), dev, "the inversion piece set-up");
     const std::vector<Real> rule = rule_table<Real>(15);
     const std::size_t chunk = chunk_items(n, sizeof(scalar_result<Real>));
-    buffer &curve_buf = impl_->slot(0, curves.size() * sizeof(curve_record<Real>)),
-           &rule_buf = impl_->slot(1, rule.size() * sizeof(Real)), &info_buf = impl_->slot(2, infos.size() * sizeof(inverse_info<Real>)),
-           &node_buf = impl_->slot(3, nodes.size() * sizeof(Real)), &index_buf = impl_->slot(4, chunk * sizeof(std::uint32_t)),
-           &s_buf = impl_->slot(5, chunk * sizeof(Real)), &piece_buf = impl_->slot(6, pieces.size() * sizeof(piece_info<Real>)),
-           &out_buf = impl_->slot(7, chunk * sizeof(scalar_result<Real>));
+    buffer &curve_buf = impl_->slot(ARCBENCH_BINDING_CURVES, curves.size() * sizeof(curve_record<Real>)),
+           &rule_buf = impl_->slot(ARCBENCH_BINDING_RULE, rule.size() * sizeof(Real)),
+           &info_buf = impl_->slot(ARCBENCH_BINDING_INFO, infos.size() * sizeof(inverse_info<Real>)),
+           &node_buf = impl_->slot(ARCBENCH_BINDING_NODES, nodes.size() * sizeof(Real)),
+           &index_buf = impl_->slot(ARCBENCH_BINDING_INDICES, chunk * sizeof(std::uint32_t)),
+           &s_buf = impl_->slot(ARCBENCH_BINDING_PARAMS, chunk * sizeof(Real)),
+           &piece_buf = impl_->slot(ARCBENCH_BINDING_PIECES, pieces.size() * sizeof(piece_info<Real>)),
+           &out_buf = impl_->slot(ARCBENCH_BINDING_OUT, chunk * sizeof(scalar_result<Real>));
     std::memcpy(curve_buf.mapped, curves.data(), curves.size() * sizeof(curve_record<Real>));
     std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
     std::memcpy(info_buf.mapped, infos.data(), infos.size() * sizeof(inverse_info<Real>));
     std::memcpy(node_buf.mapped, nodes.data(), nodes.size() * sizeof(Real));
     std::memcpy(piece_buf.mapped, pieces.data(), pieces.size() * sizeof(piece_info<Real>));
-    impl_->bind({&curve_buf, &rule_buf, &info_buf, &node_buf, &index_buf, &s_buf, &piece_buf, &out_buf});
+    impl_->bind({{ARCBENCH_BINDING_CURVES, &curve_buf}, {ARCBENCH_BINDING_RULE, &rule_buf}, {ARCBENCH_BINDING_INFO, &info_buf},
+                 {ARCBENCH_BINDING_NODES, &node_buf}, {ARCBENCH_BINDING_INDICES, &index_buf}, {ARCBENCH_BINDING_PARAMS, &s_buf},
+                 {ARCBENCH_BINDING_PIECES, &piece_buf}, {ARCBENCH_BINDING_OUT, &out_buf}});
     const VkPipeline pipe = impl_->pipeline(shader::inverse, std::is_same_v<Real, double>, {int(method), 15, int(rule.size() / 3)});
     const arclength_options<Real> piece_options;  // the pieces' depth and split ratio, as on the CPU
     run_chunks(impl_->dispatcher(pipe), n, chunk,

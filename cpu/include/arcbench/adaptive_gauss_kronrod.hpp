@@ -113,12 +113,12 @@ decltype(auto) with_gauss_kronrod_pair(int points, F&& f) {
 inline constexpr int roundoff_floor_ulps = 8;  // the QUADPACK estimate's floor (generic integrands)
 inline constexpr int quadpack_scale = 200;
 inline constexpr int default_max_depth = 30;
-inline constexpr int gauss_kronrod_stack_size = 64;
+inline constexpr int gauss_kronrod_stack_size = ARCBENCH_GAUSS_KRONROD_STACK_SIZE;  // batch_contract.h
 // At most this many subdivisions per call: where nothing can be certified (a singularity on the
 // interval itself, say) bisection would otherwise visit up to 2^max_depth intervals; past the
 // cap, intervals are accepted with their bounds and the result says max_depth.  A mesh graded
 // toward k singular points to depth 30 takes about 60 k subdivisions.
-inline constexpr int gauss_kronrod_max_subdivisions = 1000;
+inline constexpr int gauss_kronrod_max_subdivisions = ARCBENCH_GAUSS_KRONROD_MAX_SUBDIVISIONS;  // batch_contract.h
 
 // No default member initializers: the fixed-size stack of these is not zeroed on every call.
 template <class Real>

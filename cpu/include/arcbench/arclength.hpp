@@ -30,14 +30,22 @@
 #include <vector>
 
 #include "arcbench/adaptive_gauss_kronrod.hpp"
+#include "arcbench/batch_contract.h"
 #include "arcbench/chord_sum.hpp"
+#include "arcbench/segment_sum.hpp"
 #include "arcbench/simpson.hpp"
 #include "arcbench/speed_minima.hpp"
 #include "arcbench/spline.hpp"
 
 namespace arcbench {
 
-enum class arclength_method { simpson, simpson_quartic, gauss, chord, chord_richardson };
+enum class arclength_method {
+    simpson = ARCBENCH_METHOD_SIMPSON,
+    simpson_quartic = ARCBENCH_METHOD_SIMPSON_QUARTIC,
+    gauss = ARCBENCH_METHOD_GAUSS,
+    chord = ARCBENCH_METHOD_CHORD,
+    chord_richardson = ARCBENCH_METHOD_CHORD_RICHARDSON,
+};
 
 inline std::string_view to_string(arclength_method m) {
     switch (m) {
@@ -185,24 +193,15 @@ quadrature_result<Real> cumulative_lengths(const cubic<Real, Dim>& c, const arcl
     const std::size_t m = out.size() - 1;
     arclength_options<Real> opt = options;
     opt.tol.absolute /= Real(m);
-    quadrature_result<Real> r;
-    r.status = opt.method == arclength_method::gauss ? quadrature_status::converged : quadrature_status::not_adaptive;
-    compensated_sum<Real> total, err;
+    segment_sum<Real> total(opt.method == arclength_method::gauss);
     out[0] = Real(0);
     for (std::size_t j = 0; j < m; ++j) {
         // u_j = j / M exactly rounded, and u_M = 1: the steps tile [0, 1].
         const Real a = Real(j) / Real(m), b = j + 1 == m ? Real(1) : Real(j + 1) / Real(m);
-        const auto q = segment_arclength(c, a, b, opt);
-        total.add(q.value);
-        err.add(q.error_estimate);
+        total.add(segment_arclength(c, a, b, opt));
         out[j + 1] = total.value();
-        r.evaluations += q.evaluations;
-        r.subdivisions += q.subdivisions;
-        if (q.status != quadrature_status::converged && q.status != quadrature_status::not_adaptive) r.status = q.status;
     }
-    r.value = out[m];
-    r.error_estimate = err.value();
-    return r;
+    return total.result();
 }
 
 // Per-segment lengths and the cumulative table of a spline:
@@ -233,20 +232,18 @@ arclength_table<Real> spline_arclength(const spline<Real, Dim>& sp, const arclen
     t.segments.reserve(sp.size());
     t.cumulative.reserve(sp.size() + 1);
     t.cumulative.push_back(Real(0));
-    compensated_sum<Real> total, err;
-    t.status = opt.method == arclength_method::gauss ? quadrature_status::converged : quadrature_status::not_adaptive;
+    segment_sum<Real> total(opt.method == arclength_method::gauss);
     for (const auto& seg : sp.segments) {
-        auto r = segment_arclength(seg, opt);
-        total.add(r.value);
-        err.add(r.error_estimate);
+        t.segments.push_back(segment_arclength(seg, opt));
+        total.add(t.segments.back());
         t.cumulative.push_back(total.value());
-        t.evaluations += r.evaluations;
-        t.subdivisions += r.subdivisions;
-        if (r.status != quadrature_status::converged && r.status != quadrature_status::not_adaptive) t.status = r.status;
-        t.segments.push_back(r);
     }
-    t.total = total.value();
-    t.error_estimate = err.value();
+    const auto r = total.result();
+    t.total = r.value;
+    t.error_estimate = r.error_estimate;
+    t.evaluations = r.evaluations;
+    t.subdivisions = r.subdivisions;
+    t.status = r.status;
     return t;
 }
 
@@ -258,23 +255,21 @@ quadrature_result<Real> partial_arclength(const spline<Real, Dim>& sp, const arc
     if (!(U0 <= U1)) throw std::invalid_argument("partial arclength needs U0 <= U1");
     const auto opt = per_segment_options(sp, options);
     const auto p0 = locate(U0, sp.size()), p1 = locate(U1, sp.size());
-    quadrature_result<Real> r;
-    r.status = opt.method == arclength_method::gauss ? quadrature_status::converged : quadrature_status::not_adaptive;
-    auto add = [&](const quadrature_result<Real>& q) {
-        r.value += q.value;
-        r.error_estimate += q.error_estimate;
-        r.evaluations += q.evaluations;
-        r.subdivisions += q.subdivisions;
-    };
+    segment_sum<Real> r(opt.method == arclength_method::gauss);
     if (p0.segment == p1.segment) {
-        add(segment_arclength(sp.segments[p0.segment], p0.u, p1.u, opt));
-        return r;
+        r.add(segment_arclength(sp.segments[p0.segment], p0.u, p1.u, opt));
+        return r.result();
     }
-    add(segment_arclength(sp.segments[p0.segment], p0.u, Real(1), opt));
-    r.value += table.cumulative[p1.segment] - table.cumulative[p0.segment + 1];
-    for (std::size_t i = p0.segment + 1; i < p1.segment; ++i) r.error_estimate += table.segments[i].error_estimate;
-    add(segment_arclength(sp.segments[p1.segment], Real(0), p1.u, opt));
-    return r;
+    r.add(segment_arclength(sp.segments[p0.segment], p0.u, Real(1), opt));
+    // The whole segments between: their length from the table (no new evaluations), their error
+    // estimates and statuses passed on.
+    r.add_value(table.cumulative[p1.segment] - table.cumulative[p0.segment + 1]);
+    for (std::size_t i = p0.segment + 1; i < p1.segment; ++i) {
+        r.add_error(table.segments[i].error_estimate);
+        r.add_status(table.segments[i].status);
+    }
+    r.add(segment_arclength(sp.segments[p1.segment], Real(0), p1.u, opt));
+    return r.result();
 }
 
 }  // namespace arcbench

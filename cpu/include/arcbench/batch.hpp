@@ -66,26 +66,74 @@ struct alignas(4 * sizeof(Real)) scalar_result {
     Real value;           // the length, or the parameter U
     Real error_estimate;  // the length's error estimate, or the inversion's residual
     Real evaluations;     // integrand evaluations (exact in float up to 2^24)
-    Real status;          // 0 = converged / met tolerance; 1 = not met (a length: stopped at the
-                          // roundoff floor; an inversion: missed or clamped); 2 = invalid input
-                          // (a NaN or infinite coefficient, a NaN s; value is NaN); 3 = a length
-                          // that stopped at the maximum depth
+    Real status;          // batch_contract.h's ARCBENCH_RECORD_*: met (0); not met (1; a length:
+                          // stopped at the roundoff floor; an inversion: missed or clamped);
+                          // invalid input (2; a NaN or infinite coefficient, a NaN s; value is
+                          // NaN); a length that stopped at the maximum depth (3)
 };
 
 // The status code of a length (scalar_result::status) from the quadrature's status, and back
 // (code 0 is converged for an adaptive method, not_adaptive for a fixed rule).
+// The codes are batch_contract.h's ARCBENCH_RECORD_*.
 inline double batch_status_code(quadrature_status s) {
     switch (s) {
         case quadrature_status::converged:
-        case quadrature_status::not_adaptive: return 0;
-        case quadrature_status::roundoff_limited: return 1;
-        default: return 3;  // max_depth
+        case quadrature_status::not_adaptive: return ARCBENCH_RECORD_MET;
+        case quadrature_status::roundoff_limited: return ARCBENCH_RECORD_NOT_MET;
+        case quadrature_status::invalid_input: return ARCBENCH_RECORD_INVALID_INPUT;
+        default: return ARCBENCH_RECORD_MAX_DEPTH;
     }
 }
 inline quadrature_status quadrature_status_of(double code, bool adaptive) {
-    if (code == 1) return quadrature_status::roundoff_limited;
-    if (code == 3) return quadrature_status::max_depth;
+    if (code == ARCBENCH_RECORD_NOT_MET) return quadrature_status::roundoff_limited;
+    if (code == ARCBENCH_RECORD_INVALID_INPUT) return quadrature_status::invalid_input;
+    if (code == ARCBENCH_RECORD_MAX_DEPTH) return quadrature_status::max_depth;
     return adaptive ? quadrature_status::converged : quadrature_status::not_adaptive;
+}
+
+// A length as a record, and back (the subdivision count does not travel).
+template <class Real>
+scalar_result<Real> to_record(const quadrature_result<Real>& r) {
+    return {r.value, r.error_estimate, Real(r.evaluations), Real(batch_status_code(r.status))};
+}
+template <class Real>
+quadrature_result<Real> length_of_record(const scalar_result<Real>& r, bool adaptive) {
+    quadrature_result<Real> q;
+    q.value = r.value;
+    q.error_estimate = r.error_estimate;
+    q.evaluations = std::size_t(r.evaluations);
+    q.status = quadrature_status_of(double(r.status), adaptive);
+    return q;
+}
+
+// An inversion as a record (status 0 only when met and not clamped; 2 for invalid input), and
+// back: the answer to the distance s on `inverse`, whose length tells a clamped query (which,
+// as on the CPU, meets its tolerance: its answer is the end, exactly).  The iteration count
+// does not travel (-1, not counted).
+template <class Real>
+scalar_result<Real> to_record(const inversion_result<Real>& r) {
+    const Real status = Real(r.invalid_input                     ? ARCBENCH_RECORD_INVALID_INPUT
+                             : (r.met_tolerance && !r.clamped) ? ARCBENCH_RECORD_MET
+                                                               : ARCBENCH_RECORD_NOT_MET);
+    return {r.U, r.residual, Real(r.evaluations), status};
+}
+template <class Real>
+inversion_result<Real> inversion_of_record(const scalar_result<Real>& r, Real s, const Real& length) {
+    inversion_result<Real> q;
+    q.U = r.value;
+    q.residual = r.error_estimate;
+    q.evaluations = std::size_t(r.evaluations);
+    q.iterations = -1;
+    if (r.status == Real(ARCBENCH_RECORD_INVALID_INPUT)) {
+        q.invalid_input = true;
+        q.met_tolerance = false;
+        q.s = s;
+        return q;
+    }
+    q.clamped = s < Real(0) || s > length;
+    q.s = s < Real(0) ? Real(0) : (s > length ? length : s);
+    q.met_tolerance = q.clamped || r.status == Real(ARCBENCH_RECORD_MET);
+    return q;
 }
 static_assert(sizeof(scalar_result<double>) == 32 && sizeof(scalar_result<float>) == 16);
 
@@ -132,10 +180,12 @@ void batch_evaluate(std::span<const curve_record<Real>> curves, std::span<const 
     }
 }
 
-// out[i] = the length of curves[i] by the method of `opt`.
-template <class Real>
-void batch_arclength(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
-                     std::span<scalar_result<Real>> out, int threads = 0) {
+namespace detail {
+
+// emit(i, length of curves[i]) for every curve, in parallel; a NaN or infinite curve gets a NaN
+// value and status invalid_input, never a silent NaN.
+template <class Real, class Emit>
+void for_each_length(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt, int threads, Emit&& emit) {
     check_options(opt);  // std::invalid_argument here, not inside the parallel loop
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
     // guided: large chunks first, then smaller ones for the uneven tail (adaptive Gauss).
@@ -144,14 +194,46 @@ void batch_arclength(std::span<const curve_record<Real>> curves, const arclength
     // (random/hard; arcbench_benchmarks arclength/*/threads rows; runs vary by about 0.2).
 #pragma omp parallel for schedule(guided) num_threads(batch_threads(threads))
     for (std::ptrdiff_t i = 0; i < n; ++i) {
+        quadrature_result<Real> r;
         try {
-            const auto r = segment_arclength(curves[i].to_cubic(), opt);
-            out[i] = {r.value, r.error_estimate, Real(r.evaluations), Real(batch_status_code(r.status))};
+            r = segment_arclength(curves[i].to_cubic(), opt);
         } catch (const std::domain_error&) {
-            // A NaN or infinite coefficient: no length, flagged (status 2), never a silent NaN.
-            out[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(2)};
+            r.value = std::numeric_limits<Real>::quiet_NaN();
+            r.status = quadrature_status::invalid_input;
         }
+        emit(std::size_t(i), r);
     }
+}
+
+// emit(i, answer to query i) for every query (inverse_of(curve_index[i]), s[i]), in parallel.  A
+// NaN s, or one outside [0, length] under the error policy, gets a NaN U and invalid_input (the
+// exception must not leave the OpenMP region).
+template <class Real, class InverseOf, class Emit>
+void for_each_inversion(InverseOf&& inverse_of, std::span<const std::uint32_t> curve_index, std::span<const Real> s,
+                        inversion_method method, int threads, Emit&& emit) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(dynamic, 64) num_threads(batch_threads(threads))
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        inversion_result<Real> r;
+        try {
+            r = inverse_of(curve_index[i]).invert(s[i], method);
+        } catch (const std::domain_error&) {
+            r.U = std::numeric_limits<Real>::quiet_NaN();
+            r.s = s[i];
+            r.invalid_input = true;
+            r.met_tolerance = false;
+        }
+        emit(std::size_t(i), r);
+    }
+}
+
+}  // namespace detail
+
+// out[i] = the length of curves[i] by the method of `opt` (a NaN or infinite curve: status 2).
+template <class Real>
+void batch_arclength(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
+                     std::span<scalar_result<Real>> out, int threads = 0) {
+    detail::for_each_length(curves, opt, threads, [&](std::size_t i, const quadrature_result<Real>& r) { out[i] = to_record(r); });
 }
 
 // Cumulative tables of many curves: table[i (steps + 1) + j] = s_i(j / steps), j = 0..steps, by
@@ -172,11 +254,10 @@ void batch_cumulative_lengths(std::span<const curve_record<Real>> curves, int st
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const auto out = table.subspan(std::size_t(i) * row, row);
         try {
-            const auto r = cumulative_lengths(curves[i].to_cubic(), opt, out);
-            totals[i] = {r.value, r.error_estimate, Real(r.evaluations), Real(batch_status_code(r.status))};
+            totals[i] = to_record(cumulative_lengths(curves[i].to_cubic(), opt, out));
         } catch (const std::domain_error&) {
             for (auto& x : out) x = std::numeric_limits<Real>::quiet_NaN();
-            totals[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(2)};
+            totals[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(ARCBENCH_RECORD_INVALID_INPUT)};
         }
     }
 }
@@ -212,18 +293,9 @@ public:
 
     void invert(std::span<const std::uint32_t> curve_index, std::span<const Real> s, std::span<scalar_result<Real>> out,
                 inversion_method method) const {
-        const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for schedule(dynamic, 64) num_threads(batch_threads(threads_))
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
-            try {
-                const auto r = inverses_[curve_index[i]].inverse->invert(s[i], method);
-                out[i] = {r.U, r.residual, Real(r.evaluations), (r.met_tolerance && !r.clamped) ? Real(0) : Real(1)};
-            } catch (const std::domain_error&) {
-                // A NaN s, or one outside [0, length] under the error policy: no U, flagged
-                // (status 2), as the GPU twin does; the exception must not leave the OpenMP region.
-                out[i] = {std::numeric_limits<Real>::quiet_NaN(), Real(0), Real(0), Real(2)};
-            }
-        }
+        detail::for_each_inversion<Real>([this](std::uint32_t c) -> const arclength_inverse<Real, 3>& { return *inverses_[c].inverse; },
+                                         curve_index, s, method, threads_,
+                                         [&](std::size_t i, const inversion_result<Real>& r) { out[i] = to_record(r); });
     }
 
 private:

@@ -46,7 +46,11 @@
 
 namespace arcbench {
 
-enum class inversion_method { bisection, newton, table };
+enum class inversion_method {
+    bisection = ARCBENCH_INVERSION_BISECTION,
+    newton = ARCBENCH_INVERSION_NEWTON,
+    table = ARCBENCH_INVERSION_TABLE,
+};
 
 inline std::string_view to_string(inversion_method m) {
     switch (m) {
@@ -82,10 +86,12 @@ struct inversion_result {
     Real U{0};               // global parameter
     Real s{0};               // the distance actually inverted (after clamping)
     Real residual{0};        // |s(U) - s| as computed (for table: the a-priori bound)
-    int iterations = 0;
+    int iterations = 0;           // -1: not counted (the Vulkan engine's answers)
     std::size_t evaluations = 0;  // speed evaluations of this query (table: 0, its cost is set-up)
     bool clamped = false;
     bool met_tolerance = true;
+    bool invalid_input = false;  // batch results only: a NaN s, or one outside [0, L] under the
+                                 // error policy (U is then NaN)
 };
 
 template <class Real, int Dim>

@@ -9,13 +9,19 @@
 #include <cstddef>
 #include <string_view>
 
+#include "arcbench/batch_contract.h"
+
 namespace arcbench {
 
 enum class quadrature_status {
-    converged,         // the error estimate meets the requested tolerance
-    roundoff_limited,  // the tolerance is below what the arithmetic resolves; the estimate says how close
-    max_depth,         // the maximum subdivision depth was reached before the tolerance was met
-    not_adaptive,      // a fixed rule (Simpson, chord sum): no tolerance was asked for
+    converged = ARCBENCH_QUADRATURE_CONVERGED,                // the error estimate meets the requested tolerance
+    roundoff_limited = ARCBENCH_QUADRATURE_ROUNDOFF_LIMITED,  // the tolerance is below what the arithmetic
+                                                              // resolves; the estimate says how close
+    max_depth = ARCBENCH_QUADRATURE_MAX_DEPTH,                // the maximum subdivision depth was reached
+                                                              // before the tolerance was met
+    not_adaptive = ARCBENCH_QUADRATURE_NOT_ADAPTIVE,          // a fixed rule (Simpson, chord sum): no tolerance
+    invalid_input = ARCBENCH_QUADRATURE_INVALID_INPUT,        // a NaN or infinite coefficient: no length (NaN);
+                                                              // batch results only
 };
 
 inline std::string_view to_string(quadrature_status s) {
@@ -23,6 +29,7 @@ inline std::string_view to_string(quadrature_status s) {
         case quadrature_status::converged: return "converged";
         case quadrature_status::roundoff_limited: return "roundoff_limited";
         case quadrature_status::max_depth: return "max_depth";
+        case quadrature_status::invalid_input: return "invalid_input";
         default: return "not_adaptive";
     }
 }

@@ -1,0 +1,80 @@
+// batch_contract.h: the contract between the CPU batch layout (batch.hpp) and the compute
+// shaders (shaders/*.comp), in one file that is valid C++ and valid GLSL: both include it, so no
+// code, binding, specialization constant, push-constant field or limit is typed twice.  The C++
+// enums and constants take their values from here (arclength.hpp, inversion.hpp,
+// quadrature_result.hpp, adaptive_gauss_kronrod.hpp); batch.hpp and gpu_batch.cpp check the
+// std430 records with static_asserts.  Only preprocessor definitions of integer literals and one
+// field-list macro: nothing either language would read differently.
+#ifndef ARCBENCH_BATCH_CONTRACT_H
+#define ARCBENCH_BATCH_CONTRACT_H
+
+// Arclength methods (arclength_method), the specialization constant ARCBENCH_SPEC_VARIANT of
+// arclength.comp.
+#define ARCBENCH_METHOD_SIMPSON 0
+#define ARCBENCH_METHOD_SIMPSON_QUARTIC 1
+#define ARCBENCH_METHOD_GAUSS 2
+#define ARCBENCH_METHOD_CHORD 3
+#define ARCBENCH_METHOD_CHORD_RICHARDSON 4
+
+// Inversion methods (inversion_method), ARCBENCH_SPEC_VARIANT of inverse.comp.
+#define ARCBENCH_INVERSION_BISECTION 0
+#define ARCBENCH_INVERSION_NEWTON 1
+#define ARCBENCH_INVERSION_TABLE 2
+
+// The status of a quadrature (quadrature_status), inside the shaders as on the CPU; one more
+// that only a device has: its loop limiter stopped the invocation before the work was done
+// (lavapipe; docs/numerics.md), which no CPU result ever carries.
+#define ARCBENCH_QUADRATURE_CONVERGED 0
+#define ARCBENCH_QUADRATURE_ROUNDOFF_LIMITED 1
+#define ARCBENCH_QUADRATURE_MAX_DEPTH 2
+#define ARCBENCH_QUADRATURE_NOT_ADAPTIVE 3
+#define ARCBENCH_QUADRATURE_INVALID_INPUT 4
+#define ARCBENCH_QUADRATURE_DEVICE_LOOP_LIMIT 5
+
+// The status field of a result record (scalar_result::status; batch.hpp's batch_status_code and
+// inversion records).  A length: met (converged or a fixed rule), roundoff limited (NOT_MET),
+// invalid input, maximum depth.  An inversion: met, not met or clamped (NOT_MET), invalid input.
+#define ARCBENCH_RECORD_MET 0
+#define ARCBENCH_RECORD_NOT_MET 1
+#define ARCBENCH_RECORD_INVALID_INPUT 2
+#define ARCBENCH_RECORD_MAX_DEPTH 3
+
+// Storage-buffer bindings, one numbering for every shader (a shader uses some of them).
+#define ARCBENCH_BINDING_CURVES 0   // curve_record per curve (segment)
+#define ARCBENCH_BINDING_RULE 1     // the Gauss-Kronrod pair (quadrature.glsl)
+#define ARCBENCH_BINDING_ZEROS 2    // arclength: speed_zeros per curve
+#define ARCBENCH_BINDING_INFO 2     // inversion: inverse_info per curve
+#define ARCBENCH_BINDING_NODES 3    // inversion: the node tables
+#define ARCBENCH_BINDING_INDICES 4  // curve index per item
+#define ARCBENCH_BINDING_PARAMS 5   // u (evaluation) or s (inversion) per item
+#define ARCBENCH_BINDING_PIECES 6   // inversion: piece_info per segment
+#define ARCBENCH_BINDING_OUT 7      // the results
+#define ARCBENCH_BINDING_COUNT 8
+
+// Specialization constants.
+#define ARCBENCH_SPEC_VARIANT 0      // evaluate: derivative order (-1: the streaming write);
+                                     // arclength: method; inverse: inversion method
+#define ARCBENCH_SPEC_RULE_POINTS 1  // Kronrod points of the pair
+#define ARCBENCH_SPEC_RULE_PADDED 2  // its table stride (a multiple of 4)
+
+// Adaptive Gauss-Kronrod's limits (adaptive_gauss_kronrod.hpp).
+#define ARCBENCH_GAUSS_KRONROD_STACK_SIZE 64
+#define ARCBENCH_GAUSS_KRONROD_MAX_SUBDIVISIONS 1000
+
+// The workgroup size of every shader (one invocation per item).
+#define ARCBENCH_WORKGROUP_SIZE 64
+
+// The push constants of every shader, as a field list: GLSL declares
+//   layout(push_constant) uniform Push { ARCBENCH_PUSH_CONSTANTS(uint, int, REAL) } pc;
+// and gpu_batch.cpp the same fields as a struct.  count and first: the chunk's items; n (fixed
+// rules), max_depth, rel, abs_tol and split_ratio: the arclength options.
+#define ARCBENCH_PUSH_CONSTANTS(UINT, INT, REAL_T) \
+    UINT count;                                    \
+    UINT first;                                    \
+    INT n;                                         \
+    INT max_depth;                                 \
+    REAL_T rel;                                    \
+    REAL_T abs_tol;                                \
+    REAL_T split_ratio;
+
+#endif
