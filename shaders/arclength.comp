@@ -5,6 +5,9 @@
 //   RULE    the Gauss-Kronrod pair (quadrature.glsl)
 //   ZEROS   per curve, the factored speed of its rescaled form (adaptive Gauss)
 //   OUT     scalar_result (value, error estimate, evaluations, status)
+//
+// GLSL function  CPU twin
+//   main         batch.hpp batch_arclength (detail::for_each_length)
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "cubic.glsl"

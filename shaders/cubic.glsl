@@ -1,6 +1,15 @@
 // cubic.glsl: the scalar type, the curve record and the cubic's derivatives, shared by the
 // compute shaders.  The GLSL twin of cubic.hpp, operation for operation: every value is declared
 // `precise`, so nothing is fused or reordered, as on the CPU (-ffp-contract=off).
+//
+// GLSL function                       CPU twin
+//   to_cubic                          batch.hpp curve_record::to_cubic
+//   position, velocity, acceleration  cubic.hpp cubic::position, velocity, acceleration
+//   third, speed, is_point            cubic.hpp jet::third (Q'''), cubic::speed, is_point
+//   dot3, norm3                       vec.hpp dot, norm
+//   scale_exponent                    arclength.hpp scale_exponent
+//   times_power_of_two                cubic.hpp cubic::times_power_of_two
+//   add, value_of (compensated)       quadrature_result.hpp compensated_sum::add, value
 #include "batch_contract.h"
 
 #ifdef ARCBENCH_DOUBLE

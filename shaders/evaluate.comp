@@ -10,6 +10,9 @@
 // is specialization constant ARCBENCH_SPEC_VARIANT; ORDER -1 is the device's streaming-write roofline (gpu_batch::
 // stream_write): each item's slot gets (i, i, i, 0), nothing is read or computed.  Every operation is `precise`, so no multiply-add is fused, as on
 // the CPU (-ffp-contract=off): results are the same bits.
+//
+// GLSL function  CPU twin
+//   main         batch.hpp batch_evaluate (ORDER -1: none, the benchmarks' roofline)
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "cubic.glsl"

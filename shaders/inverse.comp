@@ -17,6 +17,15 @@
 //                        (minimum 0, minimum 1, count, e) and its factored speed
 //                        (arclength_inverse::piece_setup)
 //   OUT      scalar_result (U, residual, evaluations, status)
+//
+// GLSL function      CPU twin (inversion.hpp, arclength_inverse)
+//   node_u           node_u
+//   integrate        integrate
+//   interpolate      interpolate
+//   solve_table      solve_table
+//   solve_bisection  solve_bisection
+//   solve_newton     solve_newton
+//   main             batch_inverse::invert and invert_scaled (batch.hpp, inversion.hpp)
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "cubic.glsl"
@@ -62,13 +71,91 @@ quadrature_result integrate(int segment, REAL a, REAL b, REAL tol) {
     return r;
 }
 
-REAL interpolate(REAL lo, REAL hi, REAL s_lo, REAL s_hi, REAL s) {
-    precise REAL ds = s_hi - s_lo;
-    if (!(ds > REAL(0))) return lo;
-    precise REAL u = lo + (hi - lo) * ((s - s_lo) / ds);
-    return clamp(u, lo, hi);
+// The node interval holding a distance, its ends in local parameter and global distance
+// (arclength_inverse::local_bracket).
+struct local_bracket { REAL lo, hi, s_lo, s_hi; };
+
+// What a solver gives back (arclength_inverse's inversion_result, in part): complete is false
+// when a piece hit the device's loop limit.
+struct solution { REAL U; REAL residual; uint evaluations; bool met; bool complete; };
+
+// arclength_inverse::interpolate: linear interpolation of u between the bracket's ends.
+REAL interpolate(local_bracket b, REAL s) {
+    precise REAL ds = b.s_hi - b.s_lo;
+    if (!(ds > REAL(0))) return b.lo;
+    precise REAL u = b.lo + (b.hi - b.lo) * ((s - b.s_lo) / ds);
+    return clamp(u, b.lo, b.hi);
 }
 
+// arclength_inverse::solve_table
+solution solve_table(local_bracket b, REAL s, REAL T, REAL bound) {
+    return solution(interpolate(b, s), bound, 0u, bound <= T / REAL(2), true);
+}
+
+// arclength_inverse::solve_bisection
+solution solve_bisection(int g, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations) {
+    solution r = solution(REAL(0), REAL(0), 0u, true, true);
+    const REAL target_width = T / REAL(2);
+    int iterations = 0;
+    while (b.s_hi - b.s_lo > target_width && iterations < max_iterations) {
+        precise REAL mid = (b.lo + b.hi) / REAL(2);
+        if (!(mid > b.lo && mid < b.hi)) break;  // the bracket is two adjacent values
+        ++iterations;
+        quadrature_result piece = integrate(g, b.lo, mid, piece_tol);
+        r.evaluations += piece.evaluations;
+        r.complete = r.complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
+        precise REAL s_mid = b.s_lo + piece.value;
+        if (s_mid < s) { b.lo = mid; b.s_lo = s_mid; }
+        else { b.hi = mid; b.s_hi = s_mid; }
+    }
+    r.U = interpolate(b, s);
+    quadrature_result piece = integrate(g, b.lo, r.U, piece_tol);
+    r.evaluations += piece.evaluations;
+    r.complete = r.complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
+    precise REAL res = abs(b.s_lo + piece.value - s);
+    r.residual = res;
+    r.met = r.residual <= target_width;
+    return r;
+}
+
+// arclength_inverse::solve_newton: bracketed Newton, falling back to bisection.
+solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations) {
+    solution r = solution(REAL(0), REAL(0), 0u, true, true);
+    const REAL target = T / REAL(2);
+    int iterations = 0;
+    REAL u = interpolate(b, s);
+    quadrature_result first = integrate(g, b.lo, u, piece_tol);
+    r.evaluations += first.evaluations;
+    r.complete = r.complete && first.status != STATUS_DEVICE_LOOP_LIMIT;
+    precise REAL su = b.s_lo + first.value;
+    for (;;) {
+        precise REAL f = su - s;
+        if (abs(f) <= target) break;
+        if (f < REAL(0)) { b.lo = u; b.s_lo = su; }
+        else { b.hi = u; b.s_hi = su; }
+        if (iterations >= max_iterations) break;
+        const REAL sp = speed(c, u);
+        ++r.evaluations;
+        precise REAL next = sp > REAL(0) ? u - f / sp : b.lo;  // b.lo forces bisection below
+        if (!(next > b.lo && next < b.hi)) next = (b.lo + b.hi) / REAL(2);
+        if (!(next > b.lo && next < b.hi)) break;  // two adjacent values: nothing left to refine
+        ++iterations;
+        quadrature_result piece = next > u ? integrate(g, u, next, piece_tol) : integrate(g, next, u, piece_tol);
+        r.evaluations += piece.evaluations;
+        r.complete = r.complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
+        precise REAL nsu = next > u ? su + piece.value : su - piece.value;
+        su = nsu;
+        u = next;
+    }
+    r.U = u;
+    precise REAL res = abs(su - s);
+    r.residual = res;
+    r.met = r.residual <= target;
+    return r;
+}
+
+// arclength_inverse::invert_scaled, for one query: rescale s, clamp, find the node interval, and
+// solve in it by the method of the pipeline.
 void main() {
     // A grid-stride loop, so that a dispatch may have fewer invocations than items (gpu_batch
     // dispatches one per item; see its workgroups()).
@@ -87,15 +174,12 @@ void main() {
             clamped = true;
             s = s < REAL(0) ? REAL(0) : L;
         }
-        REAL U = REAL(0), residual = REAL(0);
-        uint evaluations = 0u;
-        bool met = true, complete = true;  // complete: no piece hit the device's loop limit
-        if (s <= REAL(0)) {
-            U = REAL(0);
-        } else if (s >= L) {
-            U = REAL(segments);
-        } else {
-            // upper_bound on nodes[first_node .. first_node + n M], minus one
+        solution r = solution(REAL(0), REAL(0), 0u, true, true);
+        if (s >= L && s > REAL(0)) {
+            r.U = REAL(segments);
+        } else if (s > REAL(0)) {
+            // arclength_inverse::find_node: upper_bound on nodes[first_node .. first_node + n M],
+            // minus one.
             int lo_i = 0, count = segments * M + 1;
             while (count > 0) {
                 int step = count / 2;
@@ -106,69 +190,15 @@ void main() {
             const int segment = min(k / M, segments - 1);
             const int j = k - segment * M;
             const int g = first_segment + segment;  // the segment's global index
-        const cubic c = to_cubic(curves[g]);
-            REAL b_lo = node_u(j, M), b_hi = node_u(j + 1, M);
-            REAL s_lo = nodes[first_node + k], s_hi = nodes[first_node + k + 1];
-            int iterations = 0;
-            if (INVERSION == TABLE) {
-                U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
-                residual = bound;
-                met = bound <= T / REAL(2);
-            } else if (INVERSION == BISECTION) {
-                const REAL target_width = T / REAL(2);
-                while (s_hi - s_lo > target_width && iterations < max_iterations) {
-                    precise REAL mid = (b_lo + b_hi) / REAL(2);
-                    if (!(mid > b_lo && mid < b_hi)) break;
-                    ++iterations;
-                    quadrature_result piece = integrate(g, b_lo, mid, piece_tol);
-                    evaluations += piece.evaluations;
-                    complete = complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
-                    precise REAL s_mid = s_lo + piece.value;
-                    if (s_mid < s) { b_lo = mid; s_lo = s_mid; }
-                    else { b_hi = mid; s_hi = s_mid; }
-                }
-                U = interpolate(b_lo, b_hi, s_lo, s_hi, s);
-                quadrature_result piece = integrate(g, b_lo, U, piece_tol);
-                evaluations += piece.evaluations;
-                complete = complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
-                precise REAL res = abs(s_lo + piece.value - s);
-                residual = res;
-                met = residual <= target_width;
-            } else {
-                const REAL target = T / REAL(2);
-                REAL u = interpolate(b_lo, b_hi, s_lo, s_hi, s);
-                quadrature_result first = integrate(g, b_lo, u, piece_tol);
-                evaluations += first.evaluations;
-                complete = complete && first.status != STATUS_DEVICE_LOOP_LIMIT;
-                precise REAL su = s_lo + first.value;
-                for (;;) {
-                    precise REAL f = su - s;
-                    if (abs(f) <= target) break;
-                    if (f < REAL(0)) { b_lo = u; s_lo = su; }
-                    else { b_hi = u; s_hi = su; }
-                    if (iterations >= max_iterations) break;
-                    const REAL sp = speed(c, u);
-                    ++evaluations;
-                    precise REAL next = sp > REAL(0) ? u - f / sp : b_lo;
-                    if (!(next > b_lo && next < b_hi)) next = (b_lo + b_hi) / REAL(2);
-                    if (!(next > b_lo && next < b_hi)) break;
-                    ++iterations;
-                    quadrature_result piece = next > u ? integrate(g, u, next, piece_tol) : integrate(g, next, u, piece_tol);
-                    evaluations += piece.evaluations;
-                    complete = complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
-                    precise REAL nsu = next > u ? su + piece.value : su - piece.value;
-                    su = nsu;
-                    u = next;
-                }
-                U = u;
-                precise REAL res = abs(su - s);
-                residual = res;
-                met = residual <= target;
-            }
-            U = REAL(segment) + U;
-            if (U > REAL(segments)) U = REAL(segments);
+            local_bracket b = local_bracket(node_u(j, M), node_u(j + 1, M), nodes[first_node + k], nodes[first_node + k + 1]);
+            if (INVERSION == TABLE) r = solve_table(b, s, T, bound);
+            else if (INVERSION == BISECTION) r = solve_bisection(g, b, s, T, piece_tol, max_iterations);
+            else r = solve_newton(g, to_cubic(curves[g]), b, s, T, piece_tol, max_iterations);
+            r.U = REAL(segment) + r.U;
+            if (r.U > REAL(segments)) r.U = REAL(segments);
         }
-        if (!complete) residual = POSITIVE_INFINITY;
-        results[q] = VEC4(U, ldexp(residual, scale), REAL(evaluations), (met && complete && !clamped) ? REAL(ARCBENCH_RECORD_MET) : REAL(ARCBENCH_RECORD_NOT_MET));
+        if (!r.complete) r.residual = POSITIVE_INFINITY;
+        results[q] = VEC4(r.U, ldexp(r.residual, scale), REAL(r.evaluations),
+                          (r.met && r.complete && !clamped) ? REAL(ARCBENCH_RECORD_MET) : REAL(ARCBENCH_RECORD_NOT_MET));
     }
 }

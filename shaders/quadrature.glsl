@@ -7,6 +7,24 @@
 //   rule[N, 2N)   Kronrod weights;  rule[2N, 3N) Gauss weights (zero at Kronrod-only nodes)
 // with RULE_POINTS Kronrod points and N = RULE_PADDED (a multiple of 4), specialization constants.
 // Adaptive Gauss also needs the segment's factored speed (struct speed_zeros below).
+//
+// GLSL function            CPU twin
+//   device_loop_limit      (none: a device's loop limiter; batch_contract.h)
+//   quartic, integrand     cubic.hpp cubic::quartic; simpson.hpp's integrand (speed or sqrt(quartic))
+//   simpson                simpson.hpp simpson
+//   chord_sum              chord_sum.hpp chord_sum
+//   quadratic_roots_in     speed_minima.hpp quadratic_roots_in
+//   g_of, safeguarded_root speed_minima.hpp detail::speed_minima_where's g, safeguarded_root
+//   speed_minima           speed_minima.hpp speed_minima
+//   power_of, rho_cap      speed_error_bound.hpp power_of, rho_cap
+//   ellipse_bound          speed_error_bound.hpp ellipse_bound
+//   speed_error_bound      speed_error_bound.hpp speed_error_bound
+//   speed_rounding_bound   speed_error_bound.hpp speed_rounding_bound
+//   two_sum                adaptive_gauss_kronrod.hpp two_sum
+//   gauss_kronrod_rule     adaptive_gauss_kronrod.hpp gauss_kronrod_rule
+//   adaptive_gauss_kronrod adaptive_gauss_kronrod.hpp adaptive_gauss_kronrod
+//   segment_arclength      arclength.hpp segment_arclength
+//   batch_status           batch.hpp batch_status_code
 layout(constant_id = ARCBENCH_SPEC_RULE_POINTS) const int RULE_POINTS = 61;
 layout(constant_id = ARCBENCH_SPEC_RULE_PADDED) const int RULE_PADDED = 64;
 layout(std430, binding = ARCBENCH_BINDING_RULE) readonly buffer Rule { REAL rule[]; };
@@ -34,9 +52,9 @@ quadrature_result device_loop_limit(quadrature_result r) {
 struct arclength_options { int method; int n; REAL rel; REAL abs_tol; int max_depth; REAL split_ratio; };
 
 // The integrand: |Q'| from the derivative, or the seed's sqrt(quartic) clamped at 0.
-struct quartic { REAL A, B, C, D, E; };
-quartic quartic_of(cubic c) {
-    precise quartic q;
+struct speed_quartic { REAL A, B, C, D, E; };
+speed_quartic quartic(cubic c) {
+    precise speed_quartic q;
     q.A = REAL(9) * dot3(c.p3, c.p3);
     q.B = REAL(12) * dot3(c.p3, c.p2);
     q.C = REAL(6) * dot3(c.p3, c.p1) + REAL(4) * dot3(c.p2, c.p2);
@@ -44,14 +62,14 @@ quartic quartic_of(cubic c) {
     q.E = dot3(c.p1, c.p1);
     return q;
 }
-REAL integrand(cubic c, quartic q, bool use_quartic, REAL u) {
+REAL integrand(cubic c, speed_quartic q, bool use_quartic, REAL u) {
     if (!use_quartic) return speed(c, u);
     precise REAL v = (((q.A * u + q.B) * u + q.C) * u + q.D) * u + q.E;
     return v > REAL(0) ? sqrt(v) : REAL(0);
 }
 
 quadrature_result simpson(cubic c, bool use_quartic, REAL a, REAL b, int n) {
-    quartic q = quartic_of(c);
+    speed_quartic q = quartic(c);
     precise REAL h = (b - a) / REAL(n);
     precise REAL ends = integrand(c, q, use_quartic, a) + integrand(c, q, use_quartic, b);
     compensated odd = compensated(0, 0), even2 = compensated(0, 0), even4 = compensated(0, 0);
@@ -164,7 +182,7 @@ int quadratic_roots_in(REAL a, REAL b, REAL c, REAL lo, REAL hi, out REAL r0, ou
 
 REAL g_of(cubic c, REAL u) { return dot3(velocity(c, u), acceleration(c, u)); }
 
-REAL minimum_root(cubic c, REAL lo, REAL hi) {
+REAL safeguarded_root(cubic c, REAL lo, REAL hi) {
     const REAL eps = EPSILON;
     const REAL small_step = sqrt(eps);
     precise REAL x = (lo + hi) / REAL(2);
@@ -193,7 +211,7 @@ REAL minimum_root(cubic c, REAL lo, REAL hi) {
 }
 
 int speed_minima(cubic c, REAL a, REAL b, out REAL m0, out REAL m1) {
-    quartic q = quartic_of(c);
+    speed_quartic q = quartic(c);
     REAL t0, t1;
     const int nt = quadratic_roots_in(REAL(12) * q.A, REAL(6) * q.B, REAL(2) * q.C, a, b, t0, t1);
     REAL knots[4] = REAL[4](a, t0, t1, b);
@@ -205,7 +223,7 @@ int speed_minima(cubic c, REAL a, REAL b, out REAL m0, out REAL m1) {
     for (int k = 0; k + 1 < nk; ++k) {
         REAL g_hi = g_of(c, knots[k + 1]);
         if (g_lo < REAL(0) && g_hi > REAL(0) && n < 2) {
-            REAL root = minimum_root(c, knots[k], knots[k + 1]);
+            REAL root = safeguarded_root(c, knots[k], knots[k + 1]);
             if (root > a && root < b) out_[n++] = root;
         } else if (g_hi == REAL(0) && k + 2 < nk && g_lo < REAL(0)) {
             if (n < 2) out_[n++] = knots[k + 1];

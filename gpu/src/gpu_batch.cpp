@@ -328,7 +328,7 @@ void gpu_batch::inject_failure(VkResult r) { impl_->injected = r; }
 template <class Real>
 void gpu_batch::require_precision() const {
     if (std::is_same_v<Real, double> && !float64_)
-        throw gpu_error(context_.info().name + ": the device has no float64 support (shaderFloat64); use --precision float");
+        throw gpu_error(context_.info().name + ": the device has no float64 support (shaderFloat64); double precision needs it, float precision does not");
 }
 
 // Items per chunk: every per-item binding within maxStorageBufferRange, the workgroup count

@@ -158,10 +158,10 @@ vulkan_context::vulkan_context(const std::string& selector_in, bool validation) 
         } else if (std::all_of(selector.begin(), selector.end(), ::isdigit)) {
             chosen = std::uint32_t(std::stoul(selector));
             if (chosen >= devices.size())
-                throw gpu_error("--device " + selector + ": there are only " + std::to_string(devices.size()) + " Vulkan devices");
+                throw gpu_error("Vulkan device " + selector + ": there are only " + std::to_string(devices.size()) + " Vulkan devices (numbered from 0)");
         } else {
             auto it = std::find_if(infos.begin(), infos.end(), [&](const device_info& d) { return d.name.find(selector) != std::string::npos; });
-            if (it == infos.end()) throw gpu_error("--device " + selector + ": no Vulkan device has that name");
+            if (it == infos.end()) throw gpu_error("Vulkan device '" + selector + "': no Vulkan device has a name containing it");
             chosen = it->index;
         }
         physical_ = devices[chosen];

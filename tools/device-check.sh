@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# gpu/device-check.sh: on a machine with a real GPU, builds arcbench, lists the Vulkan devices,
+# tools/device-check.sh: on a machine with a real GPU, builds arcbench, lists the Vulkan devices,
 # runs the GPU tests on the preferred device (a discrete GPU when there is one), then the GPU
 # benchmarks beside the CPU engine's in one run of the benchmark binary (ratios of medians from
 # one run), and the README's table of them (tools/performance_table.py).
@@ -18,7 +18,7 @@ step configure cmake --preset release
 step build cmake --build --preset release -j "$(nproc)"
 bin=build/release/experiments/arcbench
 step devices "$bin" devices
-step gpu-tests ctest --test-dir build/release -R 'gpu_test' --output-on-failure
+step gpu-tests ctest --test-dir build/release -R 'gpu_test|engine_test' --output-on-failure
 step benchmarks bash -c 'cd build/release/experiments && ./arcbench_benchmarks --benchmark_min_time=0.1 --benchmark_repetitions=3 \
   --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true --benchmark_out=device-bench.json \
   --benchmark_out_format=json \
