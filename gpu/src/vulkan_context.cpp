@@ -90,6 +90,41 @@ std::vector<VkPhysicalDevice> physical_devices(VkInstance instance) {
     return devices;
 }
 
+// Phase 2: the index of the device `selector` names among `infos` ("" or the environment's
+// ARCBENCH_VULKAN_DEVICE: the most preferred type; digits: an index; else a name substring).
+std::uint32_t select_device(const std::vector<VkPhysicalDevice>& devices, const std::vector<device_info>& infos,
+                            std::string selector) {
+    if (selector.empty())
+        if (const char* env = std::getenv("ARCBENCH_VULKAN_DEVICE")) selector = env;
+    if (selector.empty())
+        return std::min_element(infos.begin(), infos.end(), [&](const device_info& a, const device_info& b) {
+                   VkPhysicalDeviceProperties pa, pb;
+                   vkGetPhysicalDeviceProperties(devices[a.index], &pa);
+                   vkGetPhysicalDeviceProperties(devices[b.index], &pb);
+                   return preference(pa.deviceType) < preference(pb.deviceType);
+               })->index;
+    if (std::all_of(selector.begin(), selector.end(), ::isdigit)) {
+        const auto chosen = std::uint32_t(std::stoul(selector));
+        if (chosen >= devices.size())
+            throw gpu_error("Vulkan device " + selector + ": there are only " + std::to_string(devices.size()) + " Vulkan devices (numbered from 0)");
+        return chosen;
+    }
+    auto it = std::find_if(infos.begin(), infos.end(), [&](const device_info& d) { return d.name.find(selector) != std::string::npos; });
+    if (it == infos.end()) throw gpu_error("Vulkan device '" + selector + "': no Vulkan device has a name containing it");
+    return it->index;
+}
+
+// Phase 3: the first queue family with compute.
+std::uint32_t compute_queue_family(VkPhysicalDevice physical, const device_info& info) {
+    std::uint32_t nq = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &nq, nullptr);
+    std::vector<VkQueueFamilyProperties> qf(nq);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &nq, qf.data());
+    for (std::uint32_t i = 0; i < nq; ++i)
+        if (qf[i].queueFlags & VK_QUEUE_COMPUTE_BIT) return i;
+    throw gpu_error(info.name + ": the device has no compute queue");
+}
+
 }  // namespace
 
 void check(VkResult r, const char* what) {
@@ -125,74 +160,54 @@ VKAPI_ATTR VkBool32 VKAPI_CALL vulkan_context::on_message(VkDebugUtilsMessageSev
     return VK_FALSE;
 }
 
-vulkan_context::vulkan_context(const std::string& selector_in, bool validation) {
+// The context is built in phases: the instance (with the validation messenger when asked for),
+// the device's selection, then the logical device and its compute queue.
+vulkan_context::vulkan_context(const std::string& selector, bool validation) {
     const char* env_validation = std::getenv("ARCBENCH_VULKAN_VALIDATION");
     validation = validation || (env_validation && std::string(env_validation) == "1");
     bool debug = false;
     instance_ = make_instance(validation, &debug);
     try {
-        if (debug) {
-            VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-            mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-            mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                             VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-            mi.pfnUserCallback = &vulkan_context::on_message;
-            mi.pUserData = this;
-            auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-            if (create) check(create(instance_, &mi, nullptr, &messenger_), "creating the validation messenger");
-        }
+        if (debug) create_messenger();
         const auto devices = physical_devices(instance_);
-        std::string selector = selector_in;
-        if (selector.empty())
-            if (const char* env = std::getenv("ARCBENCH_VULKAN_DEVICE")) selector = env;
         std::vector<device_info> infos;
         for (std::uint32_t i = 0; i < devices.size(); ++i) infos.push_back(describe(devices[i], i));
-        std::uint32_t chosen = 0;
-        if (selector.empty()) {
-            chosen = std::min_element(infos.begin(), infos.end(), [&](const device_info& a, const device_info& b) {
-                         VkPhysicalDeviceProperties pa, pb;
-                         vkGetPhysicalDeviceProperties(devices[a.index], &pa);
-                         vkGetPhysicalDeviceProperties(devices[b.index], &pb);
-                         return preference(pa.deviceType) < preference(pb.deviceType);
-                     })->index;
-        } else if (std::all_of(selector.begin(), selector.end(), ::isdigit)) {
-            chosen = std::uint32_t(std::stoul(selector));
-            if (chosen >= devices.size())
-                throw gpu_error("Vulkan device " + selector + ": there are only " + std::to_string(devices.size()) + " Vulkan devices (numbered from 0)");
-        } else {
-            auto it = std::find_if(infos.begin(), infos.end(), [&](const device_info& d) { return d.name.find(selector) != std::string::npos; });
-            if (it == infos.end()) throw gpu_error("Vulkan device '" + selector + "': no Vulkan device has a name containing it");
-            chosen = it->index;
-        }
+        const std::uint32_t chosen = select_device(devices, infos, selector);
         physical_ = devices[chosen];
         info_ = infos[chosen];
-
-        std::uint32_t nq = 0;
-        vkGetPhysicalDeviceQueueFamilyProperties(physical_, &nq, nullptr);
-        std::vector<VkQueueFamilyProperties> qf(nq);
-        vkGetPhysicalDeviceQueueFamilyProperties(physical_, &nq, qf.data());
-        bool found = false;
-        for (std::uint32_t i = 0; i < nq && !found; ++i)
-            if (qf[i].queueFlags & VK_QUEUE_COMPUTE_BIT) family_ = i, found = true;
-        if (!found) throw gpu_error(info_.name + ": the device has no compute queue");
-
-        const float priority = 1.0f;
-        VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-        qi.queueFamilyIndex = family_;
-        qi.queueCount = 1;
-        qi.pQueuePriorities = &priority;
-        VkPhysicalDeviceFeatures features{};
-        features.shaderFloat64 = info_.float64 ? VK_TRUE : VK_FALSE;
-        VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-        di.queueCreateInfoCount = 1;
-        di.pQueueCreateInfos = &qi;
-        di.pEnabledFeatures = &features;
-        check(vkCreateDevice(physical_, &di, nullptr, &device_), "creating the Vulkan device");
-        vkGetDeviceQueue(device_, family_, 0, &queue_);
+        family_ = compute_queue_family(physical_, info_);
+        create_device();
     } catch (...) {
         release();
         throw;
     }
+}
+
+void vulkan_context::create_messenger() {
+    VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    mi.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    mi.pfnUserCallback = &vulkan_context::on_message;
+    mi.pUserData = this;
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    if (create) check(create(instance_, &mi, nullptr, &messenger_), "creating the validation messenger");
+}
+
+void vulkan_context::create_device() {
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    qi.queueFamilyIndex = family_;
+    qi.queueCount = 1;
+    qi.pQueuePriorities = &priority;
+    VkPhysicalDeviceFeatures features{};
+    features.shaderFloat64 = info_.float64 ? VK_TRUE : VK_FALSE;
+    VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    di.queueCreateInfoCount = 1;
+    di.pQueueCreateInfos = &qi;
+    di.pEnabledFeatures = &features;
+    check(vkCreateDevice(physical_, &di, nullptr, &device_), "creating the Vulkan device");
+    vkGetDeviceQueue(device_, family_, 0, &queue_);
 }
 
 vulkan_context::~vulkan_context() { release(); }

@@ -4,13 +4,17 @@
 // inversion by bisection, Newton or table (inverse.comp), each the twin of the CPU batch
 // operation of the same name, in the same order of operations.
 //
-// Layers: vulkan_context (device), storage buffers (host-visible and coherent: lavapipe has
-// only such memory; on a discrete GPU this trades bandwidth for simplicity, a known limit),
-// compute pipelines from the SPIR-V embedded at build time (shaders/), one submission per chunk.
-// Batches larger than a storage-buffer binding (maxStorageBufferRange; 128 MiB on lavapipe) or
-// than the workgroup-count limit are split into chunks transparently; `max_chunk_items` lowers
-// the chunk size for tests.  Timing: kernel time from timestamp queries and wall-clock time with
-// the transfers, reported separately.
+// Layers, each in its own file: vulkan_context (instance, device selection, queue), then in
+// gpu/src buffer.hpp (host-visible, coherent storage buffers: lavapipe has only such memory; on
+// a discrete GPU this trades bandwidth for simplicity, a known limit), pipeline_cache.hpp (the
+// shared descriptor set and layout, shader modules and pipelines from the SPIR-V embedded at
+// build time), submission.hpp (record, submit, wait, timestamps) and records.hpp (the std430
+// records and push constants); the operations below sit on top, with the bindings, codes and
+// limits of batch_contract.h.  Batches larger than a storage-buffer binding
+// (maxStorageBufferRange; 128 MiB on lavapipe) or than the workgroup-count limit are split into
+// chunks transparently; `max_chunk_items` lowers the chunk size for tests.  Timing: kernel time
+// from timestamp queries and wall-clock time with the transfers, reported separately.  The
+// engine interface over these operations is vulkan_engine.hpp.
 #pragma once
 
 #include <cstdint>

@@ -54,6 +54,8 @@ public:
     std::uint32_t memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags flags) const;
 
 private:
+    void create_messenger();
+    void create_device();
     void release();
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

@@ -1,0 +1,88 @@
+// records.hpp: the std430 records gpu_batch uploads besides batch.hpp's (the shaders' structs
+// of the same names), the push constants from batch_contract.h's field list, and the rule
+// tables, each checked for its std430 size.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "arcbench/batch.hpp"
+#include "arcbench/batch_contract.h"
+
+namespace arcbench::gpu {
+
+// The push constants of every shader (the `Push` block of shaders/*.comp), from the one field
+// list of batch_contract.h.
+template <class Real>
+struct push_constants {
+    ARCBENCH_PUSH_CONSTANTS(std::uint32_t, std::int32_t, Real)
+};
+static_assert(sizeof(push_constants<double>) == 40 && offsetof(push_constants<double>, rel) == 16, "std430 Push (double)");
+static_assert(sizeof(push_constants<float>) == 28 && offsetof(push_constants<float>, rel) == 16, "std430 Push (float)");
+
+// One per curve of an inversion batch, the `inverse_info` of shaders/inverse.comp (std430).
+template <class Real>
+struct alignas(4 * sizeof(Real)) inverse_info {
+    Real t[4];           // T, piece tolerance, L, table bound (all rescaled)
+    std::int32_t i[4];   // scale, first node, M, max iterations
+    std::int32_t j[4];   // out of range is an error?
+};
+static_assert(sizeof(inverse_info<double>) == 64 && sizeof(inverse_info<float>) == 48, "std430 inverse_info");
+
+// The `speed_zeros` of shaders/quadrature.glsl (std430): the factored speed of
+// speed_error_bound.hpp as (x0, y0, x1, y1), (scale, count, squared, residual 4), (residual 0..3).
+template <class Real>
+struct alignas(4 * sizeof(Real)) speed_zeros_record {
+    Real d[3][4];
+    static speed_zeros_record of(const speed_zeros<Real>& z) {
+        return {{{z.re[0], z.im[0], z.re[1], z.im[1]},
+                 {z.scale, Real(z.count), Real(z.squared ? 1 : 0), z.residual[4]},
+                 {z.residual[0], z.residual[1], z.residual[2], z.residual[3]}}};
+    }
+};
+static_assert(sizeof(speed_zeros_record<double>) == 96 && sizeof(speed_zeros_record<float>) == 48, "std430 speed_zeros");
+
+// What segment_arclength integrates for a record: its form rescaled by 2^-e with p0 dropped, and
+// that form's factored speed (none for a record that is not finite, which the shader flags).
+template <class Real>
+speed_zeros_record<Real> speed_zeros_of(const curve_record<Real>& record) {
+    cubic<Real, 3> c = record.to_cubic();
+    int e = 0;
+    try {
+        e = scale_exponent(c);
+    } catch (const std::domain_error&) {
+        return speed_zeros_record<Real>::of(speed_zeros<Real>{});
+    }
+    c = c.times_power_of_two(-e);
+    c.p[0] = vec<Real, 3>{};
+    return speed_zeros_record<Real>::of(speed_function<Real, 3>(c).zeros);
+}
+
+// One per segment of an inversion batch, the `piece_info` of shaders/inverse.comp (std430): the
+// piece integrals' rescaled segment, (minimum 0, minimum 1, count, e) and its factored speed.
+template <class Real>
+struct alignas(4 * sizeof(Real)) piece_info {
+    curve_record<Real> s;
+    Real m[4];
+    speed_zeros_record<Real> z;
+};
+static_assert(sizeof(piece_info<double>) == 256 && sizeof(piece_info<float>) == 128, "std430 piece_info");
+
+// The Gauss-Kronrod pair as quadrature.glsl reads it: offsets, Kronrod weights, Gauss weights.
+template <class Real, int Points>
+std::vector<Real> rule_table() {
+    const auto& r = gauss_kronrod_pair<Real, Points>::get();
+    const std::size_t n = r.offset.size();
+    std::vector<Real> t(3 * n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = r.offset[i], t[n + i] = r.kronrod_weight[i], t[2 * n + i] = r.gauss_weight[i];
+    return t;
+}
+
+template <class Real>
+std::vector<Real> rule_table(int points) {
+    return with_gauss_kronrod_pair(points, [](auto pair) { return rule_table<Real, decltype(pair)::value>(); });
+}
+
+}  // namespace arcbench::gpu
