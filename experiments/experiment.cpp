@@ -109,10 +109,30 @@ struct reader {
 
 }  // namespace
 
+std::string_view to_string(curve_set_kind k) {
+    switch (k) {
+        case curve_set_kind::random_bezier: return "random_bezier";
+        case curve_set_kind::catmull_rom: return "catmull_rom";
+        case curve_set_kind::kochanek_bartels: return "kochanek_bartels";
+        case curve_set_kind::hard: return "hard";
+        default: return "file";
+    }
+}
+std::string_view to_string(operation_kind k) {
+    switch (k) {
+        case operation_kind::arclength: return "arclength";
+        case operation_kind::inversion: return "inversion";
+        default: return "evaluation";
+    }
+}
+std::string_view to_string(precision_kind p) { return p == precision_kind::float32 ? "float" : "double"; }
+std::string_view to_string(parameter_kind p) { return p == parameter_kind::n ? "n" : (p == parameter_kind::tol ? "tol" : "-"); }
+
 std::string configuration::key() const {
     char p[64];
     std::snprintf(p, sizeof p, "%.17g", parameter);
-    return curve_set + "|" + operation + "|" + method + "|" + parameter_name + "=" + p + "|" + precision + "|" + backend;
+    return curve_set + "|" + std::string(to_string(operation)) + "|" + method + "|" + std::string(to_string(parameter_name)) + "=" + p +
+           "|" + std::string(to_string(precision)) + "|" + std::string(to_string(where));
 }
 
 std::vector<configuration> experiment::configurations() const {
@@ -120,19 +140,24 @@ std::vector<configuration> experiment::configurations() const {
     for (const auto& cs : curve_sets)
         for (const auto& op : operations)
             for (const auto& m : op.methods)
-                for (const auto& prec : op.precisions)
-                    for (const auto& be : op.backends) {
-                        configuration c{cs.name, op.kind, m, prec, be, 0, "-", op.queries};
-                        const bool by_n = op.kind == "arclength" && m != "gauss";
-                        const bool by_tol = (op.kind == "arclength" && m == "gauss") || op.kind == "inversion";
+                for (const auto prec : op.precisions)
+                    for (const auto be : op.backends) {
+                        configuration c;
+                        c.curve_set = cs.name, c.operation = op.kind, c.method = m, c.precision = prec, c.where = be;
+                        c.queries = op.queries;
+                        if (op.kind == operation_kind::arclength) c.length_method = parse_arclength_method(m);
+                        if (op.kind == operation_kind::inversion) c.inverse_method = parse_inversion_method(m);
+                        const bool by_n = op.kind == operation_kind::arclength && c.length_method != arclength_method::gauss;
+                        const bool by_tol = (op.kind == operation_kind::arclength && c.length_method == arclength_method::gauss) ||
+                                            op.kind == operation_kind::inversion;
                         if (by_n) {
                             for (long long n : op.n) {
-                                c.parameter = double(n), c.parameter_name = "n";
+                                c.parameter = double(n), c.parameter_name = parameter_kind::n;
                                 out.push_back(c);
                             }
                         } else if (by_tol) {
                             for (double t : op.tol) {
-                                c.parameter = t, c.parameter_name = "tol";
+                                c.parameter = t, c.parameter_name = parameter_kind::tol;
                                 out.push_back(c);
                             }
                         } else {
@@ -177,15 +202,18 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         curve_set_spec cs;
         cs.name = r.string(t, "name", sec);
         if (!names.insert(cs.name).second) r.fail(&t, sec + ": duplicate name '" + cs.name + "'");
-        cs.kind = r.string(t, "kind", sec);
-        static const std::vector<std::string> kinds = {"random_bezier", "catmull_rom", "kochanek_bartels", "hard", "file"};
-        if (std::find(kinds.begin(), kinds.end(), cs.kind) == kinds.end())
-            r.fail(t.get("kind"), sec + ".kind: unknown kind '" + cs.kind + "' (expected random_bezier, catmull_rom, kochanek_bartels, hard or file)");
+        const std::string kind = r.string(t, "kind", sec);
+        bool known = false;
+        for (auto k : {curve_set_kind::random_bezier, curve_set_kind::catmull_rom, curve_set_kind::kochanek_bartels, curve_set_kind::hard,
+                       curve_set_kind::file})
+            if (kind == to_string(k)) cs.kind = k, known = true;
+        if (!known)
+            r.fail(t.get("kind"), sec + ".kind: unknown kind '" + kind + "' (expected random_bezier, catmull_rom, kochanek_bartels, hard or file)");
         cs.seed = static_cast<unsigned long long>(r.integer(t, "seed", sec, 1, 0));
         cs.count = r.size(t, "count", sec, 16, 1, curves_per_set_limit);
         cs.keys = r.size(t, "keys", sec, 6, 2, keys_per_path_limit, double(cs.count));
         cs.box = r.number(t, "box", sec, 1.0);
-        if (cs.kind == "file") {
+        if (cs.kind == curve_set_kind::file) {
             cs.path = r.string(t, "path", sec);
             const auto slash = path.find_last_of('/');
             if (!cs.path.empty() && cs.path[0] != '/' && slash != std::string::npos) cs.path = path.substr(0, slash + 1) + cs.path;
@@ -201,20 +229,24 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         const std::string sec = "[[operation]]";
         r.only(t, sec, {"kind", "methods", "n", "tol", "queries", "precisions", "backends"});
         operation_spec op;
-        op.kind = r.string(t, "kind", sec);
+        const std::string kind = r.string(t, "kind", sec);
         std::vector<std::string> methods;
-        if (op.kind == "arclength") methods = {"simpson", "simpson-quartic", "gauss", "chord", "chord-richardson"};
-        else if (op.kind == "inversion") methods = {"bisection", "newton", "table"};
-        else if (op.kind == "evaluation") methods = {"horner"};
-        else r.fail(t.get("kind"), sec + ".kind: unknown operation '" + op.kind + "' (expected arclength, inversion or evaluation)");
-        op.methods = r.strings(t, "methods", sec, methods, op.kind == "evaluation" ? std::vector<std::string>{"horner"} : std::vector<std::string>{});
-        op.precisions = r.strings(t, "precisions", sec, {"float", "double"}, {"double"});
-        op.backends = r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"});
+        if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "chord", "chord-richardson"};
+        else if (kind == "inversion") op.kind = operation_kind::inversion, methods = {"bisection", "newton", "table"};
+        else if (kind == "evaluation") op.kind = operation_kind::evaluation, methods = {"horner"};
+        else r.fail(t.get("kind"), sec + ".kind: unknown operation '" + kind + "' (expected arclength, inversion or evaluation)");
+        const bool evaluation = op.kind == operation_kind::evaluation, arclength = op.kind == operation_kind::arclength;
+        op.methods = r.strings(t, "methods", sec, methods, evaluation ? std::vector<std::string>{"horner"} : std::vector<std::string>{});
+        op.precisions.clear();
+        for (const auto& p : r.strings(t, "precisions", sec, {"float", "double"}, {"double"}))
+            op.precisions.push_back(p == "float" ? precision_kind::float32 : precision_kind::float64);
+        op.backends.clear();
+        for (const auto& b : r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"})) op.backends.push_back(parse_backend(b));
         long long most_curves = 1;
         for (const auto& cs : ex.curve_sets) most_curves = std::max(most_curves, cs.count);
         op.queries = r.size(t, "queries", sec, 16, 1, queries_per_curve_limit, double(most_curves));
-        const bool needs_n = std::any_of(op.methods.begin(), op.methods.end(), [&](const std::string& m) { return op.kind == "arclength" && m != "gauss"; });
-        const bool needs_tol = op.kind == "inversion" || std::find(op.methods.begin(), op.methods.end(), "gauss") != op.methods.end();
+        const bool needs_n = std::any_of(op.methods.begin(), op.methods.end(), [&](const std::string& m) { return arclength && m != "gauss"; });
+        const bool needs_tol = op.kind == operation_kind::inversion || std::find(op.methods.begin(), op.methods.end(), "gauss") != op.methods.end();
         if (const toml::array* a = r.array(t, "n", sec, needs_n)) {
             for (auto&& v : *a) {
                 if (!v.is_integer() || *v.value<long long>() < 1) r.fail(&v, sec + ".n: expected positive integers");

@@ -22,30 +22,54 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "arcbench/arclength.hpp"
+#include "arcbench/engine.hpp"
+#include "arcbench/inversion.hpp"
 
 namespace arcbench {
 
+enum class curve_set_kind { random_bezier, catmull_rom, kochanek_bartels, hard, file };
+enum class operation_kind { arclength, inversion, evaluation };
+enum class precision_kind { float32, float64 };
+enum class parameter_kind { none, n, tol };  // what a configuration's parameter is
+
+// The names of the experiment file and of the results ("float", "tol", ...).
+std::string_view to_string(curve_set_kind k);
+std::string_view to_string(operation_kind k);
+std::string_view to_string(precision_kind p);
+std::string_view to_string(parameter_kind p);
+
 struct curve_set_spec {
-    std::string name, kind, path;
+    std::string name, path;
+    curve_set_kind kind = curve_set_kind::random_bezier;
     unsigned long long seed = 1;
     long long count = 16, keys = 6;
     double box = 1.0;
 };
 
 struct operation_spec {
-    std::string kind;
-    std::vector<std::string> methods;
+    operation_kind kind = operation_kind::arclength;
+    std::vector<std::string> methods;  // names, valid for the kind
     std::vector<long long> n;
     std::vector<double> tol;
     long long queries = 16;
-    std::vector<std::string> precisions{"double"}, backends{"cpu"};
+    std::vector<precision_kind> precisions{precision_kind::float64};
+    std::vector<backend> backends{backend::cpu};
 };
 
 struct configuration {
-    std::string curve_set, operation, method, precision, backend;
+    std::string curve_set;  // its name
+    operation_kind operation = operation_kind::arclength;
+    std::string method;                                  // its name, as the results show it
+    arclength_method length_method = arclength_method::gauss;  // for operation arclength
+    inversion_method inverse_method = inversion_method::newton;  // for operation inversion
+    precision_kind precision = precision_kind::float64;
+    backend where = backend::cpu;
     double parameter = 0;  // n or tol
-    std::string parameter_name;  // "n", "tol" or "-"
+    parameter_kind parameter_name = parameter_kind::none;
     long long queries = 0;
     std::string key() const;
 };

@@ -38,10 +38,9 @@ namespace fs = std::filesystem;
 // kept (the CPU one with the run's threads; the Vulkan one on the device arcbench picks,
 // ARCBENCH_VULKAN_DEVICE overrides).  A machine without a Vulkan device makes a configuration
 // with backend "gpu" fail with gpu_error: a clear message and exit code 2.
-engine& engine_of(const std::string& backend_name, int threads) {
-    static std::map<std::pair<gpu::backend, int>, std::unique_ptr<engine>> open;
-    const gpu::backend b = gpu::parse_backend(backend_name);
-    auto& e = open[{b, b == gpu::backend::cpu ? threads : 0}];
+engine& engine_of(backend b, int threads) {
+    static std::map<std::pair<backend, int>, std::unique_ptr<engine>> open;
+    auto& e = open[{b, b == backend::cpu ? threads : 0}];
     if (!e) e = gpu::open_engine(b, "", threads);
     return *e;
 }
@@ -56,11 +55,12 @@ std::string gpu_device_name() {
 
 std::vector<spline<double, 3>> materialize(const curve_set_spec& cs) {
     std::vector<spline<double, 3>> out;
-    if (cs.kind == "random_bezier") {
+    if (cs.kind == curve_set_kind::random_bezier) {
         for (const auto& c : random_beziers(cs.seed, std::size_t(cs.count), cs.box)) out.push_back(spline<double, 3>{{c}});
-    } else if (cs.kind == "catmull_rom" || cs.kind == "kochanek_bartels") {
-        for (auto& p : random_paths(cs.seed, std::size_t(cs.count), std::size_t(cs.keys), cs.kind == "kochanek_bartels")) out.push_back(p.curve);
-    } else if (cs.kind == "hard") {
+    } else if (cs.kind == curve_set_kind::catmull_rom || cs.kind == curve_set_kind::kochanek_bartels) {
+        for (auto& p : random_paths(cs.seed, std::size_t(cs.count), std::size_t(cs.keys), cs.kind == curve_set_kind::kochanek_bartels))
+            out.push_back(p.curve);
+    } else if (cs.kind == curve_set_kind::hard) {
         for (auto& h : hard_curves()) out.push_back(h.curve);
     } else {
         for (auto& c : load_curve_file(cs.path).curves) out.push_back(c.curve);
@@ -99,19 +99,19 @@ json time_it(F&& body, long long repetitions, long long items) {
                 {"repetitions", repetitions}};
 }
 
-double epsilon_of(const std::string& precision) {
-    return precision == "float" ? double(std::numeric_limits<float>::epsilon()) : std::numeric_limits<double>::epsilon();
+double epsilon_of(precision_kind precision) {
+    return precision == precision_kind::float32 ? double(std::numeric_limits<float>::epsilon()) : std::numeric_limits<double>::epsilon();
 }
 
 template <class Real>
 json run_arclength(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads, measurement& m) {
     arclength_options<Real> o;
-    o.method = parse_arclength_method(c.method);
-    if (c.parameter_name == "n") o.n = int(c.parameter);
+    o.method = c.length_method;
+    if (c.parameter_name == parameter_kind::n) o.n = int(c.parameter);
     else o.tol = {Real(c.parameter), Real(0)};
     std::vector<spline<Real, 3>> splines;
     for (const auto& sp : curves) splines.push_back(sp.template cast<Real>());
-    engine& device = engine_of(c.backend, threads);
+    engine& device = engine_of(c.where, threads);
     std::vector<quadrature_result<Real>> out;
     auto body = [&] { out = spline_lengths<Real>(device, splines, o); };
     body();
@@ -163,7 +163,7 @@ std::vector<Real> query_distances(const reference_real& L, long long q) {
 template <class Real>
 json run_inversion(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads, measurement& m) {
     inversion_options<Real> o;
-    o.method = parse_inversion_method(c.method);
+    o.method = c.inverse_method;
     o.tol = {Real(c.parameter), Real(0)};
     std::vector<arclength_inverse<Real, 3>> inv;
     std::vector<spline<double, 3>> widened;
@@ -187,7 +187,7 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
             distances.push_back(s);
         }
     }
-    engine& device = engine_of(c.backend, threads);
+    engine& device = engine_of(c.where, threads);
     auto body = [&] { device.invert(std::span<const arclength_inverse<Real, 3>* const>(views), index, distances, o.method, out); };
     body();
     for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -230,7 +230,7 @@ json run_evaluation(const configuration& c, const std::vector<spline<double, 3>>
         }
     }
     std::vector<point_record<Real>> out(u.size());
-    engine& device = engine_of(c.backend, threads);
+    engine& device = engine_of(c.where, threads);
     auto body = [&] { device.evaluate(std::span<const curve_record<Real>>(records), index, u, 0, out); };
     body();
     for (std::size_t k = 0; k < out.size(); ++k) {
@@ -253,21 +253,21 @@ json run_evaluation(const configuration& c, const std::vector<spline<double, 3>>
 json run_one(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads) {
     measurement m;
     json timing;
-    const bool f = c.precision == "float";
-    if (c.operation == "arclength") timing = f ? run_arclength<float>(c, curves, reps, threads, m) : run_arclength<double>(c, curves, reps, threads, m);
-    else if (c.operation == "inversion") timing = f ? run_inversion<float>(c, curves, reps, threads, m) : run_inversion<double>(c, curves, reps, threads, m);
+    const bool f = c.precision == precision_kind::float32;
+    if (c.operation == operation_kind::arclength) timing = f ? run_arclength<float>(c, curves, reps, threads, m) : run_arclength<double>(c, curves, reps, threads, m);
+    else if (c.operation == operation_kind::inversion) timing = f ? run_inversion<float>(c, curves, reps, threads, m) : run_inversion<double>(c, curves, reps, threads, m);
     else timing = f ? run_evaluation<float>(c, curves, reps, threads, m) : run_evaluation<double>(c, curves, reps, threads, m);
     const double items = double(std::max<long long>(1, m.items));
     json error{{"absolute", statistics(m.abs_err)}, {"relative", statistics(m.rel_err)}, {"ulps", statistics(m.ulps)}};
-    if (c.operation == "inversion") error["parameter"] = statistics(m.parameter_err);
+    if (c.operation == operation_kind::inversion) error["parameter"] = statistics(m.parameter_err);
     return json{{"key", c.key()},
                 {"curve_set", c.curve_set},
-                {"operation", c.operation},
+                {"operation", to_string(c.operation)},
                 {"method", c.method},
-                {"parameter_name", c.parameter_name},
+                {"parameter_name", to_string(c.parameter_name)},
                 {"parameter", c.parameter},
-                {"precision", c.precision},
-                {"backend", c.backend},
+                {"precision", to_string(c.precision)},
+                {"backend", to_string(c.where)},
                 {"items", m.items},
                 {"error", error},
                 {"work", {{"evaluations_per_item", m.evaluations / items}, {"iterations_per_item", m.iterations / items}}},

@@ -23,14 +23,14 @@ std::string error_of(const std::string& text) {
     return "";
 }
 const std::string inversion = "kind = \"inversion\"\nmethods = [\"newton\"]\ntol = [1e-6]";
-const std::string simpson = "kind = \"arclength\"\nmethods = [\"simpson\"]\n";
+const std::string simpson_operation = "kind = \"arclength\"\nmethods = [\"simpson\"]\n";
 }  // namespace
 
 TEST(experiment_limits_test, every_size_at_its_maximum_is_accepted) {
     // (count at its maximum would need 20 GB by the estimate; its maximum is checked below with
     // keys and queries small, as far as the memory of a test machine allows.)
     EXPECT_EQ(error_of(with("count = 1\nkeys = 100000", inversion + "\nqueries = 100000", "repetitions = 1000")), "");
-    EXPECT_EQ(error_of(with("count = 1", simpson + "n = [67108864]")), "");
+    EXPECT_EQ(error_of(with("count = 1", simpson_operation + "n = [67108864]")), "");
     EXPECT_EQ(error_of(with("count = 100000", "kind = \"evaluation\"")), "");
 }
 
@@ -40,7 +40,7 @@ TEST(experiment_limits_test, one_above_each_maximum_is_refused_with_the_place_an
     EXPECT_NE(error_of(with("count = 1\nkeys = 100001", "kind = \"evaluation\"")).find("study.toml:6: [[curve_set]].keys: 100001 keys"),
               std::string::npos);
     EXPECT_NE(error_of(with("count = 1", inversion + "\nqueries = 100001")).find("[[operation]].queries: 100001 queries"), std::string::npos);
-    EXPECT_NE(error_of(with("count = 1", simpson + "n = [67108866]")).find("[[operation]].n: 67108866 steps; the limit here is 67108864"),
+    EXPECT_NE(error_of(with("count = 1", simpson_operation + "n = [67108866]")).find("[[operation]].n: 67108866 steps; the limit here is 67108864"),
               std::string::npos);
     EXPECT_NE(error_of(with("count = 1", "kind = \"evaluation\"", "repetitions = 1001")).find("study.toml:1: repetitions: 1001 repetitions"),
               std::string::npos);

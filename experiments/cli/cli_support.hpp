@@ -63,7 +63,7 @@ inline std::vector<const named_curve*> select_curves(const curve_set& set, const
 
 // --backend cpu|gpu, --device and --threads: the engine a command runs on (engine.hpp).
 inline std::unique_ptr<engine> open_backend(const std::string& backend, const std::string& device, int threads = 0) {
-    return gpu::open_engine(parse_option("--backend", [&] { return gpu::parse_backend(backend); }), device, threads);
+    return gpu::open_engine(parse_option("--backend", [&] { return parse_backend(backend); }), device, threads);
 }
 
 // Adds --backend and --device to a command.

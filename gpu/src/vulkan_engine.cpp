@@ -51,12 +51,6 @@ void vulkan_engine::invert(std::span<const arclength_inverse<double, 3>* const> 
     answers(inverses, index, s, method, out);
 }
 
-backend parse_backend(const std::string& name) {
-    if (name == "cpu") return backend::cpu;
-    if (name == "gpu") return backend::gpu;
-    throw std::invalid_argument("expected cpu or gpu, got '" + name + "'");
-}
-
 std::unique_ptr<engine> open_engine(backend b, const std::string& device, int threads) {
     if (b == backend::gpu) return std::make_unique<vulkan_engine>(device);
     return std::make_unique<cpu_engine>(threads);

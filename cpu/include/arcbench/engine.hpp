@@ -18,13 +18,28 @@
 #include <cstdint>
 #include <map>
 #include <span>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "arcbench/batch.hpp"
 #include "arcbench/segment_sum.hpp"
 
 namespace arcbench {
+
+// What runs the work: the CPU batch engine or the Vulkan one (arcbench/gpu/vulkan_engine.hpp's
+// open_engine opens either).
+enum class backend { cpu, gpu };
+
+inline std::string_view to_string(backend b) { return b == backend::gpu ? "gpu" : "cpu"; }
+
+// "cpu" or "gpu"; throws std::invalid_argument naming the choices otherwise.
+inline backend parse_backend(const std::string& name) {
+    if (name == "cpu") return backend::cpu;
+    if (name == "gpu") return backend::gpu;
+    throw std::invalid_argument("expected cpu or gpu, got '" + name + "'");
+}
 
 class engine {
 public:

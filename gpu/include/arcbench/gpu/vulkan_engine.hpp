@@ -52,12 +52,6 @@ private:
     gpu_timing timing_;
 };
 
-enum class backend { cpu, gpu };
-
-// "cpu" or "gpu"; throws std::invalid_argument naming the choices otherwise.
-backend parse_backend(const std::string& name);
-inline const char* to_string(backend b) { return b == backend::gpu ? "gpu" : "cpu"; }
-
 // The engine of a backend: cpu_engine(threads), or vulkan_engine(device) (gpu_error when no
 // Vulkan device can be opened).
 std::unique_ptr<engine> open_engine(backend b, const std::string& device = "", int threads = 0);
