@@ -571,9 +571,8 @@ void register_all() {
             RegisterBenchmark(("cumulative/method:gauss/steps:16/tol:1e-12" + tail).c_str(), cumulative, arclength_method::gauss, 0, 1e-12, 16, set, t)->UseRealTime();
             RegisterBenchmark(("cumulative/method:simpson/steps:16/n:4" + tail).c_str(), cumulative, arclength_method::simpson, 4, 0.0, 16, set, t)->UseRealTime();
             // The table method at 1e-8: at 1e-12 its a-priori table size (inversion.hpp, M =
-            // sqrt(max|Q''| / (4 T))) is 0.89 M to 1.9 M entries (median 1.4 M) on the first 32
-            // random curves (counted with max_table_size raised), far above max_table_size
-            // (2^16), so it would only report not_met.
+            // sqrt(max|Q''| / (4 T))) is far above max_table_size (2^16; docs/performance.md), so
+            // it would only report not_met.
             for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table}) {
                 const double tol = m == inversion_method::table ? 1e-8 : 1e-12;
                 RegisterBenchmark(("invert/method:" + std::string(to_string(m)) + "/tol:" + fmt(tol) + tail).c_str(), invert, m, tol, set, t)->UseRealTime();

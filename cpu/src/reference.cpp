@@ -84,8 +84,8 @@ pieces split_at_minima(const cubic<reference_real, 3>& c, const reference_real& 
         // A minimum already next to the singularity (within a few times its distance from the
         // axis, plus the uncertainty of the double zero) is the better split point: a second
         // knot a rounding error away would leave a piece ending near, not at, the singularity,
-        // which costs tanh-sinh deep levels (measured: 15 s instead of 4 ms on the hard set's
-        // collinear backtrack, timing reference_arclength over hard_curves()).
+        // which costs tanh-sinh deep levels (seconds instead of milliseconds on the hard set's
+        // collinear backtrack: docs/performance.md).
         const reference_real near_enough(4 * s.im[k] + s.radius[k] + 64 * std::numeric_limits<double>::epsilon());
         bool has_minimum = false;
         for (int i = 0; i < n; ++i) has_minimum = has_minimum || abs(m[i] - x) <= near_enough;
@@ -109,8 +109,8 @@ boost::math::quadrature::tanh_sinh<reference_real>& tanh_sinh_rule() {
 // Adaptive bisection driving Boost's non-adaptive 61-point Gauss-Kronrod rule.  Boost's own
 // adaptive driver halves its absolute tolerance at every level and so, once the tolerance falls
 // below the 50-digit roundoff of a deep interval, splits every interval down to its maximum
-// depth (measured: 2,500 evaluations at depth 20 and 120,000 at depth 30 on the d = 1e-6
-// Pythagorean-hodograph cubic).  This driver gives each interval a share of the tolerance in
+// depth (work that grows like 2^depth on the d = 1e-6 Pythagorean-hodograph cubic:
+// docs/performance.md).  This driver gives each interval a share of the tolerance in
 // proportion to its width, and accepts an interval whose estimate is at its roundoff floor:
 // 100 ulps of its L1 norm plus 100 ulps of C (b - a), where C = |p1| + 2|p2| + 3|p3| bounds the
 // size of the terms of Q', whose cancellation near a cusp makes the absolute error of the speed

@@ -66,6 +66,12 @@ inline std::unique_ptr<engine> open_backend(const std::string& backend, const st
     return gpu::open_engine(parse_option("--backend", [&] { return parse_backend(backend); }), device, threads);
 }
 
+// Adds --curves FILE (required) and --curve NAME to a command.
+inline void add_curve_options(CLI::App* sub, std::string& curves, std::string& curve) {
+    sub->add_option("--curves", curves, "Curve file (JSON)")->required();
+    sub->add_option("--curve", curve, "Only the curve with this name");
+}
+
 // Adds --backend and --device to a command.
 inline void add_backend_options(CLI::App* sub, std::string& backend, std::string& device) {
     sub->add_option("--backend", backend, "cpu or gpu (Vulkan)")->capture_default_str();

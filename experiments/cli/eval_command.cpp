@@ -73,8 +73,7 @@ void run_eval(const eval_options& o) {
 void add_eval_command(CLI::App& app) {
     auto o = std::make_shared<eval_options>();
     auto* sub = app.add_subcommand("eval", "Evaluate positions or derivatives at global parameters U");
-    sub->add_option("--curves", o->curves, "Curve file (JSON)")->required();
-    sub->add_option("--curve", o->curve, "Only the curve with this name");
+    add_curve_options(sub, o->curves, o->curve);
     auto* u = sub->add_option("--u", o->u_list, "Comma-separated global parameters, 0 <= U <= segments");
     auto* s = sub->add_option("--samples", o->samples, "N evenly spaced U from 0 to the number of segments")
                   ->check(CLI::Range(2LL, 1LL << 40));

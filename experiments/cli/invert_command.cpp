@@ -110,8 +110,7 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
 void add_invert_command(CLI::App& app) {
     auto o = std::make_shared<invert_options>();
     auto* sub = app.add_subcommand("invert", "Global parameter U at given distances along each curve");
-    sub->add_option("--curves", o->curves, "Curve file (JSON)")->required();
-    sub->add_option("--curve", o->curve, "Only the curve with this name");
+    add_curve_options(sub, o->curves, o->curve);
     sub->add_option("--method", o->method, "bisection, newton, table or reference")->capture_default_str();
     auto* tol = sub->add_option("--tol", o->tol, "Tolerance on the distance, relative to the length")->capture_default_str();
     auto* abs_tol = sub->add_option("--abs-tol", o->abs_tol, "Absolute tolerance on the distance");

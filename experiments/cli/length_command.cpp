@@ -89,8 +89,7 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
 void add_length_command(CLI::App& app) {
     auto o = std::make_shared<length_options>();
     auto* sub = app.add_subcommand("length", "Arclength of each curve by one method");
-    sub->add_option("--curves", o->curves, "Curve file (JSON)")->required();
-    sub->add_option("--curve", o->curve, "Only the curve with this name");
+    add_curve_options(sub, o->curves, o->curve);
     sub->add_option("--method", o->method, "simpson, simpson-quartic, gauss, chord, chord-richardson or reference")
         ->capture_default_str();
     sub->add_option("--n", o->n, "Intervals (Simpson, even) or chords (chord sums) per segment")

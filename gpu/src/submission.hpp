@@ -45,8 +45,8 @@ public:
     void inject_failure(VkResult r) { injected_ = r; }
 
     // Workgroups for `items` items: one invocation per item.  (The shaders' grid-stride loops
-    // would allow fewer; capping lavapipe at 8 workgroups per hardware thread was measured to
-    // halve evaluation throughput, 56 M against 102 M double points/s, so there is no cap.)
+    // would allow fewer; a cap of 8 workgroups per hardware thread halves lavapipe's evaluation
+    // throughput, gpu/evaluate rows, docs/performance.md, so there is no cap.)
     static std::uint32_t workgroups(std::size_t items) {
         return std::uint32_t(std::max<std::size_t>(1, (items + workgroup - 1) / workgroup));
     }

@@ -76,12 +76,9 @@ struct arclength_options {
     int n = 64;
     tolerance<Real> tol{Real(1e-12), Real(0)};
     int max_depth = default_max_depth;
-    // gauss: the Kronrod point count of the pair (15, 21, 31, 41, 51 or 61).  61 by default: at
-    // 1e-12 it is the fastest of 15, 31 and 61 on the random set (3.06 M curves/s against 2.11 M
-    // and 1.06 M, with 137 evaluations per curve against 152 and 183); on the hard set 61 and 31
-    // trade places from run to run (2.45 M to 2.66 M against 2.54 M to 2.79 M, although 31 needs
-    // 115 evaluations and 61 needs 157) (arcbench_benchmarks, arclength/method:gauss rows;
-    // README, "Performance").
+    // gauss: the Kronrod point count of the pair (15, 21, 31, 41, 51 or 61).  61 by default, the
+    // fastest pair at 1e-12 (arcbench_benchmarks, arclength/method:gauss/rule rows; the figures
+    // are in docs/performance.md, "The measurements behind the defaults").
     int rule_points = 61;
     // gauss: split at an interior speed minimum u0 only when its nearest complex singularity,
     // at distance |Q'(u0)| / |Q''(u0)| from the real axis, is closer than split_ratio times the

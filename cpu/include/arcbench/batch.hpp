@@ -158,8 +158,8 @@ void batch_evaluate(std::span<const curve_record<Real>> curves, std::span<const 
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(u.size());
     // All four lanes of the padded records at once (x, y, z and the pad): four independent
     // Horner chains on contiguous lanes, one vector register per coefficient, and one vector
-    // store (storing a constant 0 in w instead cost 17%: 451 M against 542 M double points/s,
-    // arcbench_benchmarks evaluate/precision:double/threads:1).  The pad of a record from
+    // store (storing a constant 0 in w instead is slower: arcbench_benchmarks
+    // evaluate/precision:double/threads:1, docs/performance.md).  The pad of a record from
     // curve_record::from is 0, and every Horner form maps 0 to exactly +0 for finite u, so w is
     // +0.  The same Horner forms as cubic::evaluate: x, y, z equal the scalar ones bit for bit.
     auto run = [&](auto horner) {
@@ -188,10 +188,9 @@ template <class Real, class Emit>
 void for_each_length(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt, int threads, Emit&& emit) {
     check_options(opt);  // std::invalid_argument here, not inside the parallel loop
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
-    // guided: large chunks first, then smaller ones for the uneven tail (adaptive Gauss).
-    // dynamic, 16 cost short items their scaling: in one run each, Simpson n=16 went from 1.50x
-    // to 2.0x on two threads with guided, adaptive Gauss from 1.77x/1.68x to 2.1x/2.0x
-    // (random/hard; arcbench_benchmarks arclength/*/threads rows; runs vary by about 0.2).
+    // guided: large chunks first, then smaller ones for the uneven tail (adaptive Gauss);
+    // dynamic, 16 costs short items their scaling (arcbench_benchmarks arclength/*/threads rows,
+    // docs/performance.md).
 #pragma omp parallel for schedule(guided) num_threads(batch_threads(threads))
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         quadrature_result<Real> r;

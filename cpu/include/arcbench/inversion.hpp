@@ -274,10 +274,9 @@ private:
 
     // The length of segment `segment` between a and b: segment_arclength's adaptive Gauss with
     // the (7, 15) pair, its rescaling and its speed minima computed once per segment
-    // (piece_setup) instead of at every piece.  (7, 15) because the pieces are short: with the
-    // (15, 31) pair Newton at 1e-12 needs 112 evaluations per query instead of 56 and runs at
-    // 2.17 M instead of 2.35 M queries/s on the random set (arcbench_benchmarks,
-    // invert/method:newton/tol:1e-12/set:random/threads:1, one run each).
+    // (piece_setup) instead of at every piece.  (7, 15) because the pieces are short: the
+    // (15, 31) pair doubles Newton's evaluations per query (arcbench_benchmarks,
+    // invert/method:newton/tol:1e-12/set:random/threads:1; docs/performance.md).
     quadrature_result<Real> integrate(std::size_t segment, const Real& a, const Real& b, const tolerance<Real>& t) const {
         const piece_setup& p = pieces_[segment];
         quadrature_result<Real> r;
