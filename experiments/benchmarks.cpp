@@ -351,7 +351,7 @@ void invert(benchmark::State& state, inversion_method method, double tol, std::s
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
     double evals = 0, failed = 0, entries = 0;
-    for (const auto& r : out) evals += r.evaluations, failed += r.status;
+    for (const auto& r : out) evals += r.evaluations, failed += r.status != double(ARCBENCH_RECORD_MET);
     for (std::size_t c = 0; c < inv.size(); ++c) entries += double(inv.curve(c).table_size());
     state.counters["evaluations_per_item"] = evals / double(out.size());
     state.counters["not_met"] = failed;
@@ -382,7 +382,7 @@ void invert_with_setup(benchmark::State& state, inversion_method method, double 
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
     double failed = 0;
-    for (const auto& r : out) evals += r.evaluations, failed += r.status;
+    for (const auto& r : out) evals += r.evaluations, failed += r.status != double(ARCBENCH_RECORD_MET);
     state.counters["evaluations_per_item"] = (evals + setup_evals) / double(out.size());
     state.counters["setup_evaluations_per_curve"] = setup_evals / double(curves.size());
     state.counters["not_met"] = failed;
@@ -531,7 +531,7 @@ void gpu_invert(benchmark::State& state, inversion_method method, double tol, st
     for (auto _ : state) set_time(state, g->invert<double>(inv, q.index, q.s, method, out), kernel);
     state.SetItemsProcessed(state.iterations() * std::int64_t(q.s.size()));
     double evals = 0, failed = 0;
-    for (const auto& r : out) evals += r.evaluations, failed += r.status;
+    for (const auto& r : out) evals += r.evaluations, failed += r.status != double(ARCBENCH_RECORD_MET);
     state.counters["evaluations_per_item"] = evals / double(out.size());
     state.counters["not_met"] = failed;
     report_distance_error(state, set, q.index, q.s, values_of(out), tol);
