@@ -147,8 +147,8 @@ std::vector<configuration> experiment::configurations() const {
                         c.queries = op.queries;
                         if (op.kind == operation_kind::arclength) c.length_method = parse_arclength_method(m);
                         if (op.kind == operation_kind::inversion) c.inverse_method = parse_inversion_method(m);
-                        const bool by_n = op.kind == operation_kind::arclength && c.length_method != arclength_method::gauss;
-                        const bool by_tol = (op.kind == operation_kind::arclength && c.length_method == arclength_method::gauss) ||
+                        const bool by_n = op.kind == operation_kind::arclength && !is_adaptive(c.length_method);
+                        const bool by_tol = (op.kind == operation_kind::arclength && is_adaptive(c.length_method)) ||
                                             op.kind == operation_kind::inversion;
                         if (by_n) {
                             for (long long n : op.n) {
@@ -231,7 +231,7 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         operation_spec op;
         const std::string kind = r.string(t, "kind", sec);
         std::vector<std::string> methods;
-        if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "chord", "chord-richardson"};
+        if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "gauss-legendre", "chord", "chord-richardson"};
         else if (kind == "inversion") op.kind = operation_kind::inversion, methods = {"bisection", "newton", "table"};
         else if (kind == "evaluation") op.kind = operation_kind::evaluation, methods = {"horner"};
         else r.fail(t.get("kind"), sec + ".kind: unknown operation '" + kind + "' (expected arclength, inversion or evaluation)");
@@ -242,11 +242,15 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
             op.precisions.push_back(p == "float" ? precision_kind::float32 : precision_kind::float64);
         op.backends.clear();
         for (const auto& b : r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"})) op.backends.push_back(parse_backend(b));
+        if (arclength && std::find(op.methods.begin(), op.methods.end(), "gauss-legendre") != op.methods.end() &&
+            std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end())
+            r.fail(t.get("backends"), sec + ".backends: the gauss-legendre method runs on the cpu backend only");
         long long most_curves = 1;
         for (const auto& cs : ex.curve_sets) most_curves = std::max(most_curves, cs.count);
         op.queries = r.size(t, "queries", sec, 16, 1, queries_per_curve_limit, double(most_curves));
-        const bool needs_n = std::any_of(op.methods.begin(), op.methods.end(), [&](const std::string& m) { return arclength && m != "gauss"; });
-        const bool needs_tol = op.kind == operation_kind::inversion || std::find(op.methods.begin(), op.methods.end(), "gauss") != op.methods.end();
+        const auto adaptive = [](const std::string& m) { return is_adaptive(parse_arclength_method(m)); };
+        const bool needs_n = arclength && !std::all_of(op.methods.begin(), op.methods.end(), adaptive);
+        const bool needs_tol = op.kind == operation_kind::inversion || (arclength && std::any_of(op.methods.begin(), op.methods.end(), adaptive));
         if (const toml::array* a = r.array(t, "n", sec, needs_n)) {
             for (auto&& v : *a) {
                 if (!v.is_integer() || *v.value<long long>() < 1) r.fail(&v, sec + ".n: expected positive integers");

@@ -64,6 +64,7 @@ def main(path):
     scaling = [
         ("gauss 1e-12 (30, 61), random", "arclength/method:gauss/tol:1e-12/set:random"),
         ("gauss 1e-12 (30, 61), hard", "arclength/method:gauss/tol:1e-12/set:hard"),
+        ("gauss-legendre 1e-12, random", "arclength/method:gauss-legendre/tol:1e-12/set:random"),
         ("simpson n=64, random", "arclength/method:simpson/n:64/set:random"),
         ("simpson n=16, random", "arclength/method:simpson/n:16/set:random"),
         ("cumulative table, gauss 1e-12, 16 steps, random", "cumulative/method:gauss/steps:16/tol:1e-12/set:random"),
@@ -114,6 +115,12 @@ def main(path):
             if s == "random2d" and pair == "(30, 61)":
                 a = f"arclength/method:gauss/rule:61/tol:1e-12/set:{s}/threads:1{rt}"
             row(f"gauss 1e-12 {pair} vs the fastest Boost that meets 1e-12, `{best[0]}`, {s}, 1 thread", a, best[1])
+        gl = f"arclength/method:gauss-legendre/tol:1e-12/set:{s}/threads:1{rt}"
+        row(f"gauss-legendre 1e-12 vs the fastest Boost that meets 1e-12, `{best[0]}`, {s}, 1 thread", gl, best[1])
+        gk = f"arclength/method:gauss/tol:1e-12/set:{s}/threads:1{rt}"
+        if s == "random2d":
+            gk = f"arclength/method:gauss/rule:61/tol:1e-12/set:{s}/threads:1{rt}"
+        row(f"gauss-legendre 1e-12 vs adaptive Gauss (30, 61), {s}, 1 thread", gl, gk)
     for s in ("random", "hard"):
         row(f"newton vs bisection, 1e-12, queries alone, {s}, 1 thread", f"invert/method:newton/tol:1e-12/set:{s}/threads:1{rt}",
             f"invert/method:bisection/tol:1e-12/set:{s}/threads:1{rt}")

@@ -39,7 +39,7 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
     const bool reference = o.method == "reference";
     arclength_options<double> opt;
     if (!reference) opt.method = parse_option("--method", [&] { return parse_arclength_method(o.method); });
-    const bool fixed_rule = !reference && opt.method != arclength_method::gauss;
+    const bool fixed_rule = !reference && !is_adaptive(opt.method);
     if (fixed_rule && (opt.method == arclength_method::simpson || opt.method == arclength_method::simpson_quartic ||
                        opt.method == arclength_method::chord_richardson) && o.n % 2 != 0)
         throw input_error("option --n: " + o.method + " needs an even number of intervals, got " + std::to_string(o.n));
@@ -49,12 +49,14 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
     opt.max_depth = o.max_depth;
     // --abs-tol alone means an absolute tolerance only.
     opt.tol = {abs_given && !tol_given ? 0.0 : o.tol, o.abs_tol};
-    if (opt.method == arclength_method::gauss && !reference && opt.tol.relative == 0 && opt.tol.absolute == 0)
+    if (is_adaptive(opt.method) && !reference && opt.tol.relative == 0 && opt.tol.absolute == 0)
         throw input_error("option --tol: the adaptive method needs a positive tolerance");
     if (o.precision != "double" && o.precision != "float")
         throw input_error("option --precision: expected float or double, got '" + o.precision + "'");
     if (reference && o.precision != "double") throw input_error("option --precision: the reference has its own precision (50 digits)");
     if (reference && o.backend != "cpu") throw input_error("option --backend: the reference runs on the CPU only");
+    if (!reference && opt.method == arclength_method::gauss_legendre && o.backend != "cpu")
+        throw input_error("option --backend: the gauss-legendre method runs on the CPU backend only");
     const auto backend = open_backend(o.backend, o.device);
 
     const auto set = load_curve_file(o.curves);
@@ -90,7 +92,7 @@ void add_length_command(CLI::App& app) {
     auto o = std::make_shared<length_options>();
     auto* sub = app.add_subcommand("length", "Arclength of each curve by one method");
     add_curve_options(sub, o->curves, o->curve);
-    sub->add_option("--method", o->method, "simpson, simpson-quartic, gauss, chord, chord-richardson or reference")
+    sub->add_option("--method", o->method, "simpson, simpson-quartic, gauss, gauss-legendre, chord, chord-richardson or reference")
         ->capture_default_str();
     sub->add_option("--n", o->n, "Intervals (Simpson, even) or chords (chord sums) per segment")
         ->check(CLI::PositiveNumber)

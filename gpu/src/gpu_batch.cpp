@@ -164,6 +164,8 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
     require_precision<Real>();
     using m = arclength_method;
     check_options(opt);
+    if (opt.method == m::gauss_legendre)
+        throw std::invalid_argument("the Vulkan backend has no twin of the gauss-legendre method yet; use the CPU backend for it");
     const int points = opt.method == m::gauss ? opt.rule_points : 15;
     const std::vector<Real> rule = rule_table<Real>(points);
     const std::size_t n = curves.size();

@@ -23,7 +23,7 @@ void vulkan_engine::lengths(std::span<const curve_record<Real>> curves, const ar
                             std::span<quadrature_result<Real>> out) {
     std::vector<scalar_result<Real>> records(curves.size());
     timing_ = batch_->arclength<Real>(curves, opt, records);
-    const bool adaptive = opt.method == arclength_method::gauss;
+    const bool adaptive = is_adaptive(opt.method);
     for (std::size_t i = 0; i < records.size(); ++i) out[i] = length_of_record(records[i], adaptive);
 }
 void vulkan_engine::segment_lengths(std::span<const curve_record<float>> curves, const arclength_options<float>& opt,

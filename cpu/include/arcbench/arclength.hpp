@@ -32,6 +32,7 @@
 #include "arcbench/adaptive_gauss_kronrod.hpp"
 #include "arcbench/batch_contract.h"
 #include "arcbench/chord_sum.hpp"
+#include "arcbench/gauss_legendre.hpp"
 #include "arcbench/segment_sum.hpp"
 #include "arcbench/simpson.hpp"
 #include "arcbench/speed_minima.hpp"
@@ -45,7 +46,12 @@ enum class arclength_method {
     gauss = ARCBENCH_METHOD_GAUSS,
     chord = ARCBENCH_METHOD_CHORD,
     chord_richardson = ARCBENCH_METHOD_CHORD_RICHARDSON,
+    gauss_legendre = ARCBENCH_METHOD_GAUSS_LEGENDRE,  // bounded_gauss_legendre (gauss_legendre.hpp)
 };
+
+// Whether the method takes a tolerance (and its results say converged or why not), or is a
+// fixed rule (not_adaptive).
+inline bool is_adaptive(arclength_method m) { return m == arclength_method::gauss || m == arclength_method::gauss_legendre; }
 
 inline std::string_view to_string(arclength_method m) {
     switch (m) {
@@ -53,6 +59,7 @@ inline std::string_view to_string(arclength_method m) {
         case arclength_method::simpson_quartic: return "simpson-quartic";
         case arclength_method::gauss: return "gauss";
         case arclength_method::chord: return "chord";
+        case arclength_method::gauss_legendre: return "gauss-legendre";
         default: return "chord-richardson";
     }
 }
@@ -60,10 +67,10 @@ inline std::string_view to_string(arclength_method m) {
 // Throws std::invalid_argument naming the unknown method.
 inline arclength_method parse_arclength_method(std::string_view s) {
     for (auto m : {arclength_method::simpson, arclength_method::simpson_quartic, arclength_method::gauss,
-                   arclength_method::chord, arclength_method::chord_richardson})
+                   arclength_method::gauss_legendre, arclength_method::chord, arclength_method::chord_richardson})
         if (s == to_string(m)) return m;
     throw std::invalid_argument("unknown arclength method '" + std::string(s) +
-                                "' (expected simpson, simpson-quartic, gauss, chord or chord-richardson)");
+                                "' (expected simpson, simpson-quartic, gauss, gauss-legendre, chord or chord-richardson)");
 }
 
 // Defaults: n = 64 intervals, the middle of the sweeps, not an accuracy promise (Simpson at
@@ -127,7 +134,7 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
                                           const arclength_options<Real>& opt) {
     using std::sqrt;
     quadrature_result<Real> r;
-    if (opt.method == arclength_method::gauss) r.status = quadrature_status::converged;
+    if (is_adaptive(opt.method)) r.status = quadrature_status::converged;
     const int e = scale_exponent(c);
     if (c.is_point() || !(b > a)) {
         // Exactly zero, with the work a method would report on a general curve left at zero.
@@ -157,6 +164,11 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
             r = with_gauss_kronrod_pair(opt.rule_points, [&](auto pair) {
                 return adaptive_gauss_kronrod<decltype(pair)::value>(f, a, b, t, breaks.data(), nb, opt.max_depth);
             });
+            break;
+        }
+        case arclength_method::gauss_legendre: {
+            tolerance<Real> t{opt.tol.relative, times_two_to(opt.tol.absolute, -e)};
+            r = bounded_gauss_legendre(speed_function<Real, Dim>(s), a, b, t);
             break;
         }
         case arclength_method::chord:
@@ -190,7 +202,7 @@ quadrature_result<Real> cumulative_lengths(const cubic<Real, Dim>& c, const arcl
     const std::size_t m = out.size() - 1;
     arclength_options<Real> opt = options;
     opt.tol.absolute /= Real(m);
-    segment_sum<Real> total(opt.method == arclength_method::gauss);
+    segment_sum<Real> total(is_adaptive(opt.method));
     out[0] = Real(0);
     for (std::size_t j = 0; j < m; ++j) {
         // u_j = j / M exactly rounded, and u_M = 1: the steps tile [0, 1].
@@ -229,7 +241,7 @@ arclength_table<Real> spline_arclength(const spline<Real, Dim>& sp, const arclen
     t.segments.reserve(sp.size());
     t.cumulative.reserve(sp.size() + 1);
     t.cumulative.push_back(Real(0));
-    segment_sum<Real> total(opt.method == arclength_method::gauss);
+    segment_sum<Real> total(is_adaptive(opt.method));
     for (const auto& seg : sp.segments) {
         t.segments.push_back(segment_arclength(seg, opt));
         total.add(t.segments.back());
@@ -252,7 +264,7 @@ quadrature_result<Real> partial_arclength(const spline<Real, Dim>& sp, const arc
     if (!(U0 <= U1)) throw std::invalid_argument("partial arclength needs U0 <= U1");
     const auto opt = per_segment_options(sp, options);
     const auto p0 = locate(U0, sp.size()), p1 = locate(U1, sp.size());
-    segment_sum<Real> r(opt.method == arclength_method::gauss);
+    segment_sum<Real> r(is_adaptive(opt.method));
     if (p0.segment == p1.segment) {
         r.add(segment_arclength(sp.segments[p0.segment], p0.u, p1.u, opt));
         return r.result();

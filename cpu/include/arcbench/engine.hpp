@@ -73,7 +73,7 @@ std::vector<quadrature_result<Real>> spline_lengths(engine& e, std::span<const s
     std::map<std::size_t, std::vector<std::size_t>> by_segments;
     for (std::size_t i = 0; i < splines.size(); ++i) by_segments[splines[i].size()].push_back(i);
     std::vector<quadrature_result<Real>> out(splines.size());
-    const bool adaptive = opt.method == arclength_method::gauss;
+    const bool adaptive = is_adaptive(opt.method);
     for (const auto& [count, members] : by_segments) {
         std::vector<curve_record<Real>> records;
         for (std::size_t i : members)

@@ -343,18 +343,28 @@ Real ellipse_bound(const Real& A, const Real& M, const Real& h, int degree) {
 
 }  // namespace detail
 
-// The bound of the file comment, for a rule with positive weights exact to degree `degree`, on
-// [a, b], for the speed with derivative coefficients d1, d2, d3 and factored speed z;
-// cap = rho_cap(degree).  `irreducible` receives the part of the bound that halving the panel
-// cannot reduce (4 h ||f - f0||, proportional to the width, as the rounding bound is).
+namespace detail {
+
+// What every bound of a panel [a, b] starts from: its centre and half-width, 2 h sup f, and per
+// zero its distance from c, the sup of |u - z_k| on the panel, its ellipse's semi-major axis,
+// whether |u - x_k| is a polynomial on the panel, and ||f - f0|| (the file comment).
+template <class Real>
+struct panel_geometry {
+    Real c, h, flat;  // flat: 2 h sup f
+    Real dist[2], sup[2], axis[2];
+    bool projectable[2];
+    Real residual;
+};
+
 template <class Real, int Dim>
-Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
-                       const Real& a, const Real& b, int degree, const Real& cap, Real& irreducible) {
+panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
+                                 const Real& a, const Real& b) {
     using std::abs;
     using std::sqrt;
     const Real eps = std::numeric_limits<Real>::epsilon();
+    panel_geometry<Real> g;
     const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
-    const Real cap_axis = (cap + Real(1) / cap) / Real(2);
+    g.c = c, g.h = h;
     Real v0(0), v1(0), v2(0);
     for (int i = 0; i < Dim; ++i) {
         const Real q1 = d1[i] + c * (d2[i] + c * d3[i]);
@@ -363,22 +373,19 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
         v1 += q2 * q2;
         v2 += d3[i] * d3[i];
     }
-    Real bound = Real(2) * h * (sqrt(v0) + h * (sqrt(v1) + h * sqrt(v2)));  // 2 h sup f
-    // Per zero: distance from c, sup of |u - z_k| on the panel, its ellipse's semi-major axis,
-    // and whether |u - x_k| is a polynomial on the panel.
-    Real dist[2], sup[2], axis[2], low[2];
-    bool projectable[2];
+    g.flat = Real(2) * h * (sqrt(v0) + h * (sqrt(v1) + h * sqrt(v2)));  // 2 h sup f
+    Real low[2];
     Real sup_f0 = z.scale, min_f0 = z.scale;
     for (int k = 0; k < z.count; ++k) {
         const Real x = z.re[k], y = z.im[k];
-        dist[k] = sqrt((c - x) * (c - x) + y * y);
-        sup[k] = dist[k] + h;
+        g.dist[k] = sqrt((c - x) * (c - x) + y * y);
+        g.sup[k] = g.dist[k] + h;
         const Real wx = (x - c) / h, wy = y / h;
-        axis[k] = (sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy)) / Real(2);
-        projectable[k] = !(x > a && x < b);
+        g.axis[k] = (sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy)) / Real(2);
+        g.projectable[k] = !(x > a && x < b);
         const Real gap = x < a ? a - x : (x > b ? x - b : Real(0));
         low[k] = sqrt(gap * gap + y * y);
-        sup_f0 *= sup[k];
+        sup_f0 *= g.sup[k];
         min_f0 *= low[k];
     }
     // ||f - f0|| on the panel.
@@ -390,40 +397,124 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
         if (min_f0 > Real(0) && R / min_f0 < residual) residual = R / min_f0;
     }
     residual += Real(2) * eps * sup_f0;
-    // f0 with the factors in `keep` kept, the others projected onto the real axis.
+    g.residual = residual;
+    return g;
+}
+
+// For the g that keeps the factors in `keep` and projects the others onto the real axis: whether
+// it applies on the panel, its fixed part 4 h (||f - f0|| + projection), and (keep != 0) the
+// semi-major axis A and the bound M on its ellipse.
+template <class Real>
+bool kept_factors(const panel_geometry<Real>& g, const speed_zeros<Real>& z, int keep, const Real& cap_axis, Real& fixed, Real& A,
+                  Real& M) {
+    using std::abs;
+    Real projection(0);
+    A = cap_axis;
+    bool usable = true;
+    for (int k = 0; k < z.count; ++k) {
+        if (keep & (1 << k)) {
+            A = g.axis[k] < A ? g.axis[k] : A;
+        } else {
+            usable = usable && g.projectable[k];
+            Real others = z.scale;
+            for (int j = 0; j < z.count; ++j)
+                if (j != k) others *= g.sup[j];
+            projection += others * z.im[k];
+        }
+    }
+    if (!usable) return false;
+    fixed = Real(4) * g.h * (g.residual + projection);
+    if (keep == 0) return true;
+    if (!(A > Real(1))) return false;
+    M = z.scale;
+    for (int k = 0; k < z.count; ++k) M *= (keep & (1 << k)) ? g.dist[k] + g.h * A : abs(g.c - z.re[k]) + g.h * A;
+    return true;
+}
+
+// The double-pair bound a |u - m|^2 of the file comment (z.count == 2).
+template <class Real>
+Real double_pair_bound(const panel_geometry<Real>& g, const speed_zeros<Real>& z) {
+    const Real dx = (z.re[0] - z.re[1]) / Real(2), dy = (z.im[0] - z.im[1]) / Real(2);
+    return Real(4) * g.h * (g.residual + z.scale * (dx * dx + dy * dy));
+}
+
+}  // namespace detail
+
+// The bound of the file comment, for a rule with positive weights exact to degree `degree`, on
+// [a, b], for the speed with derivative coefficients d1, d2, d3 and factored speed z;
+// cap = rho_cap(degree).  `irreducible` receives the part of the bound that halving the panel
+// cannot reduce (4 h ||f - f0||, proportional to the width, as the rounding bound is).
+template <class Real, int Dim>
+Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
+                       const Real& a, const Real& b, int degree, const Real& cap, Real& irreducible) {
+    const detail::panel_geometry<Real> g = detail::geometry_of<Real, Dim>(d1, d2, d3, z, a, b);
+    const Real cap_axis = (cap + Real(1) / cap) / Real(2);
+    Real bound = g.flat;
     for (int keep = 0; keep < (1 << z.count); ++keep) {
-        Real projection(0), A = cap_axis;
-        bool usable = true;
-        for (int k = 0; k < z.count; ++k) {
-            if (keep & (1 << k)) {
-                A = axis[k] < A ? axis[k] : A;
-            } else {
-                usable = usable && projectable[k];
-                Real others = z.scale;
-                for (int j = 0; j < z.count; ++j)
-                    if (j != k) others *= sup[j];
-                projection += others * z.im[k];
-            }
-        }
-        if (!usable) continue;
-        Real analytic(0);
-        if (keep != 0) {
-            if (!(A > Real(1))) continue;
-            Real M = z.scale;
-            for (int k = 0; k < z.count; ++k) M *= (keep & (1 << k)) ? dist[k] + h * A : abs(c - z.re[k]) + h * A;
-            analytic = detail::ellipse_bound(A, M, h, degree);
-        }
-        const Real candidate = Real(4) * h * (residual + projection) + analytic;
+        Real fixed(0), A(0), M(0);
+        if (!detail::kept_factors(g, z, keep, cap_axis, fixed, A, M)) continue;
+        const Real candidate = fixed + (keep != 0 ? detail::ellipse_bound(A, M, g.h, degree) : Real(0));
         bound = candidate < bound ? candidate : bound;
     }
     if (z.count == 2) {
-        const Real dx = (z.re[0] - z.re[1]) / Real(2), dy = (z.im[0] - z.im[1]) / Real(2);
-        const Real candidate = Real(4) * h * (residual + z.scale * (dx * dx + dy * dy));
+        const Real candidate = detail::double_pair_bound(g, z);
         bound = candidate < bound ? candidate : bound;
     }
-    const Real floor_part = Real(4) * h * residual;
+    const Real floor_part = Real(4) * g.h * g.residual;
     irreducible = floor_part < bound ? floor_part : bound;
     return bound;
+}
+
+// The same bound as a function of the degree, for choosing a rule a priori (bounded
+// Gauss-Legendre): bound(n) = min(flat, min_k fixed_k + coef_k rho_k^-n), with the candidates
+// of speed_error_bound (coef_k = 8 M_k h / (rho_k - 1)) and flat the degree-free ones (2 h sup f,
+// the polynomial g: valid for every rule exact to degree 2 or more).  The ellipses are capped
+// at cap = rho_cap(largest degree asked for).
+template <class Real>
+struct speed_bound_terms {
+    Real flat;
+    Real fixed[4], coef[4], rho[4];
+    int count;         // (no initializers: a plan keeps a stack of these uninitialized)
+    Real irreducible;  // 4 h ||f - f0||
+
+    Real bound(int degree) const {
+        Real b = flat;
+        for (int k = 0; k < count; ++k) {
+            const Real candidate = fixed[k] + coef[k] / power_of(rho[k], degree);
+            b = candidate < b ? candidate : b;
+        }
+        return b;
+    }
+};
+
+template <class Real, int Dim>
+speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim],
+                                             const speed_zeros<Real>& z, const Real& a, const Real& b, const Real& cap) {
+    using std::sqrt;
+    const detail::panel_geometry<Real> g = detail::geometry_of<Real, Dim>(d1, d2, d3, z, a, b);
+    const Real cap_axis = (cap + Real(1) / cap) / Real(2);
+    speed_bound_terms<Real> t;
+    t.count = 0;
+    t.flat = g.flat;
+    for (int keep = 0; keep < (1 << z.count); ++keep) {
+        Real fixed(0), A(0), M(0);
+        if (!detail::kept_factors(g, z, keep, cap_axis, fixed, A, M)) continue;
+        if (keep == 0) {
+            t.flat = fixed < t.flat ? fixed : t.flat;
+            continue;
+        }
+        const Real rho = A + sqrt((A - Real(1)) * (A + Real(1)));
+        t.fixed[t.count] = fixed;
+        t.coef[t.count] = Real(8) * M * g.h / (rho - Real(1));
+        t.rho[t.count] = rho;
+        ++t.count;
+    }
+    if (z.count == 2) {
+        const Real candidate = detail::double_pair_bound(g, z);
+        t.flat = candidate < t.flat ? candidate : t.flat;
+    }
+    t.irreducible = Real(4) * g.h * g.residual;
+    return t;
 }
 
 // The rounding bound of the file comment; norms[k] = |d_(k+1)| (Euclidean).

@@ -1,0 +1,293 @@
+// gauss_legendre.hpp: the arclength of one segment by Gauss-Legendre rules whose panels and
+// orders are chosen a priori from the speed's complex zeros, with a proven error bound and no
+// trial evaluations: bounded_gauss_legendre.
+//
+// The plan.  The speed f(u) = |Q'(u)| is factored once (speed_function: f = a |u - z_1| |u - z_2|
+// up to a rigorous residual, speed_error_bound.hpp).  For a panel [a, b], speed_bound_terms
+// gives the proven bound of any positive-weight rule exact to degree d as a function of d: the
+// Chebyshev-truncation bound 8 M h rho^-d / (rho - 1) on the Bernstein ellipses that avoid the
+// kept zeros (Trefethen, "Approximation Theory and Approximation Practice", SIAM 2013, Theorem
+// 8.2), with the zeros projected onto the real axis or the double-pair quadratic where that is
+// smaller, and 2 h sup f.  The n-point Gauss-Legendre rule has positive weights and degree
+// 2n - 1, so the least n with bound(2n - 1) <= the panel's share of the tolerance (its share
+// of the width) is solved for directly (order_for), rounded up to the ladder
+// of orders below.  A panel that no order of the ladder can bound is split: at the real part of
+// the zero nearest to it when that lies well inside, else a fifth of the way from the end nearest
+// to that zero, so that panels grade geometrically toward cusps, near-cusps and hairpins
+// (hp-quadrature; e.g. Schwab, "p- and hp-Finite Element Methods", 1998, ch. 4) and stay few
+// where the zeros are far.  Only then is f evaluated: once per node of the chosen panels.
+//
+// The tolerance.  max(absolute, relative |I|) needs |I| before it is computed: the plan is made
+// for relative * L0 with L0 = max(|Q(b) - Q(a)|, 2 h |Q'(c)|), a lower bound of the length and
+// its midpoint estimate (one speed evaluation), and when the bound then exceeds what |I|
+// allows, planned again for half of what the computed |I| allows (counted in the evaluations).
+//
+// The estimate.  The returned error estimate is the sum of the panels' proven truncation bounds
+// and their rounding bounds (speed_rounding_bound, which covers nodes, the speed, a square root
+// off by up to 5 ulps, and the compensated weighted sum): it bounds the true error of the
+// computed value.  converged means it is within the tolerance; roundoff_limited that it is not
+// because of what splitting cannot reduce (the rounding bound, or the factorization's residual
+// 4 h ||f - f0||, which like the tolerance's share is proportional to the width); max_depth
+// that the panel cap or the smallest panel width was reached first.  The estimate bounds the
+// error in every case.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include <boost/math/quadrature/gauss.hpp>
+
+#include "arcbench/cubic.hpp"
+#include "arcbench/quadrature_result.hpp"
+#include "arcbench/speed_error_bound.hpp"
+
+namespace arcbench {
+
+// The orders tried, from the cheapest; degree 2n - 1.
+inline constexpr std::array<int, 14> gauss_legendre_orders = {2, 3, 4, 5, 6, 7, 8, 10, 12, 14, 16, 20, 24, 30};
+inline constexpr int gauss_legendre_max_order = 30;
+// At most this many panels per segment (a mesh graded toward two cusps to double precision takes
+// about 2 x 40).
+inline constexpr int gauss_legendre_max_panels = 256;
+// ... and at most this many nested splits (each leaves at most 4/5 of the panel).
+inline constexpr int gauss_legendre_max_depth = 64;
+
+// The n-point rule on [-1, 1]: nodes and weights, computed in long double (Boost.Math's gauss,
+// its tables or its Legendre zeros) and rounded once to Real.
+template <class Real>
+struct gauss_legendre_rule {
+    int n = 0;
+    Real x[gauss_legendre_max_order], w[gauss_legendre_max_order];
+};
+
+namespace detail {
+
+template <class Real, unsigned N>
+gauss_legendre_rule<Real> make_gauss_legendre_rule() {
+    using rule = boost::math::quadrature::gauss<long double, N>;
+    const auto& ax = rule::abscissa();
+    const auto& wt = rule::weights();
+    gauss_legendre_rule<Real> r;
+    r.n = int(N);
+    // The half-rule (abscissa >= 0, the centre first for odd N), mirrored, in increasing order.
+    int k = 0;
+    for (int i = int(ax.size()) - 1; i >= 0; --i) {
+        if (ax[std::size_t(i)] == 0) continue;
+        r.x[k] = Real(-ax[std::size_t(i)]), r.w[k] = Real(wt[std::size_t(i)]), ++k;
+    }
+    for (std::size_t i = 0; i < ax.size(); ++i) r.x[k] = Real(ax[i]), r.w[k] = Real(wt[i]), ++k;
+    return r;
+}
+
+template <class Real, std::size_t... I>
+std::array<gauss_legendre_rule<Real>, sizeof...(I)> make_gauss_legendre_ladder(std::index_sequence<I...>) {
+    return {make_gauss_legendre_rule<Real, unsigned(gauss_legendre_orders[I])>()...};
+}
+
+}  // namespace detail
+
+// The rules of gauss_legendre_orders, built once.
+template <class Real>
+const std::array<gauss_legendre_rule<Real>, gauss_legendre_orders.size()>& gauss_legendre_ladder() {
+    static const auto ladder = detail::make_gauss_legendre_ladder<Real>(std::make_index_sequence<gauss_legendre_orders.size()>{});
+    return ladder;
+}
+
+// A panel's bound terms with, per candidate, rho^(2N - 1) for the largest order N, and the best
+// bound that order reaches: computed once per panel (the powers are the planner's main cost).
+template <class Real>
+struct planned_terms {
+    speed_bound_terms<Real> t;
+    Real top[4];
+    Real best;  // t.bound(2N - 1)
+};
+
+template <class Real, int Dim>
+planned_terms<Real> planned_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& cap) {
+    constexpr int max_degree = 2 * gauss_legendre_max_order - 1;
+    planned_terms<Real> p;
+    p.t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
+    p.best = p.t.flat;
+    for (int k = 0; k < p.t.count; ++k) {
+        p.top[k] = power_of(p.t.rho[k], max_degree);
+        const Real candidate = p.t.fixed[k] + p.t.coef[k] / p.top[k];
+        p.best = candidate < p.best ? candidate : p.best;
+    }
+    return p;
+}
+
+// The least order of the ladder (an index) whose proven bound t.bound(2n - 1) is at most
+// `allowance`, or -1 when none is: per candidate the degree from logarithms, rounded up to the
+// ladder, and the choice confirmed by t.bound itself (the logarithms round).
+template <class Real>
+int order_for(const planned_terms<Real>& p, const Real& allowance) {
+    using std::ceil;
+    using std::log;
+    constexpr int last = int(gauss_legendre_orders.size()) - 1;
+    const speed_bound_terms<Real>& t = p.t;
+    if (t.flat <= allowance) return 0;
+    if (!(p.best <= allowance)) return -1;
+    int best = last;
+    for (int k = 0; k < t.count; ++k) {
+        if (!(t.fixed[k] < allowance)) continue;
+        const Real need = t.coef[k] / (allowance - t.fixed[k]);  // rho^(2n - 1) >= need
+        if (!(p.top[k] >= need)) continue;
+        const Real degree = need > Real(1) ? log(need) / log(t.rho[k]) : Real(0);
+        for (int i = 0; i < best; ++i)
+            if (Real(2 * gauss_legendre_orders[std::size_t(i)] - 1) >= degree) {
+                best = i;
+                break;
+            }
+    }
+    while (best <= last && !(t.bound(2 * gauss_legendre_orders[std::size_t(best)] - 1) <= allowance)) ++best;
+    return best > last ? -1 : best;
+}
+
+// One planned panel: [a, b], its rule (an index into the ladder), its truncation bound.
+template <class Real>
+struct gauss_legendre_panel {
+    Real a, b;
+    int rule;
+    Real bound;
+};
+
+// How a plan ended: every panel meets its share, or some panel could not and splitting it would
+// not bound it better (what is left is the factorization's residual), or the panel cap or the
+// smallest width stopped a split.  In the last two cases the panels still carry their proven bounds.
+enum class plan_outcome { met, floor, cap };
+
+// The plan of [a, b] for an absolute allowance `allowed` (shared among panels by width): the
+// panels in increasing order.
+template <class Real, int Dim>
+plan_outcome plan_gauss_legendre(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& allowed,
+                                 std::vector<gauss_legendre_panel<Real>>& panels) {
+    using std::abs;
+    using std::sqrt;
+    constexpr int max_degree = 2 * gauss_legendre_max_order - 1;
+    static const Real cap = rho_cap<Real>(max_degree);
+    const Real density = allowed / (b - a);
+    const Real min_width = Real(64) * std::numeric_limits<Real>::epsilon() * (abs(a) > abs(b) ? abs(a) : abs(b));
+    panels.clear();
+    plan_outcome outcome = plan_outcome::met;
+    // Depth-first, left panel first, so the panels come out in increasing order; a pending panel
+    // carries its bound terms once they are known.
+    struct pending {
+        Real a, b;
+        planned_terms<Real> t;
+    };
+    auto terms = [&](const Real& lo, const Real& hi) { return planned_terms_of<Real, Dim>(f, lo, hi, cap); };
+    pending stack[gauss_legendre_max_depth + 2];  // depth first: at most one pending panel per level
+    int top = 0;
+    stack[top++] = {a, b, terms(a, b)};
+    while (top > 0) {
+        const pending p = stack[--top];
+        const Real share = density * (p.b - p.a);
+        const int order = order_for(p.t, share);
+        bool accept = order >= 0;
+        planned_terms<Real> left, right;
+        Real split(0);
+        if (!accept) {
+            if (int(panels.size()) + top + 2 > gauss_legendre_max_panels || top >= gauss_legendre_max_depth || !(p.b - p.a > min_width)) {
+                accept = true;
+                outcome = plan_outcome::cap;
+            } else {
+                // Split toward the zero nearest to the panel (the smallest ellipse through it), or
+                // in half; when the halves together bound no better than the whole (what is left
+                // is the factorization's residual), the panel is at its floor.
+                const Real c = (p.a + p.b) / Real(2), h = (p.b - p.a) / Real(2), margin = (p.b - p.a) / Real(5);
+                Real nearest = std::numeric_limits<Real>::infinity();
+                split = c;
+                for (int k = 0; k < f.zeros.count; ++k) {
+                    const Real wx = (f.zeros.re[k] - c) / h, wy = f.zeros.im[k] / h;
+                    const Real axis = sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy);
+                    if (!(axis < nearest)) continue;
+                    nearest = axis;
+                    const Real x = f.zeros.re[k];
+                    if (x > p.a + margin && x < p.b - margin) split = x;
+                    else split = x <= c ? p.a + margin : p.b - margin;
+                }
+                if (!(split > p.a && split < p.b)) split = c;
+                left = terms(p.a, split), right = terms(split, p.b);
+                if (!(left.best + right.best < Real(0.9) * p.t.best)) {
+                    accept = true;
+                    if (outcome == plan_outcome::met) outcome = plan_outcome::floor;
+                }
+            }
+        }
+        if (accept) {
+            const int rule = order >= 0 ? order : int(gauss_legendre_orders.size()) - 1;
+            panels.push_back({p.a, p.b, rule, p.t.t.bound(2 * gauss_legendre_orders[std::size_t(rule)] - 1)});
+            continue;
+        }
+        stack[top++] = {split, p.b, right};
+        stack[top++] = {p.a, split, left};
+    }
+    return outcome;
+}
+
+// The length of the speed f over [a, b] to max(tol.absolute, tol.relative |I|) (file comment).
+template <class Real, int Dim>
+quadrature_result<Real> bounded_gauss_legendre(const speed_function<Real, Dim>& f, const Real& a, const Real& b,
+                                               const tolerance<Real>& tol) {
+    using std::abs;
+    quadrature_result<Real> r;
+    r.status = quadrature_status::converged;
+    if (!(b > a)) return r;
+    const auto& ladder = gauss_legendre_ladder<Real>();
+    // L0: the chord (a lower bound of the length) or the midpoint estimate, whichever is larger.
+    const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
+    Real chord2(0);
+    for (int i = 0; i < Dim; ++i) {
+        // Q(b) - Q(a) = d1 (b - a) + d2 (b^2 - a^2) / 2 + d3 (b^3 - a^3) / 3
+        const Real d = f.d1[i] * (b - a) + f.d2[i] * (b * b - a * a) / Real(2) + f.d3[i] * (b * b * b - a * a * a) / Real(3);
+        chord2 += d * d;
+    }
+    const Real mid = Real(2) * h * f(c);
+    const Real L0 = std::sqrt(chord2) > mid ? Real(std::sqrt(chord2)) : mid;
+    r.evaluations = 1;
+    std::vector<gauss_legendre_panel<Real>> panels;
+    Real allowed = tol.relative * L0;
+    if (tol.absolute > allowed) allowed = tol.absolute;
+    for (int pass = 0; pass < 2; ++pass) {
+        const plan_outcome outcome = plan_gauss_legendre(f, a, b, allowed, panels);
+        compensated_sum<Real> total, truncation, rounding;
+        for (const auto& p : panels) {
+            const auto& rule = ladder[std::size_t(p.rule)];
+            const Real pc = (p.a + p.b) / Real(2), ph = (p.b - p.a) / Real(2);
+            Real x[gauss_legendre_max_order], fv[gauss_legendre_max_order];
+            for (int i = 0; i < rule.n; ++i) x[i] = pc + ph * rule.x[i];
+            f(x, fv, rule.n);
+            compensated_sum<Real> s, s_abs;
+            for (int i = 0; i < rule.n; ++i) s.add(rule.w[i] * fv[i]), s_abs.add(rule.w[i] * abs(fv[i]));
+            total.add(s.value() * ph);
+            truncation.add(p.bound);
+            rounding.add(f.rounding_bound(p.a, p.b, s_abs.value() * ph));
+            r.evaluations += std::size_t(rule.n);
+        }
+        r.value = total.value();
+        r.subdivisions = panels.size() - 1;
+        r.error_estimate = truncation.value() + rounding.value();
+        Real wanted = tol.relative * abs(r.value);
+        if (tol.absolute > wanted) wanted = tol.absolute;
+        if (r.error_estimate <= wanted) {
+            r.status = quadrature_status::converged;
+        } else if (outcome == plan_outcome::cap) {
+            r.status = quadrature_status::max_depth;
+        } else if (outcome == plan_outcome::floor || !(rounding.value() < wanted)) {
+            r.status = quadrature_status::roundoff_limited;
+        } else if (pass == 0) {
+            // The plan's allowance assumed more length than there is: plan for what there is.
+            allowed = (wanted - rounding.value()) / Real(2);
+            continue;
+        } else {
+            r.status = quadrature_status::roundoff_limited;
+        }
+        break;
+    }
+    return r;
+}
+
+}  // namespace arcbench

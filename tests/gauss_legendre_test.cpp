@@ -1,0 +1,183 @@
+// gauss_legendre_test: the bounded Gauss-Legendre method (gauss_legendre.hpp) returns an error
+// estimate that bounds its true error against the 50-digit reference on every curve of a class
+// chosen to defeat estimates (the hard set, hairpins with legs 1e-2 to 1e-8 apart, one out of the
+// plane, exact cusps at non-dyadic parameters, near-cusps, scales 1e-9 to 1e6, random curves in
+// 2D and 3D), for relative and absolute tolerances from 1e-3 to 1e-14, in double and float; it
+// converges wherever the tolerance is 1e-10 or looser; its plan tiles [a, b] in order; and it
+// needs fewer evaluations than adaptive Gauss-Kronrod on random curves (the point of planning).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "arcbench/arclength.hpp"
+#include "arcbench/curve_sets.hpp"
+#include "arcbench/reference.hpp"
+
+using namespace arcbench;
+
+namespace {
+
+struct named_curve {
+    std::string name;
+    cubic<double, 3> c;
+};
+
+// x = (t - t0)^2 + eps t, y = (t - t0)^3: a cusp at t0 for eps = 0, a near-cusp otherwise.
+cubic<double, 3> near_cusp(double t0, double eps) {
+    cubic<double, 3> c;
+    c.p[0] = {t0 * t0, -t0 * t0 * t0, 0};
+    c.p[1] = {-2 * t0 + eps, 3 * t0 * t0, 0};
+    c.p[2] = {1, -3 * t0, 0};
+    c.p[3] = {0, 1, 0};
+    return c;
+}
+
+std::vector<named_curve> adversarial_curves() {
+    std::vector<named_curve> out;
+    for (const auto& h : hard_curves()) out.push_back({h.name, h.curve.segments[0]});
+    for (double gap : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8})
+        out.push_back({"hairpin_" + std::to_string(gap), bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0})});
+    out.push_back({"hairpin_3d_1e-4", bezier({0, 0, 0}, {1, 0, 0.3}, {1, 1e-4, 0.3}, {0, 1e-4, 0})});
+    for (double t0 : {0.3, 1.0 / 3.0, 0.7123}) out.push_back({"cusp_at_" + std::to_string(t0), near_cusp(t0, 0)});
+    for (double eps : {1e-3, 1e-6, 1e-9}) out.push_back({"near_cusp_" + std::to_string(eps), near_cusp(0.41, eps)});
+    const auto r3 = random_beziers(202, 24);
+    for (std::size_t i = 0; i < r3.size(); ++i) {
+        out.push_back({"random3_" + std::to_string(i), r3[i]});
+        cubic<double, 3> flat = r3[i];
+        for (auto& p : flat.p) p[2] = 0;
+        out.push_back({"random2_" + std::to_string(i), flat});
+    }
+    return out;
+}
+
+arclength_options<double> with_tolerance(const tolerance<double>& t) {
+    arclength_options<double> o;
+    o.method = arclength_method::gauss_legendre;
+    o.tol = t;
+    return o;
+}
+
+}  // namespace
+
+TEST(gauss_legendre_test, estimate_bounds_the_true_error_on_every_curve) {
+    int cases = 0, below = 0, unmet = 0, loose_not_converged = 0;
+    std::vector<double> ratio;  // estimate / true error, random curves at 1e-12, for the record
+    for (const auto& nc : adversarial_curves()) {
+        const reference_real ref = checked_reference_arclength(nc.c);
+        const double L = double(ref);
+        for (int e = 3; e <= 14; ++e)
+            for (bool relative : {true, false}) {
+                const double tol = std::pow(10.0, -e);
+                const auto r = segment_arclength(nc.c, with_tolerance(relative ? tolerance<double>{tol, 0} : tolerance<double>{0, tol * L}));
+                const double err = std::fabs(double(reference_real(r.value) - ref));
+                ++cases;
+                if (!(r.error_estimate >= err) && below++ < 10)
+                    ADD_FAILURE() << nc.name << " tol " << tol << (relative ? " rel" : " abs") << ": error " << err
+                                  << " above the estimate " << r.error_estimate;
+                if (r.status == quadrature_status::converged && !(err <= tol * L) && unmet++ < 10)
+                    ADD_FAILURE() << nc.name << " tol " << tol << ": converged with error " << err << ", length " << L;
+                if (r.status == quadrature_status::converged) {
+                    EXPECT_LE(r.error_estimate, tol * L * (1 + 1e-12)) << nc.name;
+                }
+                if (e <= 10 && r.status != quadrature_status::converged && loose_not_converged++ < 10)
+                    ADD_FAILURE() << nc.name << " tol " << tol << ": " << to_string(r.status) << " estimate " << r.error_estimate;
+                if (e == 12 && relative && nc.name.rfind("random", 0) == 0 && err > 0) ratio.push_back(r.error_estimate / err);
+            }
+    }
+    std::sort(ratio.begin(), ratio.end());
+    std::printf("%d cases: %d estimates below the true error, %d converged above the tolerance; random curves at 1e-12: "
+                "estimate / true error median %.3g, max %.3g\n",
+                cases, below, unmet, ratio[ratio.size() / 2], ratio.back());
+    EXPECT_EQ(below, 0);
+    EXPECT_EQ(unmet, 0);
+    EXPECT_EQ(loose_not_converged, 0);
+}
+
+TEST(gauss_legendre_test, estimate_bounds_the_true_error_in_float) {
+    int below = 0, unmet = 0, cases = 0, converged = 0;
+    for (const auto& nc : adversarial_curves()) {
+        const cubic<float, 3> cf = nc.c.cast<float>();
+        const reference_real ref = checked_reference_arclength(cf.cast<double>());
+        const double L = double(ref);
+        for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
+            arclength_options<float> o;
+            o.method = arclength_method::gauss_legendre;
+            o.tol = {float(tol), 0.0f};
+            const auto r = segment_arclength(cf, o);
+            const double err = std::fabs(double(reference_real(double(r.value)) - ref));
+            ++cases;
+            converged += r.status == quadrature_status::converged;
+            if (!(double(r.error_estimate) >= err) && below++ < 10)
+                ADD_FAILURE() << nc.name << " float tol " << tol << ": error " << err << " above " << r.error_estimate;
+            if (r.status == quadrature_status::converged && !(err <= tol * L) && unmet++ < 10)
+                ADD_FAILURE() << nc.name << " float tol " << tol << ": converged with error " << err;
+        }
+    }
+    std::printf("float: %d cases, %d converged\n", cases, converged);
+    EXPECT_EQ(below, 0);
+    EXPECT_EQ(unmet, 0);
+    EXPECT_GT(converged, cases / 2);
+}
+
+// The plan: panels tile [a, b] in increasing order, each with an order of the ladder, and the
+// method's value is the same bits for any sub-interval call as segment_arclength's.
+TEST(gauss_legendre_test, the_plan_tiles_the_interval) {
+    for (const auto& nc : adversarial_curves()) {
+        const speed_function<double, 3> f(nc.c);
+        std::vector<gauss_legendre_panel<double>> panels;
+        for (auto [a, b] : {std::pair{0.0, 1.0}, std::pair{0.25, 0.8}}) {
+            plan_gauss_legendre(f, a, b, 1e-12, panels);
+            ASSERT_FALSE(panels.empty()) << nc.name;
+            EXPECT_EQ(panels.front().a, a) << nc.name;
+            EXPECT_EQ(panels.back().b, b) << nc.name;
+            for (std::size_t i = 0; i < panels.size(); ++i) {
+                EXPECT_LT(panels[i].a, panels[i].b) << nc.name;
+                if (i > 0) {
+                    EXPECT_EQ(panels[i].a, panels[i - 1].b) << nc.name;
+                }
+                EXPECT_GE(panels[i].rule, 0);
+                EXPECT_LT(panels[i].rule, int(gauss_legendre_orders.size()));
+                EXPECT_GE(panels[i].bound, 0) << nc.name;
+            }
+            EXPECT_LE(panels.size(), std::size_t(gauss_legendre_max_panels));
+        }
+    }
+}
+
+// A Pythagorean-hodograph cubic (a double zero pair) and a line cost one panel of the smallest
+// order: their speed is a polynomial of degree 2 or less.
+TEST(gauss_legendre_test, polynomial_speeds_cost_one_small_panel) {
+    cubic<double, 3> line;
+    line.p[1] = {3, 4, 0};
+    std::vector<cubic<double, 3>> curves = {line};
+    for (const auto& h : hard_curves())
+        if (h.name.rfind("ph_", 0) == 0) curves.push_back(h.curve.segments[0]);
+    for (const auto& c : curves) {
+        const auto r = segment_arclength(c, with_tolerance({1e-12, 0}));
+        EXPECT_EQ(r.status, quadrature_status::converged);
+        EXPECT_EQ(r.subdivisions, 0u);
+        EXPECT_LE(r.evaluations, std::size_t(1 + gauss_legendre_orders[0])) << "the midpoint estimate and one smallest rule";
+    }
+}
+
+// Fewer evaluations than adaptive Gauss-Kronrod on the random sets at 1e-12 (planning instead
+// of trial panels), both converged.
+TEST(gauss_legendre_test, fewer_evaluations_than_adaptive_gauss_on_random_curves) {
+    for (bool planar : {false, true}) {
+        double gl = 0, gk = 0;
+        for (auto c : random_beziers(1, 64)) {
+            if (planar)
+                for (auto& p : c.p) p[2] = 0;
+            arclength_options<double> o;
+            o.tol = {1e-12, 0};
+            const auto k = segment_arclength(c, o);
+            const auto g = segment_arclength(c, with_tolerance({1e-12, 0}));
+            gk += double(k.evaluations), gl += double(g.evaluations);
+        }
+        std::printf("%s: %.1f evaluations per curve against adaptive Gauss's %.1f\n", planar ? "2D" : "3D", gl / 64, gk / 64);
+        EXPECT_LT(gl, gk / 2) << (planar ? "2D" : "3D");
+    }
+}
