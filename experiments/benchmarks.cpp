@@ -618,6 +618,7 @@ void register_all() {
         for (std::string set : {"random", "hard"}) {
             RegisterBenchmark(("gpu/arclength/method:simpson/n:64/set:" + set + time).c_str(), gpu_arclength, arclength_method::simpson, 64, 0.0, set, kernel)->UseManualTime();
             RegisterBenchmark(("gpu/arclength/method:gauss/tol:1e-12/set:" + set + time).c_str(), gpu_arclength, arclength_method::gauss, 0, 1e-12, set, kernel)->UseManualTime();
+            RegisterBenchmark(("gpu/arclength/method:gauss-legendre/tol:1e-12/set:" + set + time).c_str(), gpu_arclength, arclength_method::gauss_legendre, 0, 1e-12, set, kernel)->UseManualTime();
             RegisterBenchmark(("gpu/invert/method:newton/tol:1e-12/set:" + set + time).c_str(), gpu_invert, inversion_method::newton, 1e-12, set, kernel)->UseManualTime();
         }
     }

@@ -242,9 +242,6 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
             op.precisions.push_back(p == "float" ? precision_kind::float32 : precision_kind::float64);
         op.backends.clear();
         for (const auto& b : r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"})) op.backends.push_back(parse_backend(b));
-        if (arclength && std::find(op.methods.begin(), op.methods.end(), "gauss-legendre") != op.methods.end() &&
-            std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end())
-            r.fail(t.get("backends"), sec + ".backends: the gauss-legendre method runs on the cpu backend only");
         long long most_curves = 1;
         for (const auto& cs : ex.curve_sets) most_curves = std::max(most_curves, cs.count);
         op.queries = r.size(t, "queries", sec, 16, 1, queries_per_curve_limit, double(most_curves));

@@ -27,6 +27,8 @@ arcbench_shader(arclength_f32 arclength.comp)
 arcbench_shader(arclength_f64 arclength.comp -DARCBENCH_DOUBLE)
 arcbench_shader(inverse_f32 inverse.comp)
 arcbench_shader(inverse_f64 inverse.comp -DARCBENCH_DOUBLE)
+arcbench_shader(gauss_legendre_f32 gauss_legendre.comp)
+arcbench_shader(gauss_legendre_f64 gauss_legendre.comp -DARCBENCH_DOUBLE)
 
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 string(REPLACE ";" "," name_list "${names}")

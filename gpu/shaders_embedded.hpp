@@ -17,5 +17,7 @@ extern const spirv arclength_f32;
 extern const spirv arclength_f64;
 extern const spirv inverse_f32;
 extern const spirv inverse_f64;
+extern const spirv gauss_legendre_f32;
+extern const spirv gauss_legendre_f64;
 
 }  // namespace arcbench::gpu::shaders

@@ -151,6 +151,8 @@ def main(path):
     for label, g, c in (("simpson n=64, random", "gpu/arclength/method:simpson/n:64/set:random", "arclength/method:simpson/n:64/set:random"),
                         ("simpson n=64, hard", "gpu/arclength/method:simpson/n:64/set:hard", "arclength/method:simpson/n:64/set:hard"),
                         ("gauss 1e-12, random", "gpu/arclength/method:gauss/tol:1e-12/set:random", "arclength/method:gauss/tol:1e-12/set:random"),
+                        ("gauss-legendre 1e-12, random", "gpu/arclength/method:gauss-legendre/tol:1e-12/set:random",
+                         "arclength/method:gauss-legendre/tol:1e-12/set:random"),
                         ("newton 1e-12, random", "gpu/invert/method:newton/tol:1e-12/set:random", "invert/method:newton/tol:1e-12/set:random")):
         row(f"GPU {label}, vs the CPU engine on 2 threads", f"{g}/time:kernel/manual_time", f"{c}/threads:2{rt}")
         row(f"GPU {label}, end to end, vs the CPU engine on 2 threads", f"{g}/time:end_to_end/manual_time", f"{c}/threads:2{rt}")

@@ -55,8 +55,6 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
         throw input_error("option --precision: expected float or double, got '" + o.precision + "'");
     if (reference && o.precision != "double") throw input_error("option --precision: the reference has its own precision (50 digits)");
     if (reference && o.backend != "cpu") throw input_error("option --backend: the reference runs on the CPU only");
-    if (!reference && opt.method == arclength_method::gauss_legendre && o.backend != "cpu")
-        throw input_error("option --backend: the gauss-legendre method runs on the CPU backend only");
     const auto backend = open_backend(o.backend, o.device);
 
     const auto set = load_curve_file(o.curves);

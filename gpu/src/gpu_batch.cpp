@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -164,8 +165,7 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
     require_precision<Real>();
     using m = arclength_method;
     check_options(opt);
-    if (opt.method == m::gauss_legendre)
-        throw std::invalid_argument("the Vulkan backend has no twin of the gauss-legendre method yet; use the CPU backend for it");
+    if (opt.method == m::gauss_legendre) return gauss_legendre_lengths<Real>(curves, opt, out);
     const int points = opt.method == m::gauss ? opt.rule_points : 15;
     const std::vector<Real> rule = rule_table<Real>(points);
     const std::size_t n = curves.size();
@@ -192,6 +192,104 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
                        return push_constants<Real>{std::uint32_t(k), 0, opt.n, opt.max_depth, opt.tol.relative, opt.tol.absolute, opt.split_ratio};
                    },
                    out_buf, out, timing);
+    });
+}
+
+// Bounded Gauss-Legendre: each curve prepared as segment_arclength prepares it (rescaled by
+// 2^-e, p0 dropped) and planned on the CPU, every panel of every curve evaluated on the device
+// (gauss_legendre.comp), each curve finished on the CPU from its panels' sums in order
+// (finish_gauss_legendre); a curve whose first plan assumed too much length is planned again and
+// its panels evaluated in a second round, as on the CPU.
+template <class Real>
+gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
+                                             std::span<scalar_result<Real>> out) {
+    const std::size_t n = curves.size();
+    return timed_operation(n, [&](gpu_timing& timing) {
+        struct curve_state {
+            int e = 0;
+            bool active = false;
+            std::optional<speed_function<Real, 3>> f;
+            tolerance<Real> tol{};
+            Real allowed{0};
+            plan_outcome outcome = plan_outcome::met;
+            std::vector<gauss_legendre_panel<Real>> panels;
+            quadrature_result<Real> r;
+        };
+        std::vector<curve_state> st(n);
+        std::vector<curve_record<Real>> scaled(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            auto& c = st[i];
+            c.r.status = quadrature_status::converged;
+            cubic<Real, 3> q = curves[i].to_cubic();
+            try {
+                c.e = scale_exponent(q);
+            } catch (const std::domain_error&) {
+                c.r.value = std::numeric_limits<Real>::quiet_NaN();
+                c.r.status = quadrature_status::invalid_input;
+                continue;
+            }
+            if (q.is_point()) continue;
+            q = q.times_power_of_two(-c.e);
+            q.p[0] = vec<Real, 3>{};
+            scaled[i] = curve_record<Real>::from(q);
+            c.f.emplace(q);
+            c.tol = {opt.tol.relative, times_two_to(opt.tol.absolute, -c.e)};
+            c.allowed = gauss_legendre_allowance(*c.f, Real(0), Real(1), c.tol);
+            c.r.evaluations = 1;
+            c.active = true;
+        }
+        std::vector<std::int32_t> offsets;
+        const std::vector<Real> rule = gauss_legendre_table<Real>(offsets);
+        require_one_binding(n * sizeof(curve_record<Real>), context_.info(), "the curve table");
+        buffer &curve_buf = impl_->slot(ARCBENCH_BINDING_CURVES, n * sizeof(curve_record<Real>)),
+               &rule_buf = impl_->slot(ARCBENCH_BINDING_RULE, rule.size() * sizeof(Real));
+        std::memcpy(curve_buf.mapped, scaled.data(), n * sizeof(curve_record<Real>));
+        std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
+        const VkPipeline pipe = impl_->pipelines.pipeline(shader::gauss_legendre, std::is_same_v<Real, double>, {0});
+        for (int pass = 0; pass < 2; ++pass) {
+            std::vector<gauss_legendre_panel_record<Real>> records;
+            std::vector<std::size_t> owner;
+            for (std::size_t i = 0; i < n; ++i) {
+                auto& c = st[i];
+                if (!c.active) continue;
+                c.outcome = plan_gauss_legendre(*c.f, Real(0), Real(1), c.allowed, c.panels);
+                for (const auto& p : c.panels) {
+                    records.push_back({{p.a, p.b, Real(0), Real(0)},
+                                       {std::int32_t(i), offsets[std::size_t(p.rule)], gauss_legendre_orders[std::size_t(p.rule)], 0}});
+                    owner.push_back(i);
+                    c.r.evaluations += std::size_t(gauss_legendre_orders[std::size_t(p.rule)]);
+                }
+            }
+            if (records.empty()) break;
+            const std::size_t np = records.size();
+            std::vector<point_record<Real>> sums(np);
+            const std::size_t chunk = chunk_items(np, sizeof(gauss_legendre_panel_record<Real>));
+            buffer &panel_buf = impl_->slot(ARCBENCH_BINDING_PIECES, chunk * sizeof(gauss_legendre_panel_record<Real>)),
+                   &out_buf = impl_->slot(ARCBENCH_BINDING_OUT, chunk * sizeof(point_record<Real>));
+            impl_->pipelines.bind({{ARCBENCH_BINDING_CURVES, &curve_buf}, {ARCBENCH_BINDING_RULE, &rule_buf},
+                                   {ARCBENCH_BINDING_PIECES, &panel_buf}, {ARCBENCH_BINDING_OUT, &out_buf}});
+            run_chunks(impl_->dispatcher(pipe), np, chunk,
+                       [&](std::size_t first, std::size_t k) {
+                           std::memcpy(panel_buf.mapped, records.data() + first, k * sizeof(gauss_legendre_panel_record<Real>));
+                       },
+                       chunk_only<Real>, out_buf, std::span<point_record<Real>>(sums), timing);
+            std::size_t k = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                auto& c = st[i];
+                if (!c.active) continue;
+                std::vector<gauss_legendre_sum<Real>> panel_sums;
+                for (std::size_t j = 0; j < c.panels.size(); ++j, ++k) panel_sums.push_back({sums[k].x, sums[k].y});
+                if (finish_gauss_legendre(*c.f, c.panels, panel_sums, c.outcome, c.tol, pass, c.allowed, c.r)) c.active = false;
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            auto r = st[i].r;
+            if (r.status != quadrature_status::invalid_input) {
+                r.value = times_two_to(r.value, st[i].e);
+                r.error_estimate = times_two_to(r.error_estimate, st[i].e);
+            }
+            out[i] = to_record(r);
+        }
     });
 }
 

@@ -21,7 +21,7 @@ namespace arcbench::gpu {
 
 constexpr std::uint32_t binding_count = ARCBENCH_BINDING_COUNT;
 
-enum class shader { evaluate, arclength, inverse };
+enum class shader { evaluate, arclength, inverse, gauss_legendre };
 
 class pipeline_cache {
 public:
@@ -121,7 +121,8 @@ private:
         switch (s) {
             case shader::evaluate: return dbl ? shaders::evaluate_f64 : shaders::evaluate_f32;
             case shader::arclength: return dbl ? shaders::arclength_f64 : shaders::arclength_f32;
-            default: return dbl ? shaders::inverse_f64 : shaders::inverse_f32;
+            case shader::inverse: return dbl ? shaders::inverse_f64 : shaders::inverse_f32;
+            default: return dbl ? shaders::gauss_legendre_f64 : shaders::gauss_legendre_f32;
         }
     }
 

@@ -85,4 +85,28 @@ std::vector<Real> rule_table(int points) {
     return with_gauss_kronrod_pair(points, [](auto pair) { return rule_table<Real, decltype(pair)::value>(); });
 }
 
+// One panel of a bounded Gauss-Legendre plan, the `gauss_legendre_panel` of
+// shaders/gauss_legendre.comp (std430): (a, b, 0, 0), (curve, rule offset, order, 0).
+template <class Real>
+struct alignas(4 * sizeof(Real)) gauss_legendre_panel_record {
+    Real range[4];
+    std::int32_t index[4];
+};
+static_assert(sizeof(gauss_legendre_panel_record<double>) == 64 && sizeof(gauss_legendre_panel_record<float>) == 32,
+              "std430 gauss_legendre_panel");
+
+// The ladder of gauss_legendre.hpp as gauss_legendre.comp reads it: per order, its nodes then its
+// weights; offsets[i] is where order i starts.
+template <class Real>
+std::vector<Real> gauss_legendre_table(std::vector<std::int32_t>& offsets) {
+    std::vector<Real> t;
+    offsets.clear();
+    for (const auto& rule : gauss_legendre_ladder<Real>()) {
+        offsets.push_back(std::int32_t(t.size()));
+        t.insert(t.end(), rule.x, rule.x + rule.n);
+        t.insert(t.end(), rule.w, rule.w + rule.n);
+    }
+    return t;
+}
+
 }  // namespace arcbench::gpu

@@ -35,6 +35,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <limits>
 #include <vector>
 
@@ -228,16 +229,11 @@ plan_outcome plan_gauss_legendre(const speed_function<Real, Dim>& f, const Real&
     return outcome;
 }
 
-// The length of the speed f over [a, b] to max(tol.absolute, tol.relative |I|) (file comment).
+// The plan's first allowance (file comment, "The tolerance"): relative * L0, L0 = max(chord,
+// midpoint estimate), or the absolute tolerance if larger; one speed evaluation.
 template <class Real, int Dim>
-quadrature_result<Real> bounded_gauss_legendre(const speed_function<Real, Dim>& f, const Real& a, const Real& b,
-                                               const tolerance<Real>& tol) {
-    using std::abs;
-    quadrature_result<Real> r;
-    r.status = quadrature_status::converged;
-    if (!(b > a)) return r;
-    const auto& ladder = gauss_legendre_ladder<Real>();
-    // L0: the chord (a lower bound of the length) or the midpoint estimate, whichever is larger.
+Real gauss_legendre_allowance(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const tolerance<Real>& tol) {
+    using std::sqrt;
     const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
     Real chord2(0);
     for (int i = 0; i < Dim; ++i) {
@@ -245,47 +241,84 @@ quadrature_result<Real> bounded_gauss_legendre(const speed_function<Real, Dim>& 
         const Real d = f.d1[i] * (b - a) + f.d2[i] * (b * b - a * a) / Real(2) + f.d3[i] * (b * b * b - a * a * a) / Real(3);
         chord2 += d * d;
     }
-    const Real mid = Real(2) * h * f(c);
-    const Real L0 = std::sqrt(chord2) > mid ? Real(std::sqrt(chord2)) : mid;
+    const Real chord = sqrt(chord2), mid = Real(2) * h * f(c);
+    const Real allowed = tol.relative * (chord > mid ? chord : mid);
+    return tol.absolute > allowed ? tol.absolute : allowed;
+}
+
+// One panel's rule applied: h sum w_k f(x_k) and h sum w_k |f(x_k)|, each summed with
+// compensation (the GLSL twin is shaders/gauss_legendre.comp's main).
+template <class Real>
+struct gauss_legendre_sum {
+    Real value, resabs;
+};
+
+template <class Real, int Dim>
+gauss_legendre_sum<Real> gauss_legendre_panel_sum(const speed_function<Real, Dim>& f, const gauss_legendre_panel<Real>& p) {
+    using std::abs;
+    const auto& rule = gauss_legendre_ladder<Real>()[std::size_t(p.rule)];
+    const Real pc = (p.a + p.b) / Real(2), ph = (p.b - p.a) / Real(2);
+    Real x[gauss_legendre_max_order], fv[gauss_legendre_max_order];
+    for (int i = 0; i < rule.n; ++i) x[i] = pc + ph * rule.x[i];
+    f(x, fv, rule.n);
+    compensated_sum<Real> s, s_abs;
+    for (int i = 0; i < rule.n; ++i) s.add(rule.w[i] * fv[i]), s_abs.add(rule.w[i] * abs(fv[i]));
+    return {s.value() * ph, s_abs.value() * ph};
+}
+
+// The result of one pass from its plan and its panels' sums (in the plan's order): the value,
+// the estimate (truncation bounds plus rounding bounds), the status; `evaluations` is the work
+// so far.  Returns false, with `allowed` lowered, when the first pass must be planned again
+// (file comment, "The tolerance").
+template <class Real, int Dim>
+bool finish_gauss_legendre(const speed_function<Real, Dim>& f, const std::vector<gauss_legendre_panel<Real>>& panels,
+                           const std::vector<gauss_legendre_sum<Real>>& sums, plan_outcome outcome, const tolerance<Real>& tol,
+                           int pass, Real& allowed, quadrature_result<Real>& r) {
+    using std::abs;
+    compensated_sum<Real> total, truncation, rounding;
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+        total.add(sums[i].value);
+        truncation.add(panels[i].bound);
+        rounding.add(f.rounding_bound(panels[i].a, panels[i].b, sums[i].resabs));
+    }
+    r.value = total.value();
+    r.subdivisions = panels.size() - 1;
+    r.error_estimate = truncation.value() + rounding.value();
+    Real wanted = tol.relative * abs(r.value);
+    if (tol.absolute > wanted) wanted = tol.absolute;
+    if (r.error_estimate <= wanted) {
+        r.status = quadrature_status::converged;
+    } else if (outcome == plan_outcome::cap) {
+        r.status = quadrature_status::max_depth;
+    } else if (outcome == plan_outcome::floor || !(rounding.value() < wanted) || pass > 0) {
+        r.status = quadrature_status::roundoff_limited;
+    } else {
+        // The plan's allowance assumed more length than there is: plan for what there is.
+        allowed = (wanted - rounding.value()) / Real(2);
+        return false;
+    }
+    return true;
+}
+
+// The length of the speed f over [a, b] to max(tol.absolute, tol.relative |I|) (file comment).
+template <class Real, int Dim>
+quadrature_result<Real> bounded_gauss_legendre(const speed_function<Real, Dim>& f, const Real& a, const Real& b,
+                                               const tolerance<Real>& tol) {
+    quadrature_result<Real> r;
+    r.status = quadrature_status::converged;
+    if (!(b > a)) return r;
+    Real allowed = gauss_legendre_allowance(f, a, b, tol);
     r.evaluations = 1;
-    std::vector<gauss_legendre_panel<Real>> panels;
-    Real allowed = tol.relative * L0;
-    if (tol.absolute > allowed) allowed = tol.absolute;
-    for (int pass = 0; pass < 2; ++pass) {
+    thread_local std::vector<gauss_legendre_panel<Real>> panels;  // kept: no allocation per call
+    thread_local std::vector<gauss_legendre_sum<Real>> sums;
+    for (int pass = 0;; ++pass) {
         const plan_outcome outcome = plan_gauss_legendre(f, a, b, allowed, panels);
-        compensated_sum<Real> total, truncation, rounding;
+        sums.clear();
         for (const auto& p : panels) {
-            const auto& rule = ladder[std::size_t(p.rule)];
-            const Real pc = (p.a + p.b) / Real(2), ph = (p.b - p.a) / Real(2);
-            Real x[gauss_legendre_max_order], fv[gauss_legendre_max_order];
-            for (int i = 0; i < rule.n; ++i) x[i] = pc + ph * rule.x[i];
-            f(x, fv, rule.n);
-            compensated_sum<Real> s, s_abs;
-            for (int i = 0; i < rule.n; ++i) s.add(rule.w[i] * fv[i]), s_abs.add(rule.w[i] * abs(fv[i]));
-            total.add(s.value() * ph);
-            truncation.add(p.bound);
-            rounding.add(f.rounding_bound(p.a, p.b, s_abs.value() * ph));
-            r.evaluations += std::size_t(rule.n);
+            sums.push_back(gauss_legendre_panel_sum(f, p));
+            r.evaluations += std::size_t(gauss_legendre_orders[std::size_t(p.rule)]);
         }
-        r.value = total.value();
-        r.subdivisions = panels.size() - 1;
-        r.error_estimate = truncation.value() + rounding.value();
-        Real wanted = tol.relative * abs(r.value);
-        if (tol.absolute > wanted) wanted = tol.absolute;
-        if (r.error_estimate <= wanted) {
-            r.status = quadrature_status::converged;
-        } else if (outcome == plan_outcome::cap) {
-            r.status = quadrature_status::max_depth;
-        } else if (outcome == plan_outcome::floor || !(rounding.value() < wanted)) {
-            r.status = quadrature_status::roundoff_limited;
-        } else if (pass == 0) {
-            // The plan's allowance assumed more length than there is: plan for what there is.
-            allowed = (wanted - rounding.value()) / Real(2);
-            continue;
-        } else {
-            r.status = quadrature_status::roundoff_limited;
-        }
-        break;
+        if (finish_gauss_legendre(f, panels, sums, outcome, tol, pass, allowed, r)) break;
     }
     return r;
 }

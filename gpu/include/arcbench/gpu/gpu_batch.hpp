@@ -84,6 +84,9 @@ private:
 
     template <class Real>
     void require_precision() const;
+    template <class Real>
+    gpu_timing gauss_legendre_lengths(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
+                                      std::span<scalar_result<Real>> out);
     std::size_t chunk_items(std::size_t n, std::size_t largest_item_bytes) const;
 };
 
