@@ -15,8 +15,8 @@ using namespace arcbench;
 
 namespace {
 const std::vector<arclength_method> all_methods = {arclength_method::simpson, arclength_method::simpson_quartic,
-                                                   arclength_method::gauss, arclength_method::chord,
-                                                   arclength_method::chord_richardson};
+                                                   arclength_method::gauss, arclength_method::gauss_legendre,
+                                                   arclength_method::chord, arclength_method::chord_richardson};
 arclength_options<double> with(arclength_method m) {
     arclength_options<double> o;
     o.method = m;
@@ -67,8 +67,10 @@ TEST(extremes_test, subnormal_coefficients) {
 TEST(extremes_test, mixed_scales) {
     const auto c = test::bezier({0, 0, 0}, {1e6, 2e-6, 0}, {2e6, -1e-6, 0}, {3e6, 3e-6, 0});
     const double ref = double(reference_arclength(c).value);
-    const auto r = segment_arclength(c, with(arclength_method::gauss));
-    EXPECT_NEAR(r.value, ref, 1e-12 * ref);
+    for (auto m : {arclength_method::gauss, arclength_method::gauss_legendre}) {
+        const auto r = segment_arclength(c, with(m));
+        EXPECT_NEAR(r.value, ref, 1e-12 * ref) << to_string(m);
+    }
 }
 
 // NaN or infinity in a coefficient: the scalar API throws, the batch engine flags the item
@@ -77,13 +79,15 @@ TEST(extremes_test, non_finite_coefficients_are_flagged) {
     for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
         auto c = test::smooth_curve();
         c.p[2][1] = bad;
-        EXPECT_THROW(segment_arclength(c, with(arclength_method::gauss)), std::domain_error);
-        const auto records = to_records(std::vector<cubic<double, 3>>{test::smooth_curve(), c});
-        std::vector<scalar_result<double>> out(2);
-        batch_arclength<double>(records, with(arclength_method::gauss), out, 2);
-        EXPECT_EQ(out[0].status, 0.0);
-        EXPECT_TRUE(std::isfinite(out[0].value));
-        EXPECT_EQ(out[1].status, 2.0);
+        for (auto m : {arclength_method::gauss, arclength_method::gauss_legendre}) {
+            EXPECT_THROW(segment_arclength(c, with(m)), std::domain_error);
+            const auto records = to_records(std::vector<cubic<double, 3>>{test::smooth_curve(), c});
+            std::vector<scalar_result<double>> out(2);
+            batch_arclength<double>(records, with(m), out, 2);
+            EXPECT_EQ(out[0].status, 0.0);
+            EXPECT_TRUE(std::isfinite(out[0].value));
+            EXPECT_EQ(out[1].status, 2.0);
+        }
         const spline<double, 3> bad_spline{{c}};
         EXPECT_THROW((arclength_inverse<double, 3>{bad_spline, inversion_options<double>{}}), std::domain_error);
     }

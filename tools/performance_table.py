@@ -151,7 +151,8 @@ def main(path):
     for label, g, c in (("simpson n=64, random", "gpu/arclength/method:simpson/n:64/set:random", "arclength/method:simpson/n:64/set:random"),
                         ("simpson n=64, hard", "gpu/arclength/method:simpson/n:64/set:hard", "arclength/method:simpson/n:64/set:hard"),
                         ("gauss 1e-12, random", "gpu/arclength/method:gauss/tol:1e-12/set:random", "arclength/method:gauss/tol:1e-12/set:random"),
-                        ("gauss-legendre 1e-12, random", "gpu/arclength/method:gauss-legendre/tol:1e-12/set:random",
+                        ("gauss-legendre 1e-12, random (kernel: the panels alone; the CPU's plan is in end to end)",
+                         "gpu/arclength/method:gauss-legendre/tol:1e-12/set:random",
                          "arclength/method:gauss-legendre/tol:1e-12/set:random"),
                         ("newton 1e-12, random", "gpu/invert/method:newton/tol:1e-12/set:random", "invert/method:newton/tol:1e-12/set:random")):
         row(f"GPU {label}, vs the CPU engine on 2 threads", f"{g}/time:kernel/manual_time", f"{c}/threads:2{rt}")
