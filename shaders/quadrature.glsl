@@ -188,7 +188,7 @@ REAL safeguarded_root(cubic c, REAL lo, REAL hi) {
     precise REAL x = (lo + hi) / REAL(2);
     precise REAL step_before = hi - lo, step = step_before;
     bool last = false;
-    for (int it = 0; it < 200; ++it) {
+    for (int it = 0; it < ARCBENCH_ROOT_MAX_ITERATIONS; ++it) {
         VEC3 v = velocity(c, x), acc = acceleration(c, x);
         precise REAL fx = dot3(v, acc);
         precise REAL dfx = dot3(acc, acc) + dot3(v, third(c));

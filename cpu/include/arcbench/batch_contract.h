@@ -62,6 +62,9 @@
 #define ARCBENCH_GAUSS_KRONROD_STACK_SIZE 64
 #define ARCBENCH_GAUSS_KRONROD_MAX_SUBDIVISIONS 1000
 
+// The speed minima's safeguarded Newton iteration (speed_minima.hpp): at most this many steps.
+#define ARCBENCH_ROOT_MAX_ITERATIONS 200
+
 // The workgroup size of every shader (one invocation per item).
 #define ARCBENCH_WORKGROUP_SIZE 64
 

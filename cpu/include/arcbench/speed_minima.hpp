@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 
+#include "arcbench/batch_contract.h"
 #include "arcbench/cubic.hpp"
 
 namespace arcbench {
@@ -78,7 +79,7 @@ Real safeguarded_root(FdF&& fdf, Real lo, Real hi, Stop&& stop = Stop{}) {
     Real x = (lo + hi) / Real(2);
     Real step_before = hi - lo, step = step_before;
     bool last = false;
-    for (int it = 0; it < 200; ++it) {
+    for (int it = 0; it < ARCBENCH_ROOT_MAX_ITERATIONS; ++it) {
         auto [fx, dfx] = fdf(x);
         if (fx == Real(0)) return x;
         if (fx < Real(0)) lo = x; else hi = x;
