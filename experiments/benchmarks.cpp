@@ -569,7 +569,7 @@ void register_all() {
             for (int rule : {15, 31})
                 RegisterBenchmark(("arclength/method:gauss/rule:" + std::to_string(rule) + "/tol:1e-12" + tail).c_str(), arclength, arclength_method::gauss, 0, 1e-12, set, t, rule)->UseRealTime();
             for (double tol : {1e-6, 1e-12})
-                RegisterBenchmark(("arclength/method:gauss-legendre/tol:" + fmt(tol) + tail).c_str(), arclength, arclength_method::gauss_legendre, 0, tol, set, t, default_rule)->UseRealTime();
+                RegisterBenchmark(("arclength/method:gauss-legendre-bounded/tol:" + fmt(tol) + tail).c_str(), arclength, arclength_method::gauss_legendre_bounded, 0, tol, set, t, default_rule)->UseRealTime();
             RegisterBenchmark(("cumulative/method:gauss/steps:16/tol:1e-12" + tail).c_str(), cumulative, arclength_method::gauss, 0, 1e-12, 16, set, t)->UseRealTime();
             RegisterBenchmark(("cumulative/method:simpson/steps:16/n:4" + tail).c_str(), cumulative, arclength_method::simpson, 4, 0.0, 16, set, t)->UseRealTime();
             // The table method at 1e-8: at 1e-12 its a-priori table size (inversion.hpp, M =
@@ -602,7 +602,7 @@ void register_all() {
         const std::string set = "random2d", tail = "/set:random2d/threads:1";
         for (int rule : {15, 31, 61})
             RegisterBenchmark(("arclength/method:gauss/rule:" + std::to_string(rule) + "/tol:1e-12" + tail).c_str(), arclength, arclength_method::gauss, 0, 1e-12, set, 1, rule)->UseRealTime();
-        RegisterBenchmark(("arclength/method:gauss-legendre/tol:1e-12" + tail).c_str(), arclength, arclength_method::gauss_legendre, 0, 1e-12, set, 1, default_rule)->UseRealTime();
+        RegisterBenchmark(("arclength/method:gauss-legendre-bounded/tol:1e-12" + tail).c_str(), arclength, arclength_method::gauss_legendre_bounded, 0, 1e-12, set, 1, default_rule)->UseRealTime();
         RegisterBenchmark("baseline/boost_gauss_kronrod15/tol:1e-12/set:random2d", boost_gauss_kronrod<15>, 1e-12, set);
         RegisterBenchmark("baseline/boost_gauss_kronrod31/tol:1e-12/set:random2d", boost_gauss_kronrod<31>, 1e-12, set);
         RegisterBenchmark("baseline/boost_gauss_kronrod61/tol:1e-12/set:random2d", boost_gauss_kronrod<61>, 1e-12, set);
@@ -618,7 +618,7 @@ void register_all() {
         for (std::string set : {"random", "hard"}) {
             RegisterBenchmark(("gpu/arclength/method:simpson/n:64/set:" + set + time).c_str(), gpu_arclength, arclength_method::simpson, 64, 0.0, set, kernel)->UseManualTime();
             RegisterBenchmark(("gpu/arclength/method:gauss/tol:1e-12/set:" + set + time).c_str(), gpu_arclength, arclength_method::gauss, 0, 1e-12, set, kernel)->UseManualTime();
-            RegisterBenchmark(("gpu/arclength/method:gauss-legendre/tol:1e-12/set:" + set + time).c_str(), gpu_arclength, arclength_method::gauss_legendre, 0, 1e-12, set, kernel)->UseManualTime();
+            RegisterBenchmark(("gpu/arclength/method:gauss-legendre-bounded/tol:1e-12/set:" + set + time).c_str(), gpu_arclength, arclength_method::gauss_legendre_bounded, 0, 1e-12, set, kernel)->UseManualTime();
             RegisterBenchmark(("gpu/invert/method:newton/tol:1e-12/set:" + set + time).c_str(), gpu_invert, inversion_method::newton, 1e-12, set, kernel)->UseManualTime();
         }
     }

@@ -231,7 +231,7 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         operation_spec op;
         const std::string kind = r.string(t, "kind", sec);
         std::vector<std::string> methods;
-        if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "gauss-legendre", "chord", "chord-richardson"};
+        if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "gauss-legendre-bounded", "gauss-legendre", "chord", "chord-richardson"};
         else if (kind == "inversion") op.kind = operation_kind::inversion, methods = {"bisection", "newton", "table"};
         else if (kind == "evaluation") op.kind = operation_kind::evaluation, methods = {"horner"};
         else r.fail(t.get("kind"), sec + ".kind: unknown operation '" + kind + "' (expected arclength, inversion or evaluation)");
@@ -254,6 +254,9 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
                 const long long n = *v.value<long long>();
                 check_size(v.source().begin.line > 0 ? path + ":" + std::to_string(v.source().begin.line) : path, sec + ".n", n,
                            steps_per_segment_limit);
+                if (n > gauss_legendre_max_fixed_order && std::find(op.methods.begin(), op.methods.end(), "gauss-legendre") != op.methods.end())
+                    r.fail(&v, sec + ".n: " + std::to_string(n) + " points; gauss-legendre takes at most " +
+                                   std::to_string(gauss_legendre_max_fixed_order));
                 if (n % 2 != 0 && std::any_of(op.methods.begin(), op.methods.end(), [](const std::string& m) { return m == "simpson" || m == "simpson-quartic" || m == "chord-richardson"; }))
                     r.fail(&v, sec + ".n: " + std::to_string(n) + " is odd; Simpson and the extrapolated chord sum need even n");
                 op.n.push_back(n);

@@ -9,10 +9,10 @@
 //   [[operation]]                        # one or more
 //   kind = "arclength" | "inversion" | "evaluation"
 //   methods = ["simpson", "gauss", ...]  # arclength: simpson, simpson-quartic, gauss,
-//                                        # gauss-legendre, chord, chord-richardson;
+//                                        # gauss-legendre-bounded, chord, chord-richardson;
 //                                        # inversion: bisection, newton, table
 //   n = [8, 16, 64]                      # Simpson and chord sums: intervals per segment
-//   tol = [1e-6, 1e-12]                  # gauss, gauss-legendre, inversion: relative tolerance
+//   tol = [1e-6, 1e-12]                  # gauss, gauss-legendre-bounded, inversion: relative tolerance
 //   queries = 16                         # inversion: distances per curve;  evaluation: points per curve
 //   precisions = ["float", "double"]; backends = ["cpu"]
 //

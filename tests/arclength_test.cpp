@@ -181,7 +181,7 @@ TEST(arclength_test, zero_length_curve_is_exactly_zero) {
     cubic<double, 3> point;
     point.p[0] = {1, 2, 3};
     for (auto m : {arclength_method::simpson, arclength_method::simpson_quartic, arclength_method::gauss,
-                   arclength_method::gauss_legendre, arclength_method::chord, arclength_method::chord_richardson}) {
+                   arclength_method::gauss_legendre_bounded, arclength_method::chord, arclength_method::chord_richardson}) {
         const auto r = segment_arclength(point, with(m, 8));
         EXPECT_EQ(r.value, 0.0) << to_string(m);
         EXPECT_EQ(r.error_estimate, 0.0);

@@ -15,7 +15,7 @@ using namespace arcbench;
 
 namespace {
 const std::vector<arclength_method> all_methods = {arclength_method::simpson, arclength_method::simpson_quartic,
-                                                   arclength_method::gauss, arclength_method::gauss_legendre,
+                                                   arclength_method::gauss, arclength_method::gauss_legendre_bounded,
                                                    arclength_method::chord, arclength_method::chord_richardson};
 arclength_options<double> with(arclength_method m) {
     arclength_options<double> o;
@@ -67,7 +67,7 @@ TEST(extremes_test, subnormal_coefficients) {
 TEST(extremes_test, mixed_scales) {
     const auto c = test::bezier({0, 0, 0}, {1e6, 2e-6, 0}, {2e6, -1e-6, 0}, {3e6, 3e-6, 0});
     const double ref = double(reference_arclength(c).value);
-    for (auto m : {arclength_method::gauss, arclength_method::gauss_legendre}) {
+    for (auto m : {arclength_method::gauss, arclength_method::gauss_legendre_bounded}) {
         const auto r = segment_arclength(c, with(m));
         EXPECT_NEAR(r.value, ref, 1e-12 * ref) << to_string(m);
     }
@@ -79,7 +79,7 @@ TEST(extremes_test, non_finite_coefficients_are_flagged) {
     for (double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
         auto c = test::smooth_curve();
         c.p[2][1] = bad;
-        for (auto m : {arclength_method::gauss, arclength_method::gauss_legendre}) {
+        for (auto m : {arclength_method::gauss, arclength_method::gauss_legendre_bounded}) {
             EXPECT_THROW(segment_arclength(c, with(m)), std::domain_error);
             const auto records = to_records(std::vector<cubic<double, 3>>{test::smooth_curve(), c});
             std::vector<scalar_result<double>> out(2);

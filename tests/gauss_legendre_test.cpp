@@ -7,6 +7,7 @@
 // needs fewer evaluations than adaptive Gauss-Kronrod on random curves (the point of planning).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -55,7 +56,7 @@ std::vector<named_curve> adversarial_curves() {
 
 arclength_options<double> with_tolerance(const tolerance<double>& t) {
     arclength_options<double> o;
-    o.method = arclength_method::gauss_legendre;
+    o.method = arclength_method::gauss_legendre_bounded;
     o.tol = t;
     return o;
 }
@@ -104,7 +105,7 @@ TEST(gauss_legendre_test, estimate_bounds_the_true_error_in_float) {
         const double L = double(ref);
         for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
             arclength_options<float> o;
-            o.method = arclength_method::gauss_legendre;
+            o.method = arclength_method::gauss_legendre_bounded;
             o.tol = {float(tol), 0.0f};
             const auto r = segment_arclength(cf, o);
             const double err = std::fabs(double(reference_real(double(r.value)) - ref));
@@ -180,4 +181,67 @@ TEST(gauss_legendre_test, fewer_evaluations_than_adaptive_gauss_on_random_curves
         std::printf("%s: %.1f evaluations per curve against adaptive Gauss's %.1f\n", planar ? "2D" : "3D", gl / 64, gk / 64);
         EXPECT_LT(gl, gk / 2) << (planar ? "2D" : "3D");
     }
+}
+
+// The fixed rules: positive weights summing to 2, exact for x^k, k <= 2n - 1, to a few ulps of the
+// sum of |w x^k| (the moments 2 / (k + 1) for even k, 0 for odd k).
+TEST(gauss_legendre_test, fixed_rules_integrate_their_degree) {
+    for (int n = 1; n <= gauss_legendre_max_fixed_order; ++n) {
+        const auto& rule = gauss_legendre_rule_of<double>(n);
+        ASSERT_EQ(rule.n, n);
+        for (int k = 0; k <= 2 * n - 1; ++k) {
+            long double sum = 0, size = 0;
+            for (int i = 0; i < n; ++i) {
+                EXPECT_GT(rule.w[i], 0) << n;
+                const long double t = (long double)rule.w[i] * std::pow((long double)rule.x[i], k);
+                sum += t, size += std::fabs(t);
+            }
+            const long double exact = k % 2 == 0 ? 2.0L / (k + 1) : 0.0L;
+            EXPECT_LE(double(std::fabs(sum - exact)), 8 * n * 2.2e-16 * double(size)) << "n " << n << " k " << k;
+        }
+    }
+    EXPECT_THROW(gauss_legendre_rule_of<double>(0), std::invalid_argument);
+    EXPECT_THROW(gauss_legendre_rule_of<double>(65), std::invalid_argument);
+}
+
+// The fixed n-point rule on the whole segment (no error control): its estimate, the proven bound
+// for degree 2n - 1 plus rounding, bounds the true error on every adversarial curve for every n;
+// on smooth random curves the error falls geometrically with n (the rate of an analytic speed),
+// with the median error at n = 24 below that at n = 8, below that at n = 4.
+TEST(gauss_legendre_test, fixed_rule_estimate_bounds_its_error) {
+    int below = 0;
+    for (const auto& nc : adversarial_curves()) {
+        const reference_real ref = checked_reference_arclength(nc.c);
+        for (int n : {1, 2, 4, 8, 16, 24, 32, 64}) {
+            arclength_options<double> o;
+            o.method = arclength_method::gauss_legendre;
+            o.n = n;
+            const auto r = segment_arclength(nc.c, o);
+            EXPECT_EQ(r.status, quadrature_status::not_adaptive);
+            EXPECT_EQ(r.evaluations, std::size_t(n));
+            const double err = std::fabs(double(reference_real(r.value) - ref));
+            if (!(r.error_estimate >= err) && below++ < 10)
+                ADD_FAILURE() << nc.name << " n " << n << ": error " << err << " above the estimate " << r.error_estimate;
+        }
+    }
+    EXPECT_EQ(below, 0);
+    std::vector<double> e4s, e8s, e24s;
+    for (const auto& c : random_beziers(9, 32)) {
+        const double L = double(checked_reference_arclength(c));
+        auto err = [&](int n) {
+            arclength_options<double> o;
+            o.method = arclength_method::gauss_legendre;
+            o.n = n;
+            return std::fabs(double(reference_real(segment_arclength(c, o).value) - checked_reference_arclength(c))) / L;
+        };
+        const double e4 = err(4), e8 = err(8);
+        if (e4 > 1e-13) {
+            EXPECT_LT(e8, e4) << "doubling n reduces the error";
+        }
+        e4s.push_back(e4), e8s.push_back(e8), e24s.push_back(err(24));
+    }
+    for (auto* v : {&e4s, &e8s, &e24s}) std::sort(v->begin(), v->end());
+    std::printf("fixed rule on random curves, median relative error: n = 4 %.3g, n = 8 %.3g, n = 24 %.3g\n", e4s[16], e8s[16], e24s[16]);
+    EXPECT_LT(e24s[16], e8s[16]);
+    EXPECT_LT(e8s[16], e4s[16]);
 }

@@ -224,8 +224,9 @@ TEST(gpu_test, arclength_equals_cpu_bitwise_double) {
     compare_arclength<double>(*ctx, arclength_method::chord_richardson, 30, 0, 61);
     for (int rule : {15, 31, 61}) compare_arclength<double>(*ctx, arclength_method::gauss, 0, 1e-12, rule);
     compare_arclength<double>(*ctx, arclength_method::gauss, 0, 1e-6, 61, 7);  // chunked
-    for (double tol : {1e-6, 1e-12, 1e-14}) compare_arclength<double>(*ctx, arclength_method::gauss_legendre, 0, tol, 61);
-    compare_arclength<double>(*ctx, arclength_method::gauss_legendre, 0, 1e-12, 61, 5);  // chunked panels
+    for (double tol : {1e-6, 1e-12, 1e-14}) compare_arclength<double>(*ctx, arclength_method::gauss_legendre_bounded, 0, tol, 61);
+    compare_arclength<double>(*ctx, arclength_method::gauss_legendre_bounded, 0, 1e-12, 61, 5);  // chunked panels
+    for (int n : {1, 5, 24, 64}) compare_arclength<double>(*ctx, arclength_method::gauss_legendre, n, 0, 61);
     EXPECT_EQ(ctx->validation_messages(), 0u);
 }
 
@@ -235,7 +236,8 @@ TEST(gpu_test, arclength_equals_cpu_bitwise_float) {
     compare_arclength<float>(*ctx, arclength_method::chord_richardson, 32, 0, 61);
     compare_arclength<float>(*ctx, arclength_method::gauss, 0, 1e-5f, 15);
     compare_arclength<float>(*ctx, arclength_method::gauss, 0, 1e-6f, 61);
-    compare_arclength<float>(*ctx, arclength_method::gauss_legendre, 0, 1e-5f, 61);
+    compare_arclength<float>(*ctx, arclength_method::gauss_legendre_bounded, 0, 1e-5f, 61);
+    compare_arclength<float>(*ctx, arclength_method::gauss_legendre, 24, 0, 61);
     EXPECT_EQ(ctx->validation_messages(), 0u);
 }
 

@@ -64,7 +64,7 @@ def main(path):
     scaling = [
         ("gauss 1e-12 (30, 61), random", "arclength/method:gauss/tol:1e-12/set:random"),
         ("gauss 1e-12 (30, 61), hard", "arclength/method:gauss/tol:1e-12/set:hard"),
-        ("gauss-legendre 1e-12, random", "arclength/method:gauss-legendre/tol:1e-12/set:random"),
+        ("gauss-legendre-bounded 1e-12, random", "arclength/method:gauss-legendre-bounded/tol:1e-12/set:random"),
         ("simpson n=64, random", "arclength/method:simpson/n:64/set:random"),
         ("simpson n=16, random", "arclength/method:simpson/n:16/set:random"),
         ("cumulative table, gauss 1e-12, 16 steps, random", "cumulative/method:gauss/steps:16/tol:1e-12/set:random"),
@@ -115,12 +115,12 @@ def main(path):
             if s == "random2d" and pair == "(30, 61)":
                 a = f"arclength/method:gauss/rule:61/tol:1e-12/set:{s}/threads:1{rt}"
             row(f"gauss 1e-12 {pair} vs the fastest Boost that meets 1e-12, `{best[0]}`, {s}, 1 thread", a, best[1])
-        gl = f"arclength/method:gauss-legendre/tol:1e-12/set:{s}/threads:1{rt}"
-        row(f"gauss-legendre 1e-12 vs the fastest Boost that meets 1e-12, `{best[0]}`, {s}, 1 thread", gl, best[1])
+        gl = f"arclength/method:gauss-legendre-bounded/tol:1e-12/set:{s}/threads:1{rt}"
+        row(f"gauss-legendre-bounded 1e-12 vs the fastest Boost that meets 1e-12, `{best[0]}`, {s}, 1 thread", gl, best[1])
         gk = f"arclength/method:gauss/tol:1e-12/set:{s}/threads:1{rt}"
         if s == "random2d":
             gk = f"arclength/method:gauss/rule:61/tol:1e-12/set:{s}/threads:1{rt}"
-        row(f"gauss-legendre 1e-12 vs adaptive Gauss (30, 61), {s}, 1 thread", gl, gk)
+        row(f"gauss-legendre-bounded 1e-12 vs adaptive Gauss (30, 61), {s}, 1 thread", gl, gk)
     for s in ("random", "hard"):
         row(f"newton vs bisection, 1e-12, queries alone, {s}, 1 thread", f"invert/method:newton/tol:1e-12/set:{s}/threads:1{rt}",
             f"invert/method:bisection/tol:1e-12/set:{s}/threads:1{rt}")
@@ -151,9 +151,9 @@ def main(path):
     for label, g, c in (("simpson n=64, random", "gpu/arclength/method:simpson/n:64/set:random", "arclength/method:simpson/n:64/set:random"),
                         ("simpson n=64, hard", "gpu/arclength/method:simpson/n:64/set:hard", "arclength/method:simpson/n:64/set:hard"),
                         ("gauss 1e-12, random", "gpu/arclength/method:gauss/tol:1e-12/set:random", "arclength/method:gauss/tol:1e-12/set:random"),
-                        ("gauss-legendre 1e-12, random (kernel: the panels alone; the CPU's plan is in end to end)",
-                         "gpu/arclength/method:gauss-legendre/tol:1e-12/set:random",
-                         "arclength/method:gauss-legendre/tol:1e-12/set:random"),
+                        ("gauss-legendre-bounded 1e-12, random (kernel: the panels alone; the CPU's plan is in end to end)",
+                         "gpu/arclength/method:gauss-legendre-bounded/tol:1e-12/set:random",
+                         "arclength/method:gauss-legendre-bounded/tol:1e-12/set:random"),
                         ("newton 1e-12, random", "gpu/invert/method:newton/tol:1e-12/set:random", "invert/method:newton/tol:1e-12/set:random")):
         row(f"GPU {label}, vs the CPU engine on 2 threads", f"{g}/time:kernel/manual_time", f"{c}/threads:2{rt}")
         row(f"GPU {label}, end to end, vs the CPU engine on 2 threads", f"{g}/time:end_to_end/manual_time", f"{c}/threads:2{rt}")

@@ -43,6 +43,9 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
     if (fixed_rule && (opt.method == arclength_method::simpson || opt.method == arclength_method::simpson_quartic ||
                        opt.method == arclength_method::chord_richardson) && o.n % 2 != 0)
         throw input_error("option --n: " + o.method + " needs an even number of intervals, got " + std::to_string(o.n));
+    if (!reference && opt.method == arclength_method::gauss_legendre && o.n > gauss_legendre_max_fixed_order)
+        throw input_error("option --n: gauss-legendre takes at most " + std::to_string(gauss_legendre_max_fixed_order) + " points, got " +
+                          std::to_string(o.n));
     if (!(o.tol >= 0) || !std::isfinite(o.tol)) throw input_error("option --tol: must be a finite number >= 0");
     if (!(o.abs_tol >= 0) || !std::isfinite(o.abs_tol)) throw input_error("option --abs-tol: must be a finite number >= 0");
     opt.n = o.n;
@@ -90,7 +93,7 @@ void add_length_command(CLI::App& app) {
     auto o = std::make_shared<length_options>();
     auto* sub = app.add_subcommand("length", "Arclength of each curve by one method");
     add_curve_options(sub, o->curves, o->curve);
-    sub->add_option("--method", o->method, "simpson, simpson-quartic, gauss, gauss-legendre, chord, chord-richardson or reference")
+    sub->add_option("--method", o->method, "simpson, simpson-quartic, gauss, gauss-legendre-bounded, gauss-legendre (fixed, --n points), chord, chord-richardson or reference")
         ->capture_default_str();
     sub->add_option("--n", o->n, "Intervals (Simpson, even) or chords (chord sums) per segment")
         ->check(CLI::PositiveNumber)

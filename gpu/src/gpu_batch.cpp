@@ -165,7 +165,7 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
     require_precision<Real>();
     using m = arclength_method;
     check_options(opt);
-    if (opt.method == m::gauss_legendre) return gauss_legendre_lengths<Real>(curves, opt, out);
+    if (opt.method == m::gauss_legendre_bounded || opt.method == m::gauss_legendre) return gauss_legendre_lengths<Real>(curves, opt, out);
     const int points = opt.method == m::gauss ? opt.rule_points : 15;
     const std::vector<Real> rule = rule_table<Real>(points);
     const std::size_t n = curves.size();
@@ -199,11 +199,14 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
 // 2^-e, p0 dropped) and planned on the CPU, every panel of every curve evaluated on the device
 // (gauss_legendre.comp), each curve finished on the CPU from its panels' sums in order
 // (finish_gauss_legendre); a curve whose first plan assumed too much length is planned again and
-// its panels evaluated in a second round, as on the CPU.
+// its panels evaluated in a second round, as on the CPU.  The fixed rule (method gauss-legendre)
+// is the same with one panel, [0, 1], of opt.n points, finished as fixed_gauss_legendre.
 template <class Real>
 gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
                                              std::span<scalar_result<Real>> out) {
     const std::size_t n = curves.size();
+    const bool fixed = opt.method == arclength_method::gauss_legendre;
+    const gauss_legendre_rule<Real>* fixed_rule = fixed ? &gauss_legendre_rule_of<Real>(opt.n) : nullptr;
     return timed_operation(n, [&](gpu_timing& timing) {
         struct curve_state {
             int e = 0;
@@ -219,7 +222,7 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
         std::vector<curve_record<Real>> scaled(n);
         for (std::size_t i = 0; i < n; ++i) {
             auto& c = st[i];
-            c.r.status = quadrature_status::converged;
+            c.r.status = fixed ? quadrature_status::not_adaptive : quadrature_status::converged;
             cubic<Real, 3> q = curves[i].to_cubic();
             try {
                 c.e = scale_exponent(q);
@@ -234,12 +237,20 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
             scaled[i] = curve_record<Real>::from(q);
             c.f.emplace(q);
             c.tol = {opt.tol.relative, times_two_to(opt.tol.absolute, -c.e)};
-            c.allowed = gauss_legendre_allowance(*c.f, Real(0), Real(1), c.tol);
-            c.r.evaluations = 1;
+            if (!fixed) {
+                c.allowed = gauss_legendre_allowance(*c.f, Real(0), Real(1), c.tol);
+                c.r.evaluations = 1;
+            }
             c.active = true;
         }
         std::vector<std::int32_t> offsets;
-        const std::vector<Real> rule = gauss_legendre_table<Real>(offsets);
+        std::vector<Real> rule = gauss_legendre_table<Real>(offsets);
+        const auto fixed_offset = std::int32_t(rule.size());
+        if (fixed) {
+            rule.insert(rule.end(), fixed_rule->x, fixed_rule->x + fixed_rule->n);
+            rule.insert(rule.end(), fixed_rule->w, fixed_rule->w + fixed_rule->n);
+        }
+        static const Real fixed_cap = rho_cap<Real>(2 * gauss_legendre_max_fixed_order - 1);
         require_one_binding(n * sizeof(curve_record<Real>), context_.info(), "the curve table");
         buffer &curve_buf = impl_->slot(ARCBENCH_BINDING_CURVES, n * sizeof(curve_record<Real>)),
                &rule_buf = impl_->slot(ARCBENCH_BINDING_RULE, rule.size() * sizeof(Real));
@@ -252,12 +263,18 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
             for (std::size_t i = 0; i < n; ++i) {
                 auto& c = st[i];
                 if (!c.active) continue;
-                c.outcome = plan_gauss_legendre(*c.f, Real(0), Real(1), c.allowed, c.panels);
+                if (fixed) {
+                    const auto t = speed_bound_terms_of<Real, 3>(c.f->d1, c.f->d2, c.f->d3, c.f->zeros, Real(0), Real(1), fixed_cap);
+                    c.panels = {{Real(0), Real(1), -1, t.bound(2 * opt.n - 1)}};
+                } else {
+                    c.outcome = plan_gauss_legendre(*c.f, Real(0), Real(1), c.allowed, c.panels);
+                }
                 for (const auto& p : c.panels) {
+                    const int order = fixed ? opt.n : gauss_legendre_orders[std::size_t(p.rule)];
                     records.push_back({{p.a, p.b, Real(0), Real(0)},
-                                       {std::int32_t(i), offsets[std::size_t(p.rule)], gauss_legendre_orders[std::size_t(p.rule)], 0}});
+                                       {std::int32_t(i), fixed ? fixed_offset : offsets[std::size_t(p.rule)], order, 0}});
                     owner.push_back(i);
-                    c.r.evaluations += std::size_t(gauss_legendre_orders[std::size_t(p.rule)]);
+                    c.r.evaluations += std::size_t(order);
                 }
             }
             if (records.empty()) break;
@@ -279,7 +296,14 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
                 if (!c.active) continue;
                 std::vector<gauss_legendre_sum<Real>> panel_sums;
                 for (std::size_t j = 0; j < c.panels.size(); ++j, ++k) panel_sums.push_back({sums[k].x, sums[k].y});
-                if (finish_gauss_legendre(*c.f, c.panels, panel_sums, c.outcome, c.tol, pass, c.allowed, c.r)) c.active = false;
+                if (fixed) {
+                    // As fixed_gauss_legendre: the panel's value, its bound plus its rounding bound.
+                    c.r.value = panel_sums[0].value;
+                    c.r.error_estimate = c.panels[0].bound + c.f->rounding_bound(Real(0), Real(1), panel_sums[0].resabs);
+                    c.active = false;
+                } else if (finish_gauss_legendre(*c.f, c.panels, panel_sums, c.outcome, c.tol, pass, c.allowed, c.r)) {
+                    c.active = false;
+                }
             }
         }
         for (std::size_t i = 0; i < n; ++i) {

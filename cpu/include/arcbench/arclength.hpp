@@ -46,12 +46,13 @@ enum class arclength_method {
     gauss = ARCBENCH_METHOD_GAUSS,
     chord = ARCBENCH_METHOD_CHORD,
     chord_richardson = ARCBENCH_METHOD_CHORD_RICHARDSON,
-    gauss_legendre = ARCBENCH_METHOD_GAUSS_LEGENDRE,  // bounded_gauss_legendre (gauss_legendre.hpp)
+    gauss_legendre_bounded = ARCBENCH_METHOD_GAUSS_LEGENDRE_BOUNDED,  // bounded_gauss_legendre (gauss_legendre.hpp)
+    gauss_legendre = ARCBENCH_METHOD_GAUSS_LEGENDRE,                  // fixed_gauss_legendre, n points
 };
 
 // Whether the method takes a tolerance (and its results say converged or why not), or is a
 // fixed rule (not_adaptive).
-inline bool is_adaptive(arclength_method m) { return m == arclength_method::gauss || m == arclength_method::gauss_legendre; }
+inline bool is_adaptive(arclength_method m) { return m == arclength_method::gauss || m == arclength_method::gauss_legendre_bounded; }
 
 inline std::string_view to_string(arclength_method m) {
     switch (m) {
@@ -59,6 +60,7 @@ inline std::string_view to_string(arclength_method m) {
         case arclength_method::simpson_quartic: return "simpson-quartic";
         case arclength_method::gauss: return "gauss";
         case arclength_method::chord: return "chord";
+        case arclength_method::gauss_legendre_bounded: return "gauss-legendre-bounded";
         case arclength_method::gauss_legendre: return "gauss-legendre";
         default: return "chord-richardson";
     }
@@ -67,10 +69,12 @@ inline std::string_view to_string(arclength_method m) {
 // Throws std::invalid_argument naming the unknown method.
 inline arclength_method parse_arclength_method(std::string_view s) {
     for (auto m : {arclength_method::simpson, arclength_method::simpson_quartic, arclength_method::gauss,
-                   arclength_method::gauss_legendre, arclength_method::chord, arclength_method::chord_richardson})
+                   arclength_method::gauss_legendre_bounded, arclength_method::gauss_legendre, arclength_method::chord,
+                   arclength_method::chord_richardson})
         if (s == to_string(m)) return m;
     throw std::invalid_argument("unknown arclength method '" + std::string(s) +
-                                "' (expected simpson, simpson-quartic, gauss, gauss-legendre, chord or chord-richardson)");
+                                "' (expected simpson, simpson-quartic, gauss, gauss-legendre-bounded, gauss-legendre, chord or "
+                                "chord-richardson)");
 }
 
 // Defaults: n = 64 intervals, the middle of the sweeps, not an accuracy promise (Simpson at
@@ -104,6 +108,7 @@ void check_options(const arclength_options<Real>& opt) {
     if (opt.method == m::simpson || opt.method == m::simpson_quartic) check_simpson_intervals(opt.n);
     if (opt.method == m::chord || opt.method == m::chord_richardson) check_chord_count(opt.n, opt.method == m::chord_richardson);
     if (opt.method == m::gauss) with_gauss_kronrod_pair(opt.rule_points, [](auto) {});
+    if (opt.method == m::gauss_legendre) gauss_legendre_rule_of<Real>(opt.n);
 }
 
 // The power of two 2^e with the largest coefficient of c in [2^(e-1), 2^e); 0 for a point.
@@ -166,11 +171,14 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
             });
             break;
         }
-        case arclength_method::gauss_legendre: {
+        case arclength_method::gauss_legendre_bounded: {
             tolerance<Real> t{opt.tol.relative, times_two_to(opt.tol.absolute, -e)};
             r = bounded_gauss_legendre(speed_function<Real, Dim>(s), a, b, t);
             break;
         }
+        case arclength_method::gauss_legendre:
+            r = fixed_gauss_legendre(speed_function<Real, Dim>(s), a, b, opt.n);
+            break;
         case arclength_method::chord:
         case arclength_method::chord_richardson:
             r = chord_sum(s, a, b, opt.n, opt.method == arclength_method::chord_richardson);

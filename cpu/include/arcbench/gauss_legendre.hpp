@@ -37,9 +37,12 @@
 #include <cstddef>
 #include <utility>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/special_functions/legendre.hpp>
 
 #include "arcbench/cubic.hpp"
 #include "arcbench/quadrature_result.hpp"
@@ -50,6 +53,8 @@ namespace arcbench {
 // The orders tried, from the cheapest; degree 2n - 1.
 inline constexpr std::array<int, 14> gauss_legendre_orders = {2, 3, 4, 5, 6, 7, 8, 10, 12, 14, 16, 20, 24, 30};
 inline constexpr int gauss_legendre_max_order = 30;
+// The fixed rule (method gauss-legendre, --n) takes any order up to this.
+inline constexpr int gauss_legendre_max_fixed_order = 64;
 // At most this many panels per segment (a mesh graded toward two cusps to double precision takes
 // about 2 x 40).
 inline constexpr int gauss_legendre_max_panels = 256;
@@ -61,7 +66,7 @@ inline constexpr int gauss_legendre_max_depth = 64;
 template <class Real>
 struct gauss_legendre_rule {
     int n = 0;
-    Real x[gauss_legendre_max_order], w[gauss_legendre_max_order];
+    Real x[gauss_legendre_max_fixed_order], w[gauss_legendre_max_fixed_order];
 };
 
 namespace detail {
@@ -89,6 +94,35 @@ std::array<gauss_legendre_rule<Real>, sizeof...(I)> make_gauss_legendre_ladder(s
 }
 
 }  // namespace detail
+
+// The n-point rule for any 1 <= n <= gauss_legendre_max_fixed_order: the zeros of the Legendre
+// polynomial P_n and the weights 2 / ((1 - x^2) P_n'(x)^2) (Abramowitz and Stegun 25.4.29), in
+// long double by Boost.Math, rounded once; built once per order.  Throws std::invalid_argument
+// for other n.
+template <class Real>
+const gauss_legendre_rule<Real>& gauss_legendre_rule_of(int n) {
+    if (n < 1 || n > gauss_legendre_max_fixed_order)
+        throw std::invalid_argument("gauss-legendre needs 1 <= n <= " + std::to_string(gauss_legendre_max_fixed_order) + " points, got " +
+                                    std::to_string(n));
+    static const auto rules = [] {
+        std::array<gauss_legendre_rule<Real>, gauss_legendre_max_fixed_order + 1> r{};
+        for (int m = 1; m <= gauss_legendre_max_fixed_order; ++m) {
+            const std::vector<long double> zeros = boost::math::legendre_p_zeros<long double>(m);  // >= 0, ascending
+            auto& rule = r[std::size_t(m)];
+            rule.n = m;
+            int k = 0;
+            auto weight = [m](long double x) {
+                const long double d = boost::math::legendre_p_prime(m, x);
+                return 2 / ((1 - x * x) * d * d);
+            };
+            for (int i = int(zeros.size()) - 1; i >= 0; --i)
+                if (zeros[std::size_t(i)] != 0) rule.x[k] = Real(-zeros[std::size_t(i)]), rule.w[k] = Real(weight(zeros[std::size_t(i)])), ++k;
+            for (long double z : zeros) rule.x[k] = Real(z), rule.w[k] = Real(weight(z)), ++k;
+        }
+        return r;
+    }();
+    return rules[std::size_t(n)];
+}
 
 // The rules of gauss_legendre_orders, built once.
 template <class Real>
@@ -254,11 +288,12 @@ struct gauss_legendre_sum {
 };
 
 template <class Real, int Dim>
-gauss_legendre_sum<Real> gauss_legendre_panel_sum(const speed_function<Real, Dim>& f, const gauss_legendre_panel<Real>& p) {
+gauss_legendre_sum<Real> gauss_legendre_panel_sum(const speed_function<Real, Dim>& f, const gauss_legendre_panel<Real>& p,
+                                                  const gauss_legendre_rule<Real>* fixed = nullptr) {
     using std::abs;
-    const auto& rule = gauss_legendre_ladder<Real>()[std::size_t(p.rule)];
+    const auto& rule = fixed ? *fixed : gauss_legendre_ladder<Real>()[std::size_t(p.rule)];
     const Real pc = (p.a + p.b) / Real(2), ph = (p.b - p.a) / Real(2);
-    Real x[gauss_legendre_max_order], fv[gauss_legendre_max_order];
+    Real x[gauss_legendre_max_fixed_order], fv[gauss_legendre_max_fixed_order];
     for (int i = 0; i < rule.n; ++i) x[i] = pc + ph * rule.x[i];
     f(x, fv, rule.n);
     compensated_sum<Real> s, s_abs;
@@ -298,6 +333,27 @@ bool finish_gauss_legendre(const speed_function<Real, Dim>& f, const std::vector
         return false;
     }
     return true;
+}
+
+// The fixed n-point Gauss-Legendre rule on the whole of [a, b], without error control: the
+// strategy of the bezier-js library (n = 24; Kamermans, "A Primer on Bezier Curves", section
+// "Arc length").  Its error estimate is nevertheless the proven bound of the panel for degree
+// 2n - 1 (speed_bound_terms) plus the rounding bound, so it bounds the true error; the status is
+// not_adaptive.
+template <class Real, int Dim>
+quadrature_result<Real> fixed_gauss_legendre(const speed_function<Real, Dim>& f, const Real& a, const Real& b, int n) {
+    const auto& rule = gauss_legendre_rule_of<Real>(n);
+    quadrature_result<Real> r;
+    r.status = quadrature_status::not_adaptive;
+    if (!(b > a)) return r;
+    static const Real cap = rho_cap<Real>(2 * gauss_legendre_max_fixed_order - 1);
+    const auto t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
+    const gauss_legendre_panel<Real> panel{a, b, -1, t.bound(2 * n - 1)};
+    const auto s = gauss_legendre_panel_sum(f, panel, &rule);
+    r.value = s.value;
+    r.error_estimate = panel.bound + f.rounding_bound(a, b, s.resabs);
+    r.evaluations = std::size_t(n);
+    return r;
 }
 
 // The length of the speed f over [a, b] to max(tol.absolute, tol.relative |I|) (file comment).

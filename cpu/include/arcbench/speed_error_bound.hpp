@@ -468,17 +468,18 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
 // The same bound as a function of the degree, for choosing a rule a priori (bounded
 // Gauss-Legendre): bound(n) = min(flat, min_k fixed_k + coef_k rho_k^-n), with the candidates
 // of speed_error_bound (coef_k = 8 M_k h / (rho_k - 1)) and flat the degree-free ones (2 h sup f,
-// the polynomial g: valid for every rule exact to degree 2 or more).  The ellipses are capped
+// and the quadratic g, valid for rules exact to degree 2 or more; below that, 2 h sup f alone).  The ellipses are capped
 // at cap = rho_cap(largest degree asked for).
 template <class Real>
 struct speed_bound_terms {
-    Real flat;
+    Real flat;       // for rules exact to degree 2 or more
+    Real sup_bound;  // 2 h sup f, for any positive-weight rule
     Real fixed[4], coef[4], rho[4];
     int count;         // (no initializers: a plan keeps a stack of these uninitialized)
     Real irreducible;  // 4 h ||f - f0||
 
     Real bound(int degree) const {
-        Real b = flat;
+        Real b = degree >= 2 ? flat : sup_bound;
         for (int k = 0; k < count; ++k) {
             const Real candidate = fixed[k] + coef[k] / power_of(rho[k], degree);
             b = candidate < b ? candidate : b;
@@ -496,6 +497,7 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
     speed_bound_terms<Real> t;
     t.count = 0;
     t.flat = g.flat;
+    t.sup_bound = g.flat;
     for (int keep = 0; keep < (1 << z.count); ++keep) {
         Real fixed(0), A(0), M(0);
         if (!detail::kept_factors(g, z, keep, cap_axis, fixed, A, M)) continue;
