@@ -125,7 +125,7 @@ void gnuplot(const fs::path& script) {
 void plot(const fs::path& dir, const std::string& name, const std::string& setup, const std::string& body) {
     const fs::path script = dir / "data" / (name + ".gp");
     std::ofstream gp(script);
-    for (const char* term : {"svg size 800,560 font 'sans,12'", "pngcairo size 800,560 font 'sans,10'"}) {
+    for (const char* term : {"svg size 960,760 font 'sans,12'", "pngcairo size 960,760 font 'sans,10'"}) {
         const bool svg = std::string(term).rfind("svg", 0) == 0;
         gp << "set terminal " << term << "\nset output '" << (dir / (name + (svg ? ".svg" : ".png"))).string() << "'\n"
            << setup << "\n" << body << "\n";
