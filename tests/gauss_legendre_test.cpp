@@ -16,43 +16,11 @@
 #include "arcbench/arclength.hpp"
 #include "arcbench/curve_sets.hpp"
 #include "arcbench/reference.hpp"
+#include "test_support.hpp"
 
 using namespace arcbench;
 
 namespace {
-
-struct named_curve {
-    std::string name;
-    cubic<double, 3> c;
-};
-
-// x = (t - t0)^2 + eps t, y = (t - t0)^3: a cusp at t0 for eps = 0, a near-cusp otherwise.
-cubic<double, 3> near_cusp(double t0, double eps) {
-    cubic<double, 3> c;
-    c.p[0] = {t0 * t0, -t0 * t0 * t0, 0};
-    c.p[1] = {-2 * t0 + eps, 3 * t0 * t0, 0};
-    c.p[2] = {1, -3 * t0, 0};
-    c.p[3] = {0, 1, 0};
-    return c;
-}
-
-std::vector<named_curve> adversarial_curves() {
-    std::vector<named_curve> out;
-    for (const auto& h : hard_curves()) out.push_back({h.name, h.curve.segments[0]});
-    for (double gap : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8})
-        out.push_back({"hairpin_" + std::to_string(gap), bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0})});
-    out.push_back({"hairpin_3d_1e-4", bezier({0, 0, 0}, {1, 0, 0.3}, {1, 1e-4, 0.3}, {0, 1e-4, 0})});
-    for (double t0 : {0.3, 1.0 / 3.0, 0.7123}) out.push_back({"cusp_at_" + std::to_string(t0), near_cusp(t0, 0)});
-    for (double eps : {1e-3, 1e-6, 1e-9}) out.push_back({"near_cusp_" + std::to_string(eps), near_cusp(0.41, eps)});
-    const auto r3 = random_beziers(202, 24);
-    for (std::size_t i = 0; i < r3.size(); ++i) {
-        out.push_back({"random3_" + std::to_string(i), r3[i]});
-        cubic<double, 3> flat = r3[i];
-        for (auto& p : flat.p) p[2] = 0;
-        out.push_back({"random2_" + std::to_string(i), flat});
-    }
-    return out;
-}
 
 arclength_options<double> with_tolerance(const tolerance<double>& t) {
     arclength_options<double> o;
@@ -66,7 +34,7 @@ arclength_options<double> with_tolerance(const tolerance<double>& t) {
 TEST(gauss_legendre_test, estimate_bounds_the_true_error_on_every_curve) {
     int cases = 0, below = 0, unmet = 0, loose_not_converged = 0;
     std::vector<double> ratio;  // estimate / true error, random curves at 1e-12, for the record
-    for (const auto& nc : adversarial_curves()) {
+    for (const auto& nc : test::adversarial_curves(202)) {
         const reference_real ref = checked_reference_arclength(nc.c);
         const double L = double(ref);
         for (int e = 3; e <= 14; ++e)
@@ -98,35 +66,19 @@ TEST(gauss_legendre_test, estimate_bounds_the_true_error_on_every_curve) {
 }
 
 TEST(gauss_legendre_test, estimate_bounds_the_true_error_in_float) {
-    int below = 0, unmet = 0, cases = 0, converged = 0;
-    for (const auto& nc : adversarial_curves()) {
-        const cubic<float, 3> cf = nc.c.cast<float>();
-        const reference_real ref = checked_reference_arclength(cf.cast<double>());
-        const double L = double(ref);
-        for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
-            arclength_options<float> o;
-            o.method = arclength_method::gauss_legendre_bounded;
-            o.tol = {float(tol), 0.0f};
-            const auto r = segment_arclength(cf, o);
-            const double err = std::fabs(double(reference_real(double(r.value)) - ref));
-            ++cases;
-            converged += r.status == quadrature_status::converged;
-            if (!(double(r.error_estimate) >= err) && below++ < 10)
-                ADD_FAILURE() << nc.name << " float tol " << tol << ": error " << err << " above " << r.error_estimate;
-            if (r.status == quadrature_status::converged && !(err <= tol * L) && unmet++ < 10)
-                ADD_FAILURE() << nc.name << " float tol " << tol << ": converged with error " << err;
-        }
-    }
-    std::printf("float: %d cases, %d converged\n", cases, converged);
-    EXPECT_EQ(below, 0);
-    EXPECT_EQ(unmet, 0);
-    EXPECT_GT(converged, cases / 2);
+    const double converged = test::check_float_bounds(202, [](float tol) {
+        arclength_options<float> o;
+        o.method = arclength_method::gauss_legendre_bounded;
+        o.tol = {tol, 0.0f};
+        return o;
+    });
+    EXPECT_GT(converged, 0.5);
 }
 
 // The plan: panels tile [a, b] in increasing order, each with an order of the ladder, and the
 // method's value is the same bits for any sub-interval call as segment_arclength's.
 TEST(gauss_legendre_test, the_plan_tiles_the_interval) {
-    for (const auto& nc : adversarial_curves()) {
+    for (const auto& nc : test::adversarial_curves(202)) {
         const speed_function<double, 3> f(nc.c);
         std::vector<gauss_legendre_panel<double>> panels;
         for (auto [a, b] : {std::pair{0.0, 1.0}, std::pair{0.25, 0.8}}) {
@@ -210,7 +162,7 @@ TEST(gauss_legendre_test, fixed_rules_integrate_their_degree) {
 // with the median error at n = 24 below that at n = 8, below that at n = 4.
 TEST(gauss_legendre_test, fixed_rule_estimate_bounds_its_error) {
     int below = 0;
-    for (const auto& nc : adversarial_curves()) {
+    for (const auto& nc : test::adversarial_curves(202)) {
         const reference_real ref = checked_reference_arclength(nc.c);
         for (int n : {1, 2, 4, 8, 16, 24, 32, 64}) {
             arclength_options<double> o;

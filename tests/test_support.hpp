@@ -2,13 +2,17 @@
 // that the arclength, inversion and batch tests share.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "arcbench/arclength.hpp"
 #include "arcbench/bases.hpp"
 #include "arcbench/curve_sets.hpp"
 #include "arcbench/reference.hpp"
@@ -43,5 +47,75 @@ inline reference_real reference_distance(const spline<double, 3>& s, double U) {
 
 // Smooth curves with closed-form-free lengths, for convergence orders.
 inline cubic<double, 3> smooth_curve() { return bezier({0, 0, 0}, {1, 2, 0.5}, {3, 2, -0.5}, {4, 0, 1}); }
+
+// A curve with a name, for the adversarial set below.
+struct named_cubic {
+    std::string name;
+    cubic<double, 3> c;
+};
+
+// x = (t - t0)^2 + eps t, y = (t - t0)^3: minimum speed about eps near t0 (a cusp for eps = 0,
+// up to the rounding of the coefficients).
+inline cubic<double, 3> near_cusp(double t0, double eps) {
+    cubic<double, 3> c;
+    c.p[0] = {t0 * t0, -t0 * t0 * t0, 0};
+    c.p[1] = {-2 * t0 + eps, 3 * t0 * t0, 0};
+    c.p[2] = {1, -3 * t0, 0};
+    c.p[3] = {0, 1, 0};
+    return c;
+}
+
+// The curves chosen to defeat error estimates, for the error-bound suites: the hard set,
+// hairpins with legs 1e-2 to 1e-8 apart and one out of the plane, exact cusps at non-dyadic
+// parameters, near-cusps, and 24 random cubics (seed `seed`) in 3D and flattened to 2D.
+inline std::vector<named_cubic> adversarial_curves(std::uint64_t seed) {
+    std::vector<named_cubic> out;
+    for (const auto& h : hard_curves()) out.push_back({h.name, h.curve.segments[0]});
+    for (double gap : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8})
+        out.push_back({"hairpin_" + std::to_string(gap), bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0})});
+    // A hairpin out of the plane: the quartic's zeros from Ferrari, not the closed form.
+    out.push_back({"hairpin_3d_1e-4", bezier({0, 0, 0}, {1, 0, 0.3}, {1, 1e-4, 0.3}, {0, 1e-4, 0})});
+    for (double t0 : {0.3, 1.0 / 3.0, 0.7123}) out.push_back({"cusp_at_" + std::to_string(t0), near_cusp(t0, 0)});
+    for (double eps : {1e-3, 1e-6, 1e-9}) out.push_back({"near_cusp_" + std::to_string(eps), near_cusp(0.41, eps)});
+    const auto r3 = random_beziers(seed, 24);
+    for (std::size_t i = 0; i < r3.size(); ++i) {
+        out.push_back({"random3_" + std::to_string(i), r3[i]});
+        cubic<double, 3> flat = r3[i];
+        for (auto& p : flat.p) p[2] = 0;
+        out.push_back({"random2_" + std::to_string(i), flat});
+    }
+    return out;
+}
+
+// The claim of the error-bound suites for one method in float, on the adversarial set: for each
+// curve and relative tolerance 1e-2 to 1e-6, with the options options(tol) gives, the returned
+// estimate is at least the true error against the reference and `converged` means the tolerance
+// is met.  Fails the test with the first offending cases; returns the share of results that
+// converged (so that a method that gave up everywhere does not pass the caller's check).
+template <class Options>
+double check_float_bounds(std::uint64_t seed, Options&& options) {
+    int below = 0, unmet = 0, cases = 0, converged = 0;
+    for (const auto& nc : adversarial_curves(seed)) {
+        const cubic<float, 3> cf = nc.c.cast<float>();
+        const reference_real ref = checked_reference_arclength(cf.cast<double>());
+        const double L = double(ref);
+        for (double tol : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
+            const arclength_options<float> o = options(float(tol));
+            const auto r = segment_arclength(cf, o);
+            const double err = std::fabs(double(reference_real(double(r.value)) - ref));
+            ++cases;
+            converged += r.status == quadrature_status::converged;
+            if (!(double(r.error_estimate) >= err) && below++ < 10)
+                ADD_FAILURE() << nc.name << " float " << to_string(o.method) << " tol " << tol << ": error " << err << " above "
+                              << r.error_estimate;
+            if (r.status == quadrature_status::converged && !(err <= tol * L) && unmet++ < 10)
+                ADD_FAILURE() << nc.name << " float " << to_string(o.method) << " tol " << tol << ": converged with error " << err;
+        }
+    }
+    std::printf("float: %d cases, %d converged\n", cases, converged);
+    EXPECT_EQ(below, 0);
+    EXPECT_EQ(unmet, 0);
+    return double(converged) / double(cases);
+}
 
 }  // namespace arcbench::test
