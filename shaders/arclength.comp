@@ -18,7 +18,7 @@ layout(constant_id = ARCBENCH_SPEC_VARIANT) const int METHOD = METHOD_GAUSS;
 
 layout(std430, binding = ARCBENCH_BINDING_CURVES) readonly buffer Curves { curve_record curves[]; };
 layout(std430, binding = ARCBENCH_BINDING_ZEROS) readonly buffer Zeros { speed_zeros zeros[]; };
-layout(std430, binding = ARCBENCH_BINDING_OUT) writeonly buffer Out { VEC4 results[]; };
+layout(std430, binding = ARCBENCH_BINDING_OUT) writeonly buffer Out { scalar_result results[]; };
 layout(push_constant) uniform Push { ARCBENCH_PUSH_CONSTANTS(uint, int, REAL) } pc;
 
 void main() {
@@ -31,9 +31,9 @@ void main() {
         quadrature_result r = segment_arclength(to_cubic(curves[i]), zeros[i], REAL(0), REAL(1), o, finite);
         if (!finite) {
             // A NaN or infinite coefficient: no length, flagged, never a silent NaN.
-            results[i] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT));
+            results[i] = scalar_result(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT));
             continue;
         }
-        results[i] = VEC4(r.value, r.error, REAL(r.evaluations), batch_status(r));
+        results[i] = scalar_result(r.value, r.error, REAL(r.evaluations), batch_status(r));
     }
 }

@@ -35,6 +35,9 @@ struct curve_record { VEC4 p[4]; };  // p[k] = (x, y, z, 0), the coefficient of 
 
 struct cubic { VEC3 p0, p1, p2, p3; };
 
+// batch.hpp's scalar_result, from batch_contract.h's field list.
+struct scalar_result { ARCBENCH_SCALAR_RESULT(REAL) };
+
 cubic to_cubic(curve_record r) { return cubic(r.p[0].xyz, r.p[1].xyz, r.p[2].xyz, r.p[3].xyz); }
 
 // (a . b) summed from x to z, as vec.hpp's dot (GLSL's dot() has no fixed order).

@@ -7,9 +7,7 @@
 // Bindings (batch_contract.h):
 //   CURVES   the rescaled segments (curve_record), each curve's consecutive
 //   RULE     the (7, 15) pair
-//   INFO     per curve: (T, piece tolerance, L, table bound), (scale, first node, M,
-//                        max iterations), (out-of-range is an error?, segments n, first
-//                        segment, 0), all rescaled
+//   INFO     per curve: inverse_info (batch_contract.h's field list), all rescaled
 //   NODES    the node tables, back to back: s at u = j / M of each segment,
 //                        cumulative over the curve's segments (n M + 1 nodes)
 //   INDICES  uint curve index per query;  PARAMS: s per query
@@ -35,7 +33,7 @@ layout(local_size_x = ARCBENCH_WORKGROUP_SIZE) in;
 layout(constant_id = ARCBENCH_SPEC_VARIANT) const int INVERSION = ARCBENCH_INVERSION_NEWTON;
 const int BISECTION = ARCBENCH_INVERSION_BISECTION, NEWTON = ARCBENCH_INVERSION_NEWTON, TABLE = ARCBENCH_INVERSION_TABLE;
 
-struct inverse_info { VEC4 t; ivec4 i; ivec4 j; };
+struct inverse_info { ARCBENCH_INVERSE_INFO(REAL, int) };
 layout(std430, binding = ARCBENCH_BINDING_CURVES) readonly buffer Curves { curve_record curves[]; };
 layout(std430, binding = ARCBENCH_BINDING_INFO) readonly buffer Info { inverse_info infos[]; };
 layout(std430, binding = ARCBENCH_BINDING_NODES) readonly buffer Nodes { REAL nodes[]; };
@@ -43,7 +41,7 @@ layout(std430, binding = ARCBENCH_BINDING_INDICES) readonly buffer Indices { uin
 layout(std430, binding = ARCBENCH_BINDING_PARAMS) readonly buffer Distances { REAL distances[]; };
 struct piece_info { curve_record s; VEC4 m; speed_zeros z; };
 layout(std430, binding = ARCBENCH_BINDING_PIECES) readonly buffer Pieces { piece_info pieces[]; };
-layout(std430, binding = ARCBENCH_BINDING_OUT) writeonly buffer Out { VEC4 results[]; };
+layout(std430, binding = ARCBENCH_BINDING_OUT) writeonly buffer Out { scalar_result results[]; };
 layout(push_constant) uniform Push { ARCBENCH_PUSH_CONSTANTS(uint, int, REAL) } pc;
 
 REAL node_u(int j, int M) { return j == M ? REAL(1) : REAL(j) / REAL(M); }
@@ -163,14 +161,14 @@ void main() {
     for (uint q = gl_GlobalInvocationID.x + pc.first; q < pc.first + pc.count; q += stride) {
         const uint ci = indices[q];
         const inverse_info info = infos[ci];
-        const int segments = info.j.y, first_segment = info.j.z;
-        const REAL T = info.t.x, piece_tol = info.t.y, L = info.t.z, bound = info.t.w;
-        const int scale = info.i.x, first_node = info.i.y, M = info.i.z, max_iterations = info.i.w;
+        const int segments = info.segments, first_segment = info.first_segment;
+        const REAL T = info.tolerance, piece_tol = info.piece_tolerance, L = info.total_length, bound = info.interpolation_bound;
+        const int scale = info.scale, first_node = info.first_node, M = info.table_size, max_iterations = info.max_iterations;
         REAL s = ldexp(distances[q], -scale);
-        if (isnan(s)) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT)); continue; }
+        if (isnan(s)) { results[q] = scalar_result(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT)); continue; }
         bool clamped = false;
         if (s < REAL(0) || s > L) {
-            if (info.j.x != 0) { results[q] = VEC4(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT)); continue; }
+            if (info.out_of_range_is_error != 0) { results[q] = scalar_result(QUIET_NAN, REAL(0), REAL(0), REAL(ARCBENCH_RECORD_INVALID_INPUT)); continue; }
             clamped = true;
             s = s < REAL(0) ? REAL(0) : L;
         }
@@ -198,7 +196,7 @@ void main() {
             if (r.U > REAL(segments)) r.U = REAL(segments);
         }
         if (!r.complete) r.residual = POSITIVE_INFINITY;
-        results[q] = VEC4(r.U, ldexp(r.residual, scale), REAL(r.evaluations),
+        results[q] = scalar_result(r.U, ldexp(r.residual, scale), REAL(r.evaluations),
                           (r.met && r.complete && !clamped) ? REAL(ARCBENCH_RECORD_MET) : REAL(ARCBENCH_RECORD_NOT_MET));
     }
 }

@@ -339,18 +339,18 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
         for (const auto* inv : inverses) {
             const auto st = inv->scaled();
             inverse_info<Real> info{};
-            info.t[0] = st.tolerance;
-            info.t[1] = st.piece_tolerance;
-            info.t[2] = st.length;
-            info.t[3] = st.interpolation_bound;
-            info.i[0] = st.scale;
-            info.i[1] = std::int32_t(nodes.size());
-            info.i[2] = st.table_size;
-            info.i[3] = st.max_iterations;
-            info.j[0] = st.out_of_range_is_error ? 1 : 0;
-            info.j[1] = std::int32_t(st.curve.size());
-            info.j[2] = std::int32_t(curves.size());
-            if (nodes.size() + st.nodes.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+        info.tolerance = st.tolerance;
+        info.piece_tolerance = st.piece_tolerance;
+        info.total_length = st.length;
+        info.interpolation_bound = st.interpolation_bound;
+        info.scale = st.scale;
+        info.first_node = std::int32_t(nodes.size());
+        info.table_size = st.table_size;
+        info.max_iterations = st.max_iterations;
+        info.out_of_range_is_error = st.out_of_range_is_error ? 1 : 0;
+        info.segments = std::int32_t(st.curve.size());
+        info.first_segment = std::int32_t(curves.size());
+        if (nodes.size() + st.nodes.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
                 throw gpu_error("the inversion tables are too large for one dispatch");
             for (const auto& seg : st.curve.segments) curves.push_back(curve_record<Real>::from(seg));
             for (const auto& p : st.pieces)

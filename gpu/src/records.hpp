@@ -22,12 +22,11 @@ struct push_constants {
 static_assert(sizeof(push_constants<double>) == 40 && offsetof(push_constants<double>, rel) == 16, "std430 Push (double)");
 static_assert(sizeof(push_constants<float>) == 28 && offsetof(push_constants<float>, rel) == 16, "std430 Push (float)");
 
-// One per curve of an inversion batch, the `inverse_info` of shaders/inverse.comp (std430).
+// One per curve of an inversion batch, the `inverse_info` of shaders/inverse.comp (std430), from
+// batch_contract.h's field list.
 template <class Real>
 struct alignas(4 * sizeof(Real)) inverse_info {
-    Real t[4];           // T, piece tolerance, L, table bound (all rescaled)
-    std::int32_t i[4];   // scale, first node, M, max iterations
-    std::int32_t j[4];   // out of range is an error?
+    ARCBENCH_INVERSE_INFO(Real, std::int32_t)
 };
 static_assert(sizeof(inverse_info<double>) == 64 && sizeof(inverse_info<float>) == 48, "std430 inverse_info");
 

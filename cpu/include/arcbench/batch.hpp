@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "arcbench/arclength.hpp"
+#include "arcbench/batch_contract.h"
 #include "arcbench/inversion.hpp"
 
 namespace arcbench {
@@ -63,13 +64,12 @@ static_assert(sizeof(point_record<double>) == 32 && sizeof(point_record<float>) 
 // One arclength or inversion result, std430-compatible (4 lanes of Real).
 template <class Real>
 struct alignas(4 * sizeof(Real)) scalar_result {
-    Real value;           // the length, or the parameter U
-    Real error_estimate;  // the length's error estimate, or the inversion's residual
-    Real evaluations;     // integrand evaluations (exact in float up to 2^24)
-    Real status;          // batch_contract.h's ARCBENCH_RECORD_*: met (0); not met (1; a length:
-                          // stopped at the roundoff floor; an inversion: missed or clamped);
-                          // invalid input (2; a NaN or infinite coefficient, a NaN s; value is
-                          // NaN); a length that stopped at the maximum depth (3)
+    // value: the length, or the parameter U; error_estimate: the length's error estimate, or
+    // the inversion's residual; evaluations: integrand evaluations (exact in float up to 2^24);
+    // status: batch_contract.h's ARCBENCH_RECORD_*: met (0); not met (1; a length: stopped at
+    // the roundoff floor; an inversion: missed or clamped); invalid input (2; a NaN or infinite
+    // coefficient, a NaN s; value is NaN); a length that stopped at the maximum depth (3).
+    ARCBENCH_SCALAR_RESULT(Real)
 };
 
 // The status code of a length (scalar_result::status) from the quadrature's status, and back

@@ -82,4 +82,28 @@
     REAL_T abs_tol;                                \
     REAL_T split_ratio;
 
+// The std430 records with scalar fields, as field lists that both languages declare as structs
+// (C++: batch.hpp's scalar_result and gpu/src/records.hpp's inverse_info, each with a
+// static_assert on its size; GLSL: the structs of the same names in the shaders).
+//   scalar_result: one length or inversion; status is an ARCBENCH_RECORD_* code
+#define ARCBENCH_SCALAR_RESULT(REAL_T) \
+    REAL_T value;                      \
+    REAL_T error_estimate;             \
+    REAL_T evaluations;                \
+    REAL_T status;
+//   inverse_info: one curve of an inversion batch (arclength_inverse::scaled), all rescaled
+#define ARCBENCH_INVERSE_INFO(REAL_T, INT_T) \
+    REAL_T tolerance;                        \
+    REAL_T piece_tolerance;                  \
+    REAL_T total_length;                     \
+    REAL_T interpolation_bound;              \
+    INT_T scale;                             \
+    INT_T first_node;                        \
+    INT_T table_size;                        \
+    INT_T max_iterations;                    \
+    INT_T out_of_range_is_error;             \
+    INT_T segments;                          \
+    INT_T first_segment;                     \
+    INT_T unused;
+
 #endif
