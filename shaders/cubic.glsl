@@ -31,7 +31,7 @@
 #define MAX_EXPONENT 128  // std::numeric_limits<float>::max_exponent
 #endif
 
-struct curve_record { VEC4 p[4]; };  // p[k] = (x, y, z, 0), the coefficient of u^k
+struct curve_record { ARCBENCH_CURVE_RECORD(VEC4) };  // p[k] = (x, y, z, 0), the coefficient of u^k
 
 struct cubic { VEC3 p0, p1, p2, p3; };
 

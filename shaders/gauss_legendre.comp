@@ -17,7 +17,7 @@
 
 layout(local_size_x = ARCBENCH_WORKGROUP_SIZE) in;
 
-struct gauss_legendre_panel { VEC4 range; ivec4 index; };
+struct gauss_legendre_panel { ARCBENCH_GAUSS_LEGENDRE_PANEL(VEC4, ivec4) };
 layout(std430, binding = ARCBENCH_BINDING_CURVES) readonly buffer Curves { curve_record curves[]; };
 layout(std430, binding = ARCBENCH_BINDING_RULE) readonly buffer Rule { REAL rule[]; };
 layout(std430, binding = ARCBENCH_BINDING_PIECES) readonly buffer Panels { gauss_legendre_panel panels[]; };

@@ -39,7 +39,7 @@ layout(std430, binding = ARCBENCH_BINDING_INFO) readonly buffer Info { inverse_i
 layout(std430, binding = ARCBENCH_BINDING_NODES) readonly buffer Nodes { REAL nodes[]; };
 layout(std430, binding = ARCBENCH_BINDING_INDICES) readonly buffer Indices { uint indices[]; };
 layout(std430, binding = ARCBENCH_BINDING_PARAMS) readonly buffer Distances { REAL distances[]; };
-struct piece_info { curve_record s; VEC4 m; speed_zeros z; };
+struct piece_info { ARCBENCH_PIECE_INFO(curve_record, VEC4, speed_zeros) };
 layout(std430, binding = ARCBENCH_BINDING_PIECES) readonly buffer Pieces { piece_info pieces[]; };
 layout(std430, binding = ARCBENCH_BINDING_OUT) writeonly buffer Out { scalar_result results[]; };
 layout(push_constant) uniform Push { ARCBENCH_PUSH_CONSTANTS(uint, int, REAL) } pc;

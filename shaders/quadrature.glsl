@@ -238,7 +238,7 @@ int speed_minima(cubic c, REAL a, REAL b, out REAL m0, out REAL m1) {
 // speed_error_bound.hpp: the factored speed of the rescaled segment, computed on the CPU
 // (find_speed_zeros) and uploaded: z = (x0, y0, x1, y1), m = (scale, count, squared, residual 4),
 // r = (residual 0..3).
-struct speed_zeros { VEC4 z; VEC4 m; VEC4 r; };
+struct speed_zeros { ARCBENCH_SPEED_ZEROS(VEC4) };
 
 REAL power_of(REAL rho, int n) {
     precise REAL result = REAL(1), base = rho;

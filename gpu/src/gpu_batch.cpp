@@ -271,8 +271,8 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
                 }
                 for (const auto& p : c.panels) {
                     const int order = fixed ? opt.n : gauss_legendre_orders[std::size_t(p.rule)];
-                    records.push_back({{p.a, p.b, Real(0), Real(0)},
-                                       {std::int32_t(i), fixed ? fixed_offset : offsets[std::size_t(p.rule)], order, 0}});
+                    records.push_back({{{p.a, p.b, Real(0), Real(0)}},
+                                       {{std::int32_t(i), fixed ? fixed_offset : offsets[std::size_t(p.rule)], order, 0}}});
                     owner.push_back(i);
                     c.r.evaluations += std::size_t(order);
                 }
@@ -354,7 +354,7 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
                 throw gpu_error("the inversion tables are too large for one dispatch");
             for (const auto& seg : st.curve.segments) curves.push_back(curve_record<Real>::from(seg));
             for (const auto& p : st.pieces)
-                pieces.push_back({curve_record<Real>::from(p.s), {p.minima[0], p.minima[1], Real(p.count), Real(p.e)},
+                pieces.push_back({curve_record<Real>::from(p.s), {{p.minima[0], p.minima[1], Real(p.count), Real(p.e)}},
                                   speed_zeros_record<Real>::of(p.f.zeros)});
             nodes.insert(nodes.end(), st.nodes.begin(), st.nodes.end());
             infos.push_back(info);

@@ -34,11 +34,11 @@ static_assert(sizeof(inverse_info<double>) == 64 && sizeof(inverse_info<float>) 
 // speed_error_bound.hpp as (x0, y0, x1, y1), (scale, count, squared, residual 4), (residual 0..3).
 template <class Real>
 struct alignas(4 * sizeof(Real)) speed_zeros_record {
-    Real d[3][4];
-    static speed_zeros_record of(const speed_zeros<Real>& z) {
-        return {{{z.re[0], z.im[0], z.re[1], z.im[1]},
-                 {z.scale, Real(z.count), Real(z.squared ? 1 : 0), z.residual[4]},
-                 {z.residual[0], z.residual[1], z.residual[2], z.residual[3]}}};
+    ARCBENCH_SPEED_ZEROS(lanes4<Real>)
+    static speed_zeros_record of(const speed_zeros<Real>& f) {
+        return {{{f.re[0], f.im[0], f.re[1], f.im[1]}},
+                {{f.scale, Real(f.count), Real(f.squared ? 1 : 0), f.residual[4]}},
+                {{f.residual[0], f.residual[1], f.residual[2], f.residual[3]}}};
     }
 };
 static_assert(sizeof(speed_zeros_record<double>) == 96 && sizeof(speed_zeros_record<float>) == 48, "std430 speed_zeros");
@@ -63,9 +63,7 @@ speed_zeros_record<Real> speed_zeros_of(const curve_record<Real>& record) {
 // piece integrals' rescaled segment, (minimum 0, minimum 1, count, e) and its factored speed.
 template <class Real>
 struct alignas(4 * sizeof(Real)) piece_info {
-    curve_record<Real> s;
-    Real m[4];
-    speed_zeros_record<Real> z;
+    ARCBENCH_PIECE_INFO(curve_record<Real>, lanes4<Real>, speed_zeros_record<Real>)
 };
 static_assert(sizeof(piece_info<double>) == 256 && sizeof(piece_info<float>) == 128, "std430 piece_info");
 
@@ -88,8 +86,7 @@ std::vector<Real> rule_table(int points) {
 // shaders/gauss_legendre.comp (std430): (a, b, 0, 0), (curve, rule offset, order, 0).
 template <class Real>
 struct alignas(4 * sizeof(Real)) gauss_legendre_panel_record {
-    Real range[4];
-    std::int32_t index[4];
+    ARCBENCH_GAUSS_LEGENDRE_PANEL(lanes4<Real>, lanes4<std::int32_t>)
 };
 static_assert(sizeof(gauss_legendre_panel_record<double>) == 64 && sizeof(gauss_legendre_panel_record<float>) == 32,
               "std430 gauss_legendre_panel");

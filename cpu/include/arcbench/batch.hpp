@@ -33,9 +33,17 @@
 
 namespace arcbench {
 
+// Four lanes of a std430 record (a GLSL vec4, dvec4 or ivec4), indexed like an array.
+template <class T>
+struct lanes4 {
+    T v[4];
+    T& operator[](int i) { return v[i]; }
+    const T& operator[](int i) const { return v[i]; }
+};
+
 template <class Real>
 struct alignas(4 * sizeof(Real)) curve_record {
-    Real p[4][4];  // p[k] = (x, y, z, 0) of the coefficient of u^k
+    ARCBENCH_CURVE_RECORD(lanes4<Real>)  // p[k] = (x, y, z, 0) of the coefficient of u^k (batch_contract.h)
 
     static curve_record from(const cubic<Real, 3>& c) {
         curve_record r{};

@@ -82,15 +82,33 @@
     REAL_T abs_tol;                                \
     REAL_T split_ratio;
 
-// The std430 records with scalar fields, as field lists that both languages declare as structs
-// (C++: batch.hpp's scalar_result and gpu/src/records.hpp's inverse_info, each with a
-// static_assert on its size; GLSL: the structs of the same names in the shaders).
+// The std430 records, as field lists that both languages declare as structs (C++: batch.hpp's
+// curve_record and scalar_result, gpu/src/records.hpp's others, each with a static_assert on its
+// size, four-lane vectors as batch.hpp's lanes4; GLSL: the structs of the same names).
 //   scalar_result: one length or inversion; status is an ARCBENCH_RECORD_* code
 #define ARCBENCH_SCALAR_RESULT(REAL_T) \
     REAL_T value;                      \
     REAL_T error_estimate;             \
     REAL_T evaluations;                \
     REAL_T status;
+//   curve_record: a cubic's power-basis coefficients, p[k] = (x, y, z, 0) of u^k
+#define ARCBENCH_CURVE_RECORD(VEC4_T) VEC4_T p[4];
+//   speed_zeros: the factored speed (speed_error_bound.hpp): z = (x0, y0, x1, y1), m = (scale,
+//   count, squared, residual 4), r = (residual 0..3)
+#define ARCBENCH_SPEED_ZEROS(VEC4_T) \
+    VEC4_T z;                        \
+    VEC4_T m;                        \
+    VEC4_T r;
+//   piece_info: one segment of an inversion batch: its rescaled form s, (minimum 0, minimum 1,
+//   count, e), its factored speed
+#define ARCBENCH_PIECE_INFO(CURVE_T, VEC4_T, ZEROS_T) \
+    CURVE_T s;                                        \
+    VEC4_T m;                                         \
+    ZEROS_T z;
+//   gauss_legendre_panel: (a, b, 0, 0), (curve, rule offset, order, 0)
+#define ARCBENCH_GAUSS_LEGENDRE_PANEL(VEC4_T, IVEC4_T) \
+    VEC4_T range;                                      \
+    IVEC4_T index;
 //   inverse_info: one curve of an inversion batch (arclength_inverse::scaled), all rescaled
 #define ARCBENCH_INVERSE_INFO(REAL_T, INT_T) \
     REAL_T tolerance;                        \
