@@ -253,6 +253,26 @@ void speed_factorization(benchmark::State& state, std::string set) {
     state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
 }
 
+// The plan of bounded Gauss-Legendre alone (plan_gauss_legendre over [0, 1] at 1e-12 of each
+// curve's chord, the factored speed built outside the loop): what the method costs before any
+// evaluation.  Items are curves; panels_per_curve counts the plan.
+void gauss_legendre_plan(benchmark::State& state, std::string set) {
+    std::vector<speed_function<double, 3>> fs;
+    for (const auto& c : curve_set(set)) fs.emplace_back(c);
+    std::vector<gauss_legendre_panel<double>> panels;
+    double count = 0;
+    for (auto _ : state) {
+        count = 0;
+        for (const auto& f : fs) {
+            plan_gauss_legendre(f, 0.0, 1.0, 1e-12, panels);
+            count += double(panels.size());
+            benchmark::DoNotOptimize(panels.data());
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * std::int64_t(fs.size()));
+    state.counters["panels_per_curve"] = count / double(fs.size());
+}
+
 struct query_set {
     std::vector<std::uint32_t> index;
     std::vector<double> s;
@@ -594,6 +614,7 @@ void register_all() {
             RegisterBenchmark(("invert_with_setup/method:bisection" + tail).c_str(), invert_with_setup, inversion_method::bisection, 1e-12, set, q);
         }
         RegisterBenchmark(("baseline/speed_factorization/set:" + set).c_str(), speed_factorization, set);
+        RegisterBenchmark(("baseline/gauss_legendre_plan/set:" + set).c_str(), gauss_legendre_plan, set);
         RegisterBenchmark(("invert_setup/method:newton/tol:1e-12/set:" + set).c_str(), invert_setup, inversion_method::newton, 1e-12, set);
         RegisterBenchmark(("invert_setup/method:table/tol:1e-08/set:" + set).c_str(), invert_setup, inversion_method::table, 1e-8, set);
     }
@@ -608,6 +629,7 @@ void register_all() {
         RegisterBenchmark("baseline/boost_gauss_kronrod61/tol:1e-12/set:random2d", boost_gauss_kronrod<61>, 1e-12, set);
         RegisterBenchmark("baseline/boost_tanh_sinh/tol:1e-12/set:random2d", boost_tanh_sinh, 1e-12, set);
         RegisterBenchmark("baseline/speed_factorization/set:random2d", speed_factorization, set);
+        RegisterBenchmark("baseline/gauss_legendre_plan/set:random2d", gauss_legendre_plan, set);
     }
     RegisterBenchmark("gpu/stream_write/precision:double/time:kernel", gpu_stream_write<double>)->UseManualTime();
     RegisterBenchmark("gpu/stream_write/precision:float/time:kernel", gpu_stream_write<float>)->UseManualTime();
