@@ -601,6 +601,8 @@ void register_all() {
             }
         }
         RegisterBenchmark(("baseline/scalar_loop/method:gauss/tol:1e-12/set:" + set).c_str(), arclength_scalar_loop, arclength_method::gauss, 0, 1e-12, set);
+        RegisterBenchmark(("baseline/scalar_loop/method:gauss-legendre-bounded/tol:1e-12/set:" + set).c_str(), arclength_scalar_loop,
+                          arclength_method::gauss_legendre_bounded, 0, 1e-12, set);
         RegisterBenchmark(("baseline/scalar_loop/method:simpson/n:64/set:" + set).c_str(), arclength_scalar_loop, arclength_method::simpson, 64, 0.0, set);
         for (double tol : {1e-6, 1e-9, 1e-12})
             RegisterBenchmark(("baseline/boost_gauss_kronrod15/tol:" + fmt(tol) + "/set:" + set).c_str(), boost_gauss_kronrod<15>, tol, set);

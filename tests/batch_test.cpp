@@ -62,7 +62,8 @@ TEST(batch_test, evaluation_equals_scalar_exactly) {
 TEST(batch_test, arclength_equals_scalar_exactly) {
     const auto curves = curve_set(101);
     const auto records = to_records(curves);
-    for (auto m : {arclength_method::simpson, arclength_method::gauss, arclength_method::chord, arclength_method::chord_richardson}) {
+    for (auto m : {arclength_method::simpson, arclength_method::gauss, arclength_method::chord, arclength_method::chord_richardson,
+                   arclength_method::gauss_legendre, arclength_method::gauss_legendre_bounded}) {
         arclength_options<double> o;
         o.method = m;
         o.n = 32;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "arcbench/arclength.hpp"
+#include "arcbench/batch.hpp"
 #include "arcbench/curve_sets.hpp"
 #include "arcbench/reference.hpp"
 #include "test_support.hpp"
@@ -98,6 +99,56 @@ TEST(gauss_legendre_test, the_plan_tiles_the_interval) {
             EXPECT_LE(panels.size(), std::size_t(gauss_legendre_max_panels));
         }
     }
+}
+
+// The batch form (gauss_legendre_batch.hpp) equals segment_arclength bit for bit, in double and
+// float, on the adversarial curves, random curves over several blocks, points and NaN curves; and
+// for 1, 2 and 3 threads and any order of the curves (which changes which panels share a vector).
+template <class Real>
+void check_batch_equals_scalar() {
+    std::vector<cubic<Real, 3>> curves;
+    for (const auto& nc : test::adversarial_curves(303)) curves.push_back(nc.c.template cast<Real>());
+    for (const auto& c : random_beziers(7, 300)) curves.push_back(c.template cast<Real>());
+    curves.push_back(cubic<Real, 3>{});  // a point
+    cubic<Real, 3> bad = curves.front();
+    bad.p[2][1] = std::numeric_limits<Real>::quiet_NaN();
+    curves.push_back(bad);
+    arclength_options<Real> o;
+    o.method = arclength_method::gauss_legendre_bounded;
+    for (const tolerance<Real> tol : {tolerance<Real>{Real(1e-12), 0}, tolerance<Real>{Real(1e-5), 0}, tolerance<Real>{0, Real(1e-9)}}) {
+        o.tol = tol;
+        const auto records = to_records(curves);
+        auto reversed = records;
+        std::reverse(reversed.begin(), reversed.end());
+        for (int threads : {1, 2, 3}) {
+            std::vector<scalar_result<Real>> out(curves.size()), back(curves.size());
+            batch_arclength<Real>(records, o, out, threads);
+            batch_arclength<Real>(reversed, o, back, threads);
+            int differ = 0;
+            for (std::size_t i = 0; i < curves.size(); ++i) {
+                quadrature_result<Real> r;
+                if (i + 1 == curves.size()) {
+                    EXPECT_TRUE(std::isnan(out[i].value));
+                    EXPECT_EQ(out[i].status, Real(ARCBENCH_RECORD_INVALID_INPUT));
+                    continue;
+                }
+                r = segment_arclength(curves[i], o);
+                const auto& b = back[curves.size() - 1 - i];
+                const bool same = out[i].value == r.value && out[i].error_estimate == r.error_estimate &&
+                                  out[i].evaluations == Real(r.evaluations) && out[i].status == Real(batch_status_code(r.status)) &&
+                                  b.value == out[i].value && b.error_estimate == out[i].error_estimate;
+                if (!same && differ++ < 5)
+                    ADD_FAILURE() << "curve " << i << " threads " << threads << ": batch " << out[i].value << " / " << b.value
+                                  << ", scalar " << r.value;
+            }
+            EXPECT_EQ(differ, 0);
+        }
+    }
+}
+
+TEST(gauss_legendre_test, batch_equals_scalar_bit_for_bit) {
+    check_batch_equals_scalar<double>();
+    check_batch_equals_scalar<float>();
 }
 
 // A Pythagorean-hodograph cubic (a double zero pair) and a line cost one panel of the smallest

@@ -29,6 +29,7 @@
 
 #include "arcbench/arclength.hpp"
 #include "arcbench/batch_contract.h"
+#include "arcbench/gauss_legendre_batch.hpp"
 #include "arcbench/inversion.hpp"
 
 namespace arcbench {
@@ -195,6 +196,11 @@ namespace detail {
 template <class Real, class Emit>
 void for_each_length(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt, int threads, Emit&& emit) {
     check_options(opt);  // std::invalid_argument here, not inside the parallel loop
+    if (opt.method == arclength_method::gauss_legendre_bounded) {
+        // Many curves' panels per vector (gauss_legendre_batch.hpp), the same bits.
+        batch_gauss_legendre_bounded<Real>(curves.size(), [&](std::size_t i) { return curves[i].to_cubic(); }, opt, batch_threads(threads), emit);
+        return;
+    }
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(curves.size());
     // guided: large chunks first, then smaller ones for the uneven tail (adaptive Gauss);
     // dynamic, 16 costs short items their scaling (arcbench_benchmarks arclength/*/threads rows,

@@ -35,10 +35,12 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <utility>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <boost/math/quadrature/gauss.hpp>
@@ -306,8 +308,8 @@ gauss_legendre_sum<Real> gauss_legendre_panel_sum(const speed_function<Real, Dim
 // so far.  Returns false, with `allowed` lowered, when the first pass must be planned again
 // (file comment, "The tolerance").
 template <class Real, int Dim>
-bool finish_gauss_legendre(const speed_function<Real, Dim>& f, const std::vector<gauss_legendre_panel<Real>>& panels,
-                           const std::vector<gauss_legendre_sum<Real>>& sums, plan_outcome outcome, const tolerance<Real>& tol,
+bool finish_gauss_legendre(const speed_function<Real, Dim>& f, std::type_identity_t<std::span<const gauss_legendre_panel<Real>>> panels,
+                           std::type_identity_t<std::span<const gauss_legendre_sum<Real>>> sums, plan_outcome outcome, const tolerance<Real>& tol,
                            int pass, Real& allowed, quadrature_result<Real>& r) {
     using std::abs;
     compensated_sum<Real> total, truncation, rounding;

@@ -1,0 +1,175 @@
+// gauss_legendre_batch.hpp: bounded Gauss-Legendre (gauss_legendre.hpp) over a batch of curves,
+// with the panels of many curves evaluated together, one SIMD lane per panel:
+// batch_gauss_legendre_bounded.
+//
+// The work is cut into blocks of gauss_legendre_block curves.  Within a block:
+//   plan     every curve is prepared as segment_arclength prepares it (rescaled by 2^-e, p0
+//            dropped, the absolute tolerance rescaled) and planned (plan_gauss_legendre); the
+//            panels of all of them go into one flat list of (curve, a, b, rule);
+//   evaluate the flat list is grouped by rule, and each group is evaluated lane_width panels at
+//            a time: at node k, lane l computes panel l's f(c_l + h_l x_k) and adds w_k f and
+//            w_k |f| to its own compensated sums.  One vector register holds a node of
+//            lane_width panels (8 doubles or 16 floats on AVX-512), so the square roots, the
+//            Horner forms and the sums run full width whatever the panels' orders, where the
+//            scalar form (gauss_legendre_panel_sum) vectorizes over the nodes of one panel only;
+//   finish   every curve's result from its panels (finish_gauss_legendre); the rare curve that
+//            must be planned again (gauss_legendre.hpp, "The tolerance") is finished by the
+//            scalar form.
+// Blocks go to threads dynamically.  A lane's operations are the scalar form's operations in the
+// same order (the same Horner form, the same compensated sum; contraction is off), and nothing is
+// reduced across curves, so every result is bitwise equal to segment_arclength's, whatever the
+// thread count and whichever panels share a vector (gauss_legendre_test checks both).
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include "arcbench/arclength.hpp"
+
+namespace arcbench {
+
+// Curves per block: enough panels per rule to fill the vectors, few enough to stay in L1/L2.
+inline constexpr std::size_t gauss_legendre_block = 128;
+
+namespace detail {
+
+// One curve of a block: its prepared speed, scale and tolerance, its plan's outcome and where
+// its panels lie in the block's flat list.
+template <class Real>
+struct planned_curve {
+    speed_function<Real, 3> f;
+    int e = 0;
+    tolerance<Real> tol{};
+    Real allowed{0};
+    plan_outcome outcome = plan_outcome::met;
+    std::uint32_t first = 0, count = 0;
+    bool invalid = false, empty = false;
+};
+
+// The panels panels[index[g]] (all of rule `rule`), lane_width at a time (file comment).
+template <class Real>
+void evaluate_panel_group(const std::vector<planned_curve<Real>>& curves, const std::vector<std::uint32_t>& owner,
+                          const std::vector<gauss_legendre_panel<Real>>& panels, const std::vector<std::uint32_t>& index,
+                          int rule_index, std::vector<gauss_legendre_sum<Real>>& sums) {
+    constexpr int lanes = int(64 / sizeof(Real));
+    const auto& rule = gauss_legendre_ladder<Real>()[std::size_t(rule_index)];
+    for (std::size_t g = 0; g < index.size(); g += lanes) {
+        const int used = int(std::min<std::size_t>(lanes, index.size() - g));
+        alignas(64) Real pc[lanes], ph[lanes], c1[3][lanes], c2[3][lanes], c3[3][lanes];
+        for (int l = 0; l < lanes; ++l) {
+            // Unused lanes repeat the group's first panel; their results are dropped.
+            const std::uint32_t p = index[g + std::size_t(l < used ? l : 0)];
+            const auto& f = curves[owner[p]].f;
+            pc[l] = (panels[p].a + panels[p].b) / Real(2), ph[l] = (panels[p].b - panels[p].a) / Real(2);
+            for (int i = 0; i < 3; ++i) c1[i][l] = f.d1[i], c2[i][l] = f.d2[i], c3[i][l] = f.d3[i];
+        }
+        alignas(64) Real sum[lanes] = {}, comp[lanes] = {}, sum_abs[lanes] = {}, comp_abs[lanes] = {};
+        for (int k = 0; k < rule.n; ++k) {
+            const Real xk = rule.x[k], wk = rule.w[k];
+#pragma omp simd
+            for (int l = 0; l < lanes; ++l) {
+                // speed_function::operator(), lane by lane.
+                const Real u = pc[l] + ph[l] * xk;
+                Real v = c1[0][l] + u * (c2[0][l] + u * c3[0][l]);
+                Real s = v * v;
+                v = c1[1][l] + u * (c2[1][l] + u * c3[1][l]);
+                s += v * v;
+                v = c1[2][l] + u * (c2[2][l] + u * c3[2][l]);
+                s += v * v;
+                const Real fv = std::sqrt(s);
+                // compensated_sum::add, twice.
+                const Real x = wk * fv, t = sum[l] + x;
+                comp[l] += std::abs(sum[l]) >= std::abs(x) ? (sum[l] - t) + x : (x - t) + sum[l];
+                sum[l] = t;
+                const Real xa = wk * std::abs(fv), ta = sum_abs[l] + xa;
+                comp_abs[l] += std::abs(sum_abs[l]) >= std::abs(xa) ? (sum_abs[l] - ta) + xa : (xa - ta) + sum_abs[l];
+                sum_abs[l] = ta;
+            }
+        }
+        for (int l = 0; l < used; ++l) sums[index[g + std::size_t(l)]] = {(sum[l] + comp[l]) * ph[l], (sum_abs[l] + comp_abs[l]) * ph[l]};
+    }
+}
+
+}  // namespace detail
+
+// emit(i, the length of cubic_of(i) over [0, 1]) for i < n, by bounded Gauss-Legendre to
+// opt.tol, on `threads` threads: the same bits as segment_arclength with that method (file
+// comment).  A NaN or infinite curve gets a NaN value and status invalid_input.
+template <class Real, class CubicOf, class Emit>
+void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arclength_options<Real>& opt, int threads, Emit&& emit) {
+    const std::ptrdiff_t blocks = std::ptrdiff_t((n + gauss_legendre_block - 1) / gauss_legendre_block);
+#pragma omp parallel num_threads(threads)
+    {
+        std::vector<detail::planned_curve<Real>> curves;
+        std::vector<gauss_legendre_panel<Real>> panels, plan;
+        std::vector<std::uint32_t> owner;
+        std::vector<gauss_legendre_sum<Real>> sums;
+        std::array<std::vector<std::uint32_t>, gauss_legendre_orders.size()> by_rule;
+        curves.reserve(gauss_legendre_block);
+#pragma omp for schedule(dynamic, 1)
+        for (std::ptrdiff_t block = 0; block < blocks; ++block) {
+            const std::size_t begin = std::size_t(block) * gauss_legendre_block, end = std::min(n, begin + gauss_legendre_block);
+            curves.clear(), panels.clear(), owner.clear();
+            for (auto& v : by_rule) v.clear();
+            for (std::size_t i = begin; i < end; ++i) {
+                const cubic<Real, 3> c = cubic_of(i);
+                int e = 0;
+                bool invalid = false;
+                try {
+                    e = scale_exponent(c);
+                } catch (const std::domain_error&) {
+                    invalid = true;
+                }
+                cubic<Real, 3> s = invalid ? cubic<Real, 3>{} : c.times_power_of_two(-e);
+                s.p[0] = vec<Real, 3>{};
+                curves.push_back({speed_function<Real, 3>(s), e, {opt.tol.relative, times_two_to(opt.tol.absolute, -e)}});
+                auto& pc = curves.back();
+                pc.invalid = invalid;
+                pc.empty = invalid || c.is_point();
+                if (pc.empty) continue;
+                pc.allowed = gauss_legendre_allowance(pc.f, Real(0), Real(1), pc.tol);
+                pc.outcome = plan_gauss_legendre(pc.f, Real(0), Real(1), pc.allowed, plan);
+                pc.first = std::uint32_t(panels.size()), pc.count = std::uint32_t(plan.size());
+                for (const auto& p : plan) {
+                    by_rule[std::size_t(p.rule)].push_back(std::uint32_t(panels.size()));
+                    owner.push_back(std::uint32_t(curves.size() - 1));
+                    panels.push_back(p);
+                }
+            }
+            sums.resize(panels.size());
+            for (std::size_t r = 0; r < by_rule.size(); ++r)
+                if (!by_rule[r].empty()) detail::evaluate_panel_group(curves, owner, panels, by_rule[r], int(r), sums);
+            for (std::size_t j = 0; j < curves.size(); ++j) {
+                const auto& pc = curves[j];
+                quadrature_result<Real> r;
+                r.status = quadrature_status::converged;
+                if (pc.invalid) {
+                    r.value = std::numeric_limits<Real>::quiet_NaN();
+                    r.status = quadrature_status::invalid_input;
+                } else if (!pc.empty) {
+                    const std::span<const gauss_legendre_panel<Real>> mine(panels.data() + pc.first, pc.count);
+                    const std::span<const gauss_legendre_sum<Real>> their(sums.data() + pc.first, pc.count);
+                    r.evaluations = 1;
+                    for (const auto& p : mine) r.evaluations += std::size_t(gauss_legendre_orders[std::size_t(p.rule)]);
+                    Real allowed = pc.allowed;
+                    if (!finish_gauss_legendre(pc.f, mine, their, pc.outcome, pc.tol, 0, allowed, r))
+                        r = bounded_gauss_legendre(pc.f, Real(0), Real(1), pc.tol);  // planned again: the scalar form
+                    r.value = times_two_to(r.value, pc.e);
+                    r.error_estimate = times_two_to(r.error_estimate, pc.e);
+                }
+                emit(begin + j, r);
+            }
+        }
+    }
+}
+
+}  // namespace arcbench
