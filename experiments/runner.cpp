@@ -81,6 +81,10 @@ json statistics(std::vector<double> v) {
 struct measurement {
     std::vector<double> abs_err, rel_err, ulps;
     std::vector<double> parameter_err;  // inversion: |U - U_ref|
+    // arclength by a method that returns an error estimate: estimate / true absolute error per
+    // curve (curves whose true error is 0 left out), and how many estimates are below the error.
+    std::vector<double> estimate_ratio;
+    long long estimate_below = 0;
     double evaluations = 0, iterations = 0;
     long long items = 0, not_converged = 0;
 };
@@ -124,6 +128,13 @@ json run_arclength(const configuration& c, const std::vector<spline<double, 3>>&
         m.abs_err.push_back(e_abs);
         m.rel_err.push_back(ref > 0 ? double(e_abs / ref) : e_abs);
         m.ulps.push_back(ref > 0 ? double(e_abs / ref) / epsilon_of(c.precision) : 0);
+        if (returns_error_bound(o.method)) {
+            // The estimate against the error it claims to bound, both in long double.
+            const long double true_error = std::fabs(static_cast<long double>(out[i].value) - ref);
+            const long double estimate = static_cast<long double>(out[i].error_estimate);
+            m.estimate_below += estimate < true_error;
+            if (true_error > 0) m.estimate_ratio.push_back(double(estimate / true_error));
+        }
     }
     m.items = (long long)curves.size();
     return time_it(body, reps, m.items);
@@ -260,6 +271,13 @@ json run_one(const configuration& c, const std::vector<spline<double, 3>>& curve
     const double items = double(std::max<long long>(1, m.items));
     json error{{"absolute", statistics(m.abs_err)}, {"relative", statistics(m.rel_err)}, {"ulps", statistics(m.ulps)}};
     if (c.operation == operation_kind::inversion) error["parameter"] = statistics(m.parameter_err);
+    if (c.operation == operation_kind::arclength && returns_error_bound(c.length_method)) {
+        std::sort(m.estimate_ratio.begin(), m.estimate_ratio.end());
+        const auto& v = m.estimate_ratio;
+        json ratio = v.empty() ? json{{"min", nullptr}, {"median", nullptr}, {"max", nullptr}}
+                               : json{{"min", v.front()}, {"median", v[(v.size() - 1) / 2]}, {"max", v.back()}};
+        error["estimate"] = json{{"below_true_error", m.estimate_below}, {"ratio", ratio}, {"curves_with_error", (long long)v.size()}};
+    }
     return json{{"key", c.key()},
                 {"curve_set", c.curve_set},
                 {"operation", to_string(c.operation)},

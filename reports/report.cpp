@@ -192,6 +192,25 @@ void write_report(const std::string& dir_name) {
     }
     cost.write(out / "cost_at_accuracy", "Cheapest configuration reaching each accuracy. " + source);
 
+    // Calibration: the returned error estimate against the true error, for the methods whose
+    // estimate claims to bound it.
+    table calibration{{"curve set", "method", "parameter", "precision", "backend", "curves", "estimate below true error",
+                       "estimate / error: min", "median", "max"}, {}};
+    for (const auto& r : results) {
+        if (!r["error"].contains("estimate")) continue;
+        const auto& e = r["error"]["estimate"];
+        auto ratio = [&](const char* k) { return e["ratio"][k].is_number() ? sci(e["ratio"][k].get<double>()) : std::string("-"); };
+        calibration.rows.push_back({r["curve_set"], r["method"], parameter(r), r["precision"], r["backend"],
+                                    std::to_string(r["items"].get<long long>()), std::to_string(e["below_true_error"].get<long long>()),
+                                    ratio("min"), ratio("median"), ratio("max")});
+    }
+    if (!calibration.rows.empty())
+        calibration.write(out / "estimate_calibration",
+                          "Error estimates against the true error (50-digit reference), for the methods whose estimate is a proven "
+                          "bound: how many curves have an estimate below their true error (0 where the bound holds), and the ratio "
+                          "estimate / true error over the curves with a nonzero error (1 would be exact; larger is more pessimistic). " +
+                              source);
+
     // Plots: convergence and Pareto per curve set (arclength, every method and precision).
     std::map<std::string, std::map<std::string, std::vector<const json*>>> series;  // set -> method/precision -> points
     for (const auto& r : results)

@@ -49,11 +49,32 @@ case "$case" in
     for p in convergence-random pareto-random convergence-paths pareto-paths throughput; do
       for ext in svg png; do [ -s "$r/$p.$ext" ] || fail "missing plot $r/$p.$ext"; done
     done
+    # The calibration table: one row per configuration of a method whose estimate is a bound, its
+    # counts and ratios those of results.jsonl, and no estimate below its true error.
+    python3 - "$work/full/results.jsonl" "$r/estimate_calibration.csv" <<'PY' || fail "estimate calibration"
+import csv, json, sys
+rows = {(r["curve set"], r["method"], r["parameter"], r["precision"], r["backend"]): r for r in csv.DictReader(open(sys.argv[2]))}
+seen = 0
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    if r["operation"] != "arclength" or r["method"] not in ("gauss", "gauss-legendre-bounded"):
+        assert "estimate" not in r["error"], r["key"]
+        continue
+    e = r["error"]["estimate"]
+    row = rows[(r["curve_set"], r["method"], f'tol={r["parameter"]:.2e}', r["precision"], r["backend"])]
+    assert int(row["estimate below true error"]) == e["below_true_error"] == 0, (r["key"], e)
+    assert int(row["curves"]) == r["items"]
+    if e["curves_with_error"]:
+        assert float(row["median"]) == float(f'{e["ratio"]["median"]:.2e}') and e["ratio"]["min"] >= 1, (r["key"], e)
+    seen += 1
+assert seen == len(rows) > 0, (seen, len(rows))
+PY
     n=$(wc -l < "$work/full/results.jsonl")
-    # 36 CPU configurations (2 sets x (8 fixed-rule + 4 gauss + 4 inversion + 2 evaluation)), and
-    # 20 GPU twins of the gauss, inversion and evaluation ones when there is a device.
-    expected=36
-    grep -q '"gpu"' "$experiment" && expected=56
+    # 44 CPU configurations (2 sets x (8 fixed-rule + 8 gauss and bounded Gauss-Legendre + 4
+    # inversion + 2 evaluation)), and 28 GPU twins of the adaptive, inversion and evaluation ones
+    # when there is a device.
+    expected=44
+    grep -q '"gpu"' "$experiment" && expected=72
     [ "$n" -eq "$expected" ] || fail "expected $expected configurations, found $n"
     grep -q '"git_revision"' "$work/full/run.json" || fail "run.json lacks the git revision"
     # Running again without --resume refuses to touch the results.

@@ -54,6 +54,13 @@ enum class arclength_method {
 // fixed rule (not_adaptive).
 inline bool is_adaptive(arclength_method m) { return m == arclength_method::gauss || m == arclength_method::gauss_legendre_bounded; }
 
+// Whether the method's error estimate is a proven bound on its true error (adaptive Gauss and
+// both Gauss-Legendre methods: speed_error_bound.hpp), which the report's calibration table
+// checks against the reference; the fixed rules' estimates are not.
+inline bool returns_error_bound(arclength_method m) {
+    return m == arclength_method::gauss || m == arclength_method::gauss_legendre_bounded || m == arclength_method::gauss_legendre;
+}
+
 inline std::string_view to_string(arclength_method m) {
     switch (m) {
         case arclength_method::simpson: return "simpson";
