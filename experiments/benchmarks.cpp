@@ -384,11 +384,13 @@ void invert(benchmark::State& state, inversion_method method, double tol, std::s
 // Set-up plus queries (queries_per_curve).  Items are queries; the time includes everything a user pays for them: for arcbench the
 // inversion's set-up (tables and piece set-up) of every curve, for Boost the length L of every
 // curve (the bracket's end), both at the same tolerance.
-void invert_with_setup(benchmark::State& state, inversion_method method, double tol, std::string set, int per_curve) {
+void invert_with_setup(benchmark::State& state, inversion_method method, double tol, std::string set, int per_curve,
+                       arclength_method quadrature) {
     std::vector<curve_record<double>> curves;  // the set once (256 random curves), not the 4096-curve batch
     for (const auto& c : curve_set(set)) curves.push_back(curve_record<double>::from(c));
     inversion_options<double> o;
     o.method = method;
+    o.quadrature = quadrature;
     o.tol = {tol, 0};
     const query_set q = queries_per_curve(set, per_curve);
     std::vector<scalar_result<double>> out(q.s.size());
@@ -612,8 +614,10 @@ void register_all() {
         for (int q : {1, 16, 256}) {
             const std::string tail = "/tol:1e-12/queries_per_curve:" + std::to_string(q) + "/set:" + set;
             RegisterBenchmark(("baseline/boost_toms748_gk61" + tail).c_str(), boost_toms748, 1e-12, set, q);
-            RegisterBenchmark(("invert_with_setup/method:newton" + tail).c_str(), invert_with_setup, inversion_method::newton, 1e-12, set, q);
-            RegisterBenchmark(("invert_with_setup/method:bisection" + tail).c_str(), invert_with_setup, inversion_method::bisection, 1e-12, set, q);
+            RegisterBenchmark(("invert_with_setup/method:newton" + tail).c_str(), invert_with_setup, inversion_method::newton, 1e-12, set, q, arclength_method::gauss);
+            RegisterBenchmark(("invert_with_setup/method:bisection" + tail).c_str(), invert_with_setup, inversion_method::bisection, 1e-12, set, q, arclength_method::gauss);
+            RegisterBenchmark(("invert_with_setup/method:newton/quadrature:gauss-legendre-bounded" + tail).c_str(), invert_with_setup,
+                              inversion_method::newton, 1e-12, set, q, arclength_method::gauss_legendre_bounded);
         }
         RegisterBenchmark(("baseline/speed_factorization/set:" + set).c_str(), speed_factorization, set);
         RegisterBenchmark(("baseline/gauss_legendre_plan/set:" + set).c_str(), gauss_legendre_plan, set);

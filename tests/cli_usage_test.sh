@@ -23,6 +23,8 @@ expect_usage_error --bogus length --curves "$curves" --bogus
 expect_usage_error --method invert --curves "$curves" --method secant --fractions 0.5
 expect_usage_error --precision invert --curves "$curves" --precision half --fractions 0.5
 expect_usage_error --out-of-range invert --curves "$curves" --out-of-range wrap --fractions 0.5
+expect_usage_error --quadrature invert --curves "$curves" --quadrature simpson --fractions 0.5
+expect_usage_error --quadrature invert --curves "$curves" --quadrature gauss-legendre-bounded --backend gpu --fractions 0.5
 expect_usage_error --fractions invert --curves "$curves" --fractions 0.5,x
 expect_usage_error --inversion animate --curves "$curves" --kinetic "$kinetic" --inversion secant --frames 3
 expect_usage_error --frames animate --curves "$curves" --kinetic "$kinetic" --frames x

@@ -13,10 +13,11 @@ using namespace arcbench;
 using arcbench::test::reference_distance;
 
 namespace {
-inversion_options<double> with(inversion_method m, double rel, double abs = 0) {
+inversion_options<double> with(inversion_method m, double rel, double abs = 0, arclength_method quadrature = arclength_method::gauss) {
     inversion_options<double> o;
     o.method = m;
     o.tol = {rel, abs};
+    o.quadrature = quadrature;
     return o;
 }
 
@@ -25,27 +26,55 @@ const std::vector<double> fractions = {0.013, 0.37, 0.5, 0.999};
 }  // namespace
 
 // Round trips s -> U -> s_ref(U) within the tolerance, for tolerances from 1e-2 down to 1e-13
-// relative to L, on every hard curve, for bisection and Newton.
+// relative to L, on every hard curve, for bisection and Newton, with the set-up and the pieces
+// integrated by adaptive Gauss and by bounded Gauss-Legendre.
 TEST(inversion_test, round_trips_within_tolerance) {
     int checked = 0;
     for (const auto& h : test::hard_curves()) {
         for (int e = 2; e <= 13; ++e) {
             const double tol = std::pow(10.0, -e);
-            for (auto m : {inversion_method::bisection, inversion_method::newton}) {
-                const arclength_inverse<double, 3> inv(h.curve, with(m, tol));
+            for (auto m : {inversion_method::bisection, inversion_method::newton})
+            for (auto q : {arclength_method::gauss, arclength_method::gauss_legendre_bounded}) {
+                const arclength_inverse<double, 3> inv(h.curve, with(m, tol, 0, q));
                 const double L = inv.length();
                 for (double f : fractions) {
                     const auto r = inv(f * L);
                     ASSERT_TRUE(std::isfinite(r.U)) << h.name;
                     const double err = std::fabs(double(reference_distance(h.curve, r.U) - reference_real(f * L)));
-                    EXPECT_LE(err, tol * L) << h.name << " " << to_string(m) << " tol " << tol << " fraction " << f;
-                    EXPECT_TRUE(r.met_tolerance) << h.name << " " << to_string(m) << " tol " << tol;
+                    EXPECT_LE(err, tol * L) << h.name << " " << to_string(m) << " " << to_string(q) << " tol " << tol << " fraction " << f;
+                    EXPECT_TRUE(r.met_tolerance) << h.name << " " << to_string(m) << " " << to_string(q) << " tol " << tol;
                     ++checked;
                 }
             }
         }
     }
     std::printf("%d round trips checked\n", checked);
+}
+
+// Bounded Gauss-Legendre pieces on the curves chosen to defeat estimates (hairpins, non-dyadic
+// cusps, near-cusps, scales 1e-9 to 1e6): Newton and bisection meet |s_ref(U) - s| <= T; and
+// only gauss and gauss-legendre-bounded are accepted as the inversion's quadrature.
+TEST(inversion_test, bounded_pieces_meet_the_tolerance_on_adversarial_curves) {
+    int checked = 0;
+    for (const auto& nc : test::adversarial_curves(404)) {
+        const spline<double, 3> sp{{nc.c}};
+        for (double tol : {1e-8, 1e-12})
+            for (auto m : {inversion_method::bisection, inversion_method::newton}) {
+                const arclength_inverse<double, 3> inv(sp, with(m, tol, 0, arclength_method::gauss_legendre_bounded));
+                const double L = inv.length();
+                for (double f : fractions) {
+                    const auto r = inv(f * L);
+                    const double err = std::fabs(double(reference_distance(sp, r.U) - reference_real(f * L)));
+                    EXPECT_LE(err, tol * L) << nc.name << " " << to_string(m) << " tol " << tol << " fraction " << f;
+                    EXPECT_TRUE(r.met_tolerance) << nc.name << " " << to_string(m) << " tol " << tol;
+                    ++checked;
+                }
+            }
+    }
+    std::printf("%d answers checked\n", checked);
+    EXPECT_THROW((arclength_inverse<double, 3>(spline<double, 3>{{test::smooth_curve()}},
+                                               with(inversion_method::newton, 1e-9, 0, arclength_method::simpson))),
+                 std::invalid_argument);
 }
 
 // The table meets the tolerance when its size bound allows it (here down to 1e-8), and says

@@ -3,6 +3,7 @@
 //   arcbench invert --curves FILE [--curve NAME] --method bisection|newton|table|reference
 //                   [--tol T | --abs-tol T] (--fractions LIST | --s LIST) [--precision float|double]
 //                   [--out-of-range clamp|error] [--backend cpu|gpu] [--device INDEX|NAME]
+//                   [--quadrature gauss|gauss-legendre-bounded]
 // CSV: curve,method,precision,fraction,s,U,residual,iterations,evaluations,status,backend, where
 // fraction = s / L, U is the global parameter and status is ok, clamped or tolerance_not_met.
 // Either engine answers the queries from the CPU's set-up (length, node tables); on the GPU by
@@ -21,7 +22,7 @@ namespace {
 
 struct invert_options {
     std::string curves, curve, method = "newton", precision = "double", fractions, distances, out_of_range = "clamp";
-    std::string backend = "cpu", device;
+    std::string backend = "cpu", device, quadrature = "gauss";
     double tol = 1e-12, abs_tol = 0;
 };
 
@@ -79,6 +80,11 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
     } catch (const std::invalid_argument& e) {
         throw input_error(std::string("option --method: ") + e.what());
     }
+    if (o.quadrature != "gauss" && o.quadrature != "gauss-legendre-bounded")
+        throw input_error("option --quadrature: expected gauss or gauss-legendre-bounded, got '" + o.quadrature + "'");
+    opt.quadrature = parse_arclength_method(o.quadrature);
+    if (opt.quadrature != arclength_method::gauss && o.backend != "cpu")
+        throw input_error("option --quadrature: the gpu backend integrates inversion pieces by gauss only");
     opt.tol = {abs_given && !tol_given ? 0.0 : o.tol, o.abs_tol};
     if (opt.tol.relative == 0 && opt.tol.absolute == 0) throw input_error("option --tol: the tolerance must be positive");
     opt.out_of_range = o.out_of_range == "clamp" ? out_of_range_policy::clamp : out_of_range_policy::error;
@@ -96,6 +102,7 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
         } else if (o.precision == "float") {
             inversion_options<float> f;
             f.method = opt.method;
+            f.quadrature = opt.quadrature;
             f.tol = {float(opt.tol.relative), float(opt.tol.absolute)};
             f.out_of_range = opt.out_of_range;
             print_inversions<float>(*c, o, f, queries, by_fraction, 9, *backend);
@@ -118,6 +125,9 @@ void add_invert_command(CLI::App& app) {
     auto* s = sub->add_option("--s", o->distances, "Comma-separated distances in length units");
     fr->excludes(s);
     sub->add_option("--precision", o->precision, "float or double")->capture_default_str();
+    sub->add_option("--quadrature", o->quadrature,
+                    "How the set-up and the pieces are integrated: gauss or gauss-legendre-bounded (cpu backend)")
+        ->capture_default_str();
     sub->add_option("--out-of-range", o->out_of_range, "clamp (default) or error, for distances outside [0, L]");
     add_backend_options(sub, o->backend, o->device);
     sub->callback([o, tol, abs_tol, fr, s] {

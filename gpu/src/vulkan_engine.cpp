@@ -38,6 +38,12 @@ void vulkan_engine::segment_lengths(std::span<const curve_record<double>> curves
 template <class Real>
 void vulkan_engine::answers(std::span<const arclength_inverse<Real, 3>* const> inverses, std::span<const std::uint32_t> index,
                             std::span<const Real> s, inversion_method method, std::span<inversion_result<Real>> out) {
+    // inverse.comp integrates its pieces by adaptive Gauss (solve_bisection, solve_newton); an
+    // inversion set up for bounded Gauss-Legendre pieces runs on the CPU engine.
+    for (const auto* inv : inverses)
+        if (inv->options().quadrature != arclength_method::gauss)
+            throw std::invalid_argument("the Vulkan engine's inversion integrates its pieces by gauss, not " +
+                                        std::string(to_string(inv->options().quadrature)) + " (use the cpu backend)");
     std::vector<scalar_result<Real>> records(s.size());
     timing_ = batch_->invert<Real>(inverses, index, s, method, records);
     for (std::size_t i = 0; i < records.size(); ++i) out[i] = inversion_of_record(records[i], s[i], inverses[index[i]]->length());

@@ -79,6 +79,10 @@ struct inversion_options {
     int newton_table_size = 16;
     int max_table_size = 1 << 16;
     int max_iterations = 64;
+    // How the lengths, the node tables and the pieces are integrated: adaptive Gauss-Kronrod
+    // (gauss) or bounded Gauss-Legendre (gauss_legendre_bounded), each to the budgets of the file
+    // comment; no other method.
+    arclength_method quadrature = arclength_method::gauss;
 };
 
 template <class Real>
@@ -110,9 +114,13 @@ public:
         for (const auto& seg : curve_.segments) pieces_.push_back(piece_setup::of(seg));
         options_.tol.absolute = times_two_to(options_.tol.absolute, -scale_);
         if (options_.max_iterations < 1) throw std::invalid_argument("max_iterations must be positive");
+        if (options_.quadrature != arclength_method::gauss && options_.quadrature != arclength_method::gauss_legendre_bounded)
+            throw std::invalid_argument("inversion integrates by gauss or gauss-legendre-bounded, not " +
+                                        std::string(to_string(options_.quadrature)));
         const std::size_t n = curve_.size();
         // First pass: the lengths, to turn a relative tolerance into T.
         arclength_options<Real> first;
+        first.method = options_.quadrature;
         first.tol = {options_.tol.relative / Real(16), options_.tol.absolute / Real(16 * n)};
         if (first.tol.relative == Real(0) && first.tol.absolute == Real(0)) first.tol.relative = std::numeric_limits<Real>::epsilon();
         Real total(0);
@@ -161,6 +169,7 @@ public:
     std::size_t setup_evaluations() const { return setup_evaluations_; }
     int table_size() const { return table_size_; }
     const spline<Real, Dim>& curve() const { return original_; }
+    const inversion_options<Real>& options() const { return options_; }
 
     // Per segment, what every piece integral needs, computed once: the segment rescaled by 2^-e
     // to its largest coefficient in [1/2, 1) with p0 dropped (as segment_arclength does), its
@@ -272,16 +281,29 @@ private:
         return j == static_cast<std::size_t>(table_size_) ? Real(1) : Real(j) / Real(table_size_);
     }
 
-    // The length of segment `segment` between a and b: segment_arclength's adaptive Gauss with
-    // the (7, 15) pair, its rescaling and its speed minima computed once per segment
-    // (piece_setup) instead of at every piece.  (7, 15) because the pieces are short: the
-    // (15, 31) pair doubles Newton's evaluations per query (arcbench_benchmarks,
-    // invert/method:newton/tol:1e-12/set:random/threads:1; docs/performance.md).
+    // The length of segment `segment` between a and b, with its rescaling, its factored speed and
+    // its speed minima computed once per segment (piece_setup) instead of at every piece:
+    //   gauss                   segment_arclength's adaptive Gauss with the (7, 15) pair; (7, 15)
+    //                           because the pieces are short: the (15, 31) pair doubles Newton's
+    //                           evaluations per query (arcbench_benchmarks,
+    //                           invert/method:newton/tol:1e-12/set:random/threads:1;
+    //                           docs/performance.md);
+    //   gauss_legendre_bounded  bounded_gauss_legendre planned on the piece itself: its Bernstein
+    //                           ellipses are those of [a, b] around the segment's speed zeros, so a
+    //                           short piece far from them takes one panel of a low order.
     quadrature_result<Real> integrate(std::size_t segment, const Real& a, const Real& b, const tolerance<Real>& t) const {
         const piece_setup& p = pieces_[segment];
         quadrature_result<Real> r;
         r.status = quadrature_status::converged;
         if (p.point || !(b > a)) return r;
+        if (options_.quadrature == arclength_method::gauss_legendre_bounded) {
+            r = bounded_gauss_legendre(p.f, a, b, {t.relative, p.e == 0 ? t.absolute : times_two_to(t.absolute, -p.e)});
+            if (p.e != 0) {
+                r.value = times_two_to(r.value, p.e);
+                r.error_estimate = times_two_to(r.error_estimate, p.e);
+            }
+            return r;
+        }
         std::array<Real, 2> breaks{};
         int nb = 0;
         for (int i = 0; i < p.count; ++i) {
