@@ -9,9 +9,23 @@
 // removes the h^2 term (order 4).  The points of C_{n/2} are every other point of C_n, so R_n
 // costs no extra evaluations.  Estimates: err(C_n) ~ (C_n - C_{n/2}) / 3; err(R_n) ~ |R_n - R_{n/2}|
 // / 15 when 4 divides n, else |R_n - C_n| (an overestimate).
+//
+// Wang's chord count (chord_sum_wang), the strategy of Skia's and Rive's contour measures: for a
+// Bezier curve of degree d with control points P_i, the polygon through n + 1 equally spaced
+// parameters lies within d (d - 1) / 8 max_i |P_i - 2 P_(i+1) + P_(i+2)| / n^2 of the curve (Wang
+// Guozhao, 1984; stated and proved in Filip, Magedson and Markot, "Surface algorithms using bounds
+// on derivatives", CAGD 3, 1986: |f - linear interpolant| <= (t1 - t0)^2 sup |f''| / 8, and
+// sup |B''| <= d (d - 1) max |P_i - 2 P_(i+1) + P_(i+2)|), so
+//   n = ceil(sqrt(d (d - 1) / 8 max |P_i - 2 P_(i+1) + P_(i+2)| / tol)),  d = 3,
+// chords keep the polygon within the flatness tol of the curve; their lengths are then summed.
+// The tolerance is a distance (the flatness), not the length's error: the chords still
+// underestimate the length by about the sum of 8 delta^2 / (3 l) over chords of length l and
+// sag delta.  The count is capped at wang_max_chords (status max_depth when the cap binds, else
+// not_adaptive); the error estimate is C_n - C_(n/2) over 3 as for the plain sum.
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "arcbench/cubic.hpp"
@@ -64,6 +78,37 @@ quadrature_result<Real> chord_sum(const cubic<Real, Dim>& c, const Real& a, cons
     } else {
         r.error_estimate = abs(rn - cn);
     }
+    return r;
+}
+
+// At most this many chords from Wang's count (a curve of size 1 at flatness 1e-12 needs about
+// 1e6).
+inline constexpr int wang_max_chords = 1 << 22;
+
+// Wang's count for the piece [a, b] of c at flatness tol (file comment), before the cap; the
+// piece's Bezier control points are those of c restricted to [a, b].
+template <class Real, int Dim>
+Real wang_chord_count(const cubic<Real, Dim>& c, const Real& a, const Real& b, const Real& tol) {
+    using std::ceil;
+    using std::sqrt;
+    // Control points of the piece: with u = a + (b - a) t, B(t) = Q(u), B'(t) = (b - a) Q'(u).
+    const Real w = b - a;
+    const auto p0 = c.position(a), p3 = c.position(b);
+    const auto p1 = p0 + c.velocity(a) * (w / Real(3)), p2 = p3 - c.velocity(b) * (w / Real(3));
+    const Real m0 = norm(p0 - p1 * Real(2) + p2), m1 = norm(p1 - p2 * Real(2) + p3);
+    const Real m = m0 > m1 ? m0 : m1;
+    const Real n = ceil(sqrt(Real(3 * 2) / Real(8) * m / tol));
+    return n >= Real(1) ? n : Real(1);
+}
+
+// The chord sum with Wang's count for flatness tol on [a, b].
+template <class Real, int Dim>
+quadrature_result<Real> chord_sum_wang(const cubic<Real, Dim>& c, const Real& a, const Real& b, const Real& tol) {
+    if (!(tol > Real(0))) throw std::invalid_argument("chord-wang needs a positive flatness tolerance");
+    const Real n = wang_chord_count(c, a, b, tol);
+    const bool capped = !(n <= Real(wang_max_chords));
+    auto r = chord_sum(c, a, b, capped ? wang_max_chords : int(n));
+    if (capped) r.status = quadrature_status::max_depth;
     return r;
 }
 
