@@ -147,8 +147,8 @@ std::vector<configuration> experiment::configurations() const {
                         c.queries = op.queries;
                         if (op.kind == operation_kind::arclength) c.length_method = parse_arclength_method(m);
                         if (op.kind == operation_kind::inversion) c.inverse_method = parse_inversion_method(m);
-                        const bool by_n = op.kind == operation_kind::arclength && !is_adaptive(c.length_method);
-                        const bool by_tol = (op.kind == operation_kind::arclength && is_adaptive(c.length_method)) ||
+                        const bool by_n = op.kind == operation_kind::arclength && !takes_tolerance(c.length_method);
+                        const bool by_tol = (op.kind == operation_kind::arclength && takes_tolerance(c.length_method)) ||
                                             op.kind == operation_kind::inversion;
                         if (by_n) {
                             for (long long n : op.n) {
@@ -231,7 +231,8 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         operation_spec op;
         const std::string kind = r.string(t, "kind", sec);
         std::vector<std::string> methods;
-        if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "gauss-legendre-bounded", "gauss-legendre", "chord", "chord-richardson"};
+        if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "gauss-legendre-bounded", "gauss-legendre", "chord", "chord-richardson",
+                                                                          "gauss-legendre-estimated", "romberg", "chord-wang"};
         else if (kind == "inversion") op.kind = operation_kind::inversion, methods = {"bisection", "newton", "table"};
         else if (kind == "evaluation") op.kind = operation_kind::evaluation, methods = {"horner"};
         else r.fail(t.get("kind"), sec + ".kind: unknown operation '" + kind + "' (expected arclength, inversion or evaluation)");
@@ -242,10 +243,14 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
             op.precisions.push_back(p == "float" ? precision_kind::float32 : precision_kind::float64);
         op.backends.clear();
         for (const auto& b : r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"})) op.backends.push_back(parse_backend(b));
+        if (arclength && std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end())
+            for (const auto& m : op.methods)
+                if (!has_gpu_twin(parse_arclength_method(m)))
+                    r.fail(t.get("backends"), sec + ".backends: " + m + " has no GPU twin (it runs on the cpu backend only)");
         long long most_curves = 1;
         for (const auto& cs : ex.curve_sets) most_curves = std::max(most_curves, cs.count);
         op.queries = r.size(t, "queries", sec, 16, 1, queries_per_curve_limit, double(most_curves));
-        const auto adaptive = [](const std::string& m) { return is_adaptive(parse_arclength_method(m)); };
+        const auto adaptive = [](const std::string& m) { return takes_tolerance(parse_arclength_method(m)); };
         const bool needs_n = arclength && !std::all_of(op.methods.begin(), op.methods.end(), adaptive);
         const bool needs_tol = op.kind == operation_kind::inversion || (arclength && std::any_of(op.methods.begin(), op.methods.end(), adaptive));
         if (const toml::array* a = r.array(t, "n", sec, needs_n)) {
@@ -257,6 +262,8 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
                 if (n > gauss_legendre_max_fixed_order && std::find(op.methods.begin(), op.methods.end(), "gauss-legendre") != op.methods.end())
                     r.fail(&v, sec + ".n: " + std::to_string(n) + " points; gauss-legendre takes at most " +
                                    std::to_string(gauss_legendre_max_fixed_order));
+                if (n > romberg_max_order && std::find(op.methods.begin(), op.methods.end(), "romberg") != op.methods.end())
+                    r.fail(&v, sec + ".n: order " + std::to_string(n) + "; romberg takes at most " + std::to_string(romberg_max_order));
                 if (n % 2 != 0 && std::any_of(op.methods.begin(), op.methods.end(), [](const std::string& m) { return m == "simpson" || m == "simpson-quartic" || m == "chord-richardson"; }))
                     r.fail(&v, sec + ".n: " + std::to_string(n) + " is odd; Simpson and the extrapolated chord sum need even n");
                 op.n.push_back(n);

@@ -14,7 +14,9 @@ expect_usage_error() {
   if ! grep -qF -- "$named" <<<"$err"; then echo "FAIL (message does not name $named): arcbench $*: $err"; fail=1; return; fi
   echo "ok: arcbench $* -> $err"
 }
-expect_usage_error --method length --curves "$curves" --method romberg
+expect_usage_error --method length --curves "$curves" --method trapezoid
+expect_usage_error --n length --curves "$curves" --method romberg --n 21
+expect_usage_error --backend length --curves "$curves" --method chord-wang --backend gpu
 expect_usage_error --precision length --curves "$curves" --precision half
 expect_usage_error --backend length --curves "$curves" --backend tpu
 expect_usage_error --n length --curves "$curves" --method simpson --n abc

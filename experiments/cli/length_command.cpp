@@ -39,20 +39,24 @@ void run_length(const length_options& o, bool tol_given, bool abs_given) {
     const bool reference = o.method == "reference";
     arclength_options<double> opt;
     if (!reference) opt.method = parse_option("--method", [&] { return parse_arclength_method(o.method); });
-    const bool fixed_rule = !reference && !is_adaptive(opt.method);
+    const bool fixed_rule = !reference && !takes_tolerance(opt.method);
     if (fixed_rule && (opt.method == arclength_method::simpson || opt.method == arclength_method::simpson_quartic ||
                        opt.method == arclength_method::chord_richardson) && o.n % 2 != 0)
         throw input_error("option --n: " + o.method + " needs an even number of intervals, got " + std::to_string(o.n));
     if (!reference && opt.method == arclength_method::gauss_legendre && o.n > gauss_legendre_max_fixed_order)
         throw input_error("option --n: gauss-legendre takes at most " + std::to_string(gauss_legendre_max_fixed_order) + " points, got " +
                           std::to_string(o.n));
+    if (!reference && opt.method == arclength_method::romberg && (o.n < 1 || o.n > romberg_max_order))
+        throw input_error("option --n: romberg takes an order from 1 to " + std::to_string(romberg_max_order) + ", got " + std::to_string(o.n));
+    if (!reference && !has_gpu_twin(opt.method) && o.backend != "cpu")
+        throw input_error("option --backend: " + o.method + " has no GPU twin (it runs on the cpu backend only)");
     if (!(o.tol >= 0) || !std::isfinite(o.tol)) throw input_error("option --tol: must be a finite number >= 0");
     if (!(o.abs_tol >= 0) || !std::isfinite(o.abs_tol)) throw input_error("option --abs-tol: must be a finite number >= 0");
     opt.n = o.n;
     opt.max_depth = o.max_depth;
     // --abs-tol alone means an absolute tolerance only.
     opt.tol = {abs_given && !tol_given ? 0.0 : o.tol, o.abs_tol};
-    if (is_adaptive(opt.method) && !reference && opt.tol.relative == 0 && opt.tol.absolute == 0)
+    if (takes_tolerance(opt.method) && !reference && opt.tol.relative == 0 && opt.tol.absolute == 0)
         throw input_error("option --tol: the adaptive method needs a positive tolerance");
     if (o.precision != "double" && o.precision != "float")
         throw input_error("option --precision: expected float or double, got '" + o.precision + "'");
@@ -93,9 +97,12 @@ void add_length_command(CLI::App& app) {
     auto o = std::make_shared<length_options>();
     auto* sub = app.add_subcommand("length", "Arclength of each curve by one method");
     add_curve_options(sub, o->curves, o->curve);
-    sub->add_option("--method", o->method, "simpson, simpson-quartic, gauss, gauss-legendre-bounded, gauss-legendre (fixed, --n points), chord, chord-richardson or reference")
+    sub->add_option("--method", o->method,
+                    "simpson, simpson-quartic, gauss, gauss-legendre-bounded, gauss-legendre (fixed, --n points), chord, chord-richardson, "
+                    "gauss-legendre-estimated (kurbo's), romberg (order --n, 8 if not given), chord-wang (Skia's; --tol is the "
+                    "flatness) or reference")
         ->capture_default_str();
-    sub->add_option("--n", o->n, "Intervals (Simpson, even) or chords (chord sums) per segment")
+    auto* n = sub->add_option("--n", o->n, "Intervals (Simpson, even), chords (chord sums), points (gauss-legendre) or order (romberg) per segment")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     auto* tol = sub->add_option("--tol", o->tol, "Relative tolerance (adaptive Gauss)")->capture_default_str();
@@ -105,7 +112,10 @@ void add_length_command(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--precision", o->precision, "float or double")->capture_default_str();
     add_backend_options(sub, o->backend, o->device);
-    sub->callback([o, tol, abs_tol] { run_length(*o, tol->count() > 0, abs_tol->count() > 0); });
+    sub->callback([o, n, tol, abs_tol] {
+        if (o->method == "romberg" && n->count() == 0) o->n = 8;  // Geometric Tools' order
+        run_length(*o, tol->count() > 0, abs_tol->count() > 0);
+    });
 }
 
 }  // namespace arcbench::cli

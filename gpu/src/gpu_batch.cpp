@@ -165,6 +165,8 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
     require_precision<Real>();
     using m = arclength_method;
     check_options(opt);
+    if (!has_gpu_twin(opt.method))
+        throw std::invalid_argument(std::string(to_string(opt.method)) + " has no GPU twin (it runs on the cpu engine only)");
     if (opt.method == m::gauss_legendre_bounded || opt.method == m::gauss_legendre) return gauss_legendre_lengths<Real>(curves, opt, out);
     const int points = opt.method == m::gauss ? opt.rule_points : 15;
     const std::vector<Real> rule = rule_table<Real>(points);

@@ -32,7 +32,9 @@
 #include "arcbench/adaptive_gauss_kronrod.hpp"
 #include "arcbench/batch_contract.h"
 #include "arcbench/chord_sum.hpp"
+#include "arcbench/estimated_gauss_legendre.hpp"
 #include "arcbench/gauss_legendre.hpp"
+#include "arcbench/romberg.hpp"
 #include "arcbench/segment_sum.hpp"
 #include "arcbench/simpson.hpp"
 #include "arcbench/speed_minima.hpp"
@@ -48,11 +50,26 @@ enum class arclength_method {
     chord_richardson = ARCBENCH_METHOD_CHORD_RICHARDSON,
     gauss_legendre_bounded = ARCBENCH_METHOD_GAUSS_LEGENDRE_BOUNDED,  // bounded_gauss_legendre (gauss_legendre.hpp)
     gauss_legendre = ARCBENCH_METHOD_GAUSS_LEGENDRE,                  // fixed_gauss_legendre, n points
+    // The strategies of other libraries, from their published descriptions (CPU only):
+    gauss_legendre_estimated = ARCBENCH_METHOD_GAUSS_LEGENDRE_ESTIMATED,  // kurbo's: estimated_gauss_legendre.hpp
+    romberg = ARCBENCH_METHOD_ROMBERG,                                    // Geometric Tools': romberg.hpp, order n
+    chord_wang = ARCBENCH_METHOD_CHORD_WANG,                              // Skia's: chord_sum_wang, flatness tol
 };
 
 // Whether the method takes a tolerance (and its results say converged or why not), or is a
 // fixed rule (not_adaptive).
 inline bool is_adaptive(arclength_method m) { return m == arclength_method::gauss || m == arclength_method::gauss_legendre_bounded; }
+
+// Whether the method is sized by a tolerance (tol) rather than by n: the adaptive ones, and the
+// field's strategies that choose their work from a tolerance without claiming convergence.
+inline bool takes_tolerance(arclength_method m) {
+    return is_adaptive(m) || m == arclength_method::gauss_legendre_estimated || m == arclength_method::chord_wang;
+}
+
+// Whether the Vulkan backend has a GLSL twin of the method.
+inline bool has_gpu_twin(arclength_method m) {
+    return m != arclength_method::gauss_legendre_estimated && m != arclength_method::romberg && m != arclength_method::chord_wang;
+}
 
 // Whether the method's error estimate is a proven bound on its true error (adaptive Gauss and
 // both Gauss-Legendre methods: speed_error_bound.hpp), which the report's calibration table
@@ -69,6 +86,9 @@ inline std::string_view to_string(arclength_method m) {
         case arclength_method::chord: return "chord";
         case arclength_method::gauss_legendre_bounded: return "gauss-legendre-bounded";
         case arclength_method::gauss_legendre: return "gauss-legendre";
+        case arclength_method::gauss_legendre_estimated: return "gauss-legendre-estimated";
+        case arclength_method::romberg: return "romberg";
+        case arclength_method::chord_wang: return "chord-wang";
         default: return "chord-richardson";
     }
 }
@@ -77,11 +97,12 @@ inline std::string_view to_string(arclength_method m) {
 inline arclength_method parse_arclength_method(std::string_view s) {
     for (auto m : {arclength_method::simpson, arclength_method::simpson_quartic, arclength_method::gauss,
                    arclength_method::gauss_legendre_bounded, arclength_method::gauss_legendre, arclength_method::chord,
-                   arclength_method::chord_richardson})
+                   arclength_method::chord_richardson, arclength_method::gauss_legendre_estimated, arclength_method::romberg,
+                   arclength_method::chord_wang})
         if (s == to_string(m)) return m;
     throw std::invalid_argument("unknown arclength method '" + std::string(s) +
-                                "' (expected simpson, simpson-quartic, gauss, gauss-legendre-bounded, gauss-legendre, chord or "
-                                "chord-richardson)");
+                                "' (expected simpson, simpson-quartic, gauss, gauss-legendre-bounded, gauss-legendre, chord, "
+                                "chord-richardson, gauss-legendre-estimated, romberg or chord-wang)");
 }
 
 // Defaults: n = 64 intervals, the middle of the sweeps, not an accuracy promise (Simpson at
@@ -116,6 +137,9 @@ void check_options(const arclength_options<Real>& opt) {
     if (opt.method == m::chord || opt.method == m::chord_richardson) check_chord_count(opt.n, opt.method == m::chord_richardson);
     if (opt.method == m::gauss) with_gauss_kronrod_pair(opt.rule_points, [](auto) {});
     if (opt.method == m::gauss_legendre) gauss_legendre_rule_of<Real>(opt.n);
+    if (opt.method == m::romberg) check_romberg_order(opt.n);
+    if ((opt.method == m::chord_wang || opt.method == m::gauss_legendre_estimated) && !(opt.tol.relative > Real(0) || opt.tol.absolute > Real(0)))
+        throw std::invalid_argument(std::string(to_string(opt.method)) + " needs a positive tolerance");
 }
 
 // The power of two 2^e with the largest coefficient of c in [2^(e-1), 2^e); 0 for a point.
@@ -190,6 +214,25 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
         case arclength_method::chord_richardson:
             r = chord_sum(s, a, b, opt.n, opt.method == arclength_method::chord_richardson);
             break;
+        case arclength_method::gauss_legendre_estimated:
+            r = estimated_gauss_legendre(s, a, b, tolerance<Real>{opt.tol.relative, times_two_to(opt.tol.absolute, -e)});
+            break;
+        case arclength_method::romberg: {
+            const speed_function<Real, Dim> f(s);
+            r = romberg([&](const Real& u) { return f(u); }, a, b, opt.n);
+            break;
+        }
+        case arclength_method::chord_wang: {
+            // The flatness: the absolute tolerance, or the relative one times the control
+            // polygon's length (at least the arc's), whichever is larger.
+            const Real w = b - a;
+            const auto p0 = s.position(a), p3 = s.position(b);
+            const auto p1 = p0 + s.velocity(a) * (w / Real(3)), p2 = p3 - s.velocity(b) * (w / Real(3));
+            const Real polygon = norm(p1 - p0) + norm(p2 - p1) + norm(p3 - p2);
+            const Real abs_tol = times_two_to(opt.tol.absolute, -e), rel_tol = opt.tol.relative * polygon;
+            r = chord_sum_wang(s, a, b, abs_tol > rel_tol ? abs_tol : rel_tol);
+            break;
+        }
     }
     r.value = times_two_to(r.value, e);
     r.error_estimate = times_two_to(r.error_estimate, e);

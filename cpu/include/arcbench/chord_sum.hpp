@@ -20,8 +20,8 @@
 // chords keep the polygon within the flatness tol of the curve; their lengths are then summed.
 // The tolerance is a distance (the flatness), not the length's error: the chords still
 // underestimate the length by about the sum of 8 delta^2 / (3 l) over chords of length l and
-// sag delta.  The count is capped at wang_max_chords (status max_depth when the cap binds, else
-// not_adaptive); the error estimate is C_n - C_(n/2) over 3 as for the plain sum.
+// sag delta.  The count is rounded up to even and capped at wang_max_chords (status max_depth when
+// the cap binds, else not_adaptive); the error estimate is C_n - C_(n/2) over 3 as for the plain sum.
 #pragma once
 
 #include <cmath>
@@ -101,13 +101,22 @@ Real wang_chord_count(const cubic<Real, Dim>& c, const Real& a, const Real& b, c
     return n >= Real(1) ? n : Real(1);
 }
 
+// The count used: Wang's, rounded up to even (the error estimate compares with the sum of every
+// other point), capped.
+template <class Real>
+int wang_chords_used(const Real& count) {
+    if (!(count <= Real(wang_max_chords))) return wang_max_chords;
+    const int n = int(count);
+    return n % 2 == 0 ? n : n + 1;
+}
+
 // The chord sum with Wang's count for flatness tol on [a, b].
 template <class Real, int Dim>
 quadrature_result<Real> chord_sum_wang(const cubic<Real, Dim>& c, const Real& a, const Real& b, const Real& tol) {
     if (!(tol > Real(0))) throw std::invalid_argument("chord-wang needs a positive flatness tolerance");
     const Real n = wang_chord_count(c, a, b, tol);
     const bool capped = !(n <= Real(wang_max_chords));
-    auto r = chord_sum(c, a, b, capped ? wang_max_chords : int(n));
+    auto r = chord_sum(c, a, b, wang_chords_used(n));
     if (capped) r.status = quadrature_status::max_depth;
     return r;
 }
