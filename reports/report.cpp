@@ -211,6 +211,41 @@ void write_report(const std::string& dir_name) {
                           "estimate / true error over the curves with a nonzero error (1 would be exact; larger is more pessimistic). " +
                               source);
 
+    // Where each strategy comes from, for the methods of this run.
+    {
+        static const std::map<std::string, std::string> origin = {
+            {"simpson", "Simpson's rule on the speed |Q'(u)| with n intervals (the seed document)."},
+            {"simpson-quartic", "Simpson's rule on sqrt of the quartic speed polynomial (the seed document)."},
+            {"chord", "The inscribed polygon's length with n chords (the seed document's chord sum)."},
+            {"chord-richardson", "The chord sum with one Richardson extrapolation (order 4)."},
+            {"gauss", "arcbench's adaptive Gauss-Kronrod, with a proven error bound per interval."},
+            {"gauss-legendre-bounded", "arcbench's Gauss-Legendre panels and orders planned from the speed's complex zeros, with a "
+                                       "proven error bound."},
+            {"gauss-legendre", "One n-point Gauss-Legendre rule on the whole segment, no error control (the bezier-js library "
+                               "uses n = 24)."},
+            {"gauss-legendre-estimated", "kurbo's CubicBez::arclen: 8, 16 or 24 Gauss-Legendre points chosen from fitted "
+                                         "estimates, bisection otherwise. Its accuracy argument is absolute (a relative "
+                                         "tolerance is turned into one with the 8-point length) and its estimates are fits, "
+                                         "not bounds."},
+            {"romberg", "Geometric Tools' curve length: Romberg integration of the speed of order n (its default is 8)."},
+            {"chord-wang", "Skia's and Rive's contour measures: the chord count from Wang's formula for a flatness, the "
+                           "chords' lengths summed. The tolerance is the flatness (relative to the control polygon's "
+                           "length), not the length's error."},
+            {"bisection", "The seed document's binary search on the arclength, then linear interpolation."},
+            {"newton", "Newton's method on s(u) - s, safeguarded by a bracket, from a 16-interval table."},
+            {"table", "A table of (u, s) per segment with binary search and linear interpolation, its size from an a-priori bound."},
+            {"horner", "Evaluation of the power basis by Horner's rule."},
+        };
+        std::set<std::string> methods;
+        for (const auto& r : results) methods.insert(r["method"].get<std::string>());
+        std::ofstream md(out / "strategies.md");
+        md << "# Where each strategy comes from\n\n";
+        for (const auto& m : methods) {
+            const auto it = origin.find(m);
+            md << "- **" << m << "**: " << (it == origin.end() ? std::string("(no note)") : it->second) << "\n";
+        }
+    }
+
     // Plots: convergence and Pareto per curve set (arclength, every method and precision).
     std::map<std::string, std::map<std::string, std::vector<const json*>>> series;  // set -> method/precision -> points
     for (const auto& r : results)

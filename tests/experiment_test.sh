@@ -46,6 +46,10 @@ case "$case" in
     head -1 "$r/throughput.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,items/s (median),min,max' || fail "throughput columns"
     head -1 "$r/cost_at_accuracy.csv" | grep -q '^curve set,operation,method,precision,backend,1e-6: evals/item' || fail "cost columns"
     grep -q '\\toprule' "$r/error_by_method.tex" || fail "LaTeX table is not booktabs"
+    # Every method of the run has its origin note.
+    for m in $(python3 -c 'import json,sys; print(" ".join(sorted({json.loads(l)["method"] for l in open(sys.argv[1])})))' "$work/full/results.jsonl"); do
+      grep -q "^- \*\*$m\*\*: [^(]" "$r/strategies.md" || fail "strategies.md has no note for $m"
+    done
     for p in convergence-random pareto-random convergence-paths pareto-paths throughput; do
       for ext in svg png; do [ -s "$r/$p.$ext" ] || fail "missing plot $r/$p.$ext"; done
     done
@@ -70,11 +74,11 @@ for line in open(sys.argv[1]):
 assert seen == len(rows) > 0, (seen, len(rows))
 PY
     n=$(wc -l < "$work/full/results.jsonl")
-    # 44 CPU configurations (2 sets x (8 fixed-rule + 8 gauss and bounded Gauss-Legendre + 4
-    # inversion + 2 evaluation)), and 28 GPU twins of the adaptive, inversion and evaluation ones
-    # when there is a device.
-    expected=44
-    grep -q '"gpu"' "$experiment" && expected=72
+    # 56 CPU configurations (2 sets x (12 fixed-rule + 8 gauss and bounded Gauss-Legendre + 2
+    # field strategies by tolerance + 4 inversion + 2 evaluation)), and 28 GPU twins of the
+    # adaptive, inversion and evaluation ones when there is a device.
+    expected=56
+    grep -q '"gpu"' "$experiment" && expected=84
     [ "$n" -eq "$expected" ] || fail "expected $expected configurations, found $n"
     grep -q '"git_revision"' "$work/full/run.json" || fail "run.json lacks the git revision"
     # Running again without --resume refuses to touch the results.

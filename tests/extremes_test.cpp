@@ -16,11 +16,13 @@ using namespace arcbench;
 namespace {
 const std::vector<arclength_method> all_methods = {arclength_method::simpson, arclength_method::simpson_quartic,
                                                    arclength_method::gauss, arclength_method::gauss_legendre_bounded,
-                                                   arclength_method::chord, arclength_method::chord_richardson};
+                                                   arclength_method::chord, arclength_method::chord_richardson,
+                                                   arclength_method::gauss_legendre, arclength_method::gauss_legendre_estimated,
+                                                   arclength_method::romberg, arclength_method::chord_wang};
 arclength_options<double> with(arclength_method m) {
     arclength_options<double> o;
     o.method = m;
-    o.n = 32;
+    o.n = m == arclength_method::romberg ? 8 : 32;
     return o;
 }
 }  // namespace
