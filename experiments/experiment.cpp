@@ -233,7 +233,7 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         std::vector<std::string> methods;
         if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "gauss-legendre-bounded", "gauss-legendre", "chord", "chord-richardson",
                                                                           "gauss-legendre-estimated", "romberg", "chord-wang"};
-        else if (kind == "inversion") op.kind = operation_kind::inversion, methods = {"bisection", "newton", "table"};
+        else if (kind == "inversion") op.kind = operation_kind::inversion, methods = {"bisection", "newton", "table", "itp"};
         else if (kind == "evaluation") op.kind = operation_kind::evaluation, methods = {"horner"};
         else r.fail(t.get("kind"), sec + ".kind: unknown operation '" + kind + "' (expected arclength, inversion or evaluation)");
         const bool evaluation = op.kind == operation_kind::evaluation, arclength = op.kind == operation_kind::arclength;
@@ -243,6 +243,9 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
             op.precisions.push_back(p == "float" ? precision_kind::float32 : precision_kind::float64);
         op.backends.clear();
         for (const auto& b : r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"})) op.backends.push_back(parse_backend(b));
+        if (op.kind == operation_kind::inversion && std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end() &&
+            std::find(op.methods.begin(), op.methods.end(), "itp") != op.methods.end())
+            r.fail(t.get("backends"), sec + ".backends: itp has no GPU twin (it runs on the cpu backend only)");
         if (arclength && std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end())
             for (const auto& m : op.methods)
                 if (!has_gpu_twin(parse_arclength_method(m)))

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "arcbench/curve_sets.hpp"
 #include "arcbench/inversion.hpp"
 #include "arcbench/kochanek_bartels.hpp"
 #include "arcbench/reference.hpp"
@@ -26,14 +27,14 @@ const std::vector<double> fractions = {0.013, 0.37, 0.5, 0.999};
 }  // namespace
 
 // Round trips s -> U -> s_ref(U) within the tolerance, for tolerances from 1e-2 down to 1e-13
-// relative to L, on every hard curve, for bisection and Newton, with the set-up and the pieces
+// relative to L, on every hard curve, for bisection, Newton and ITP, with the set-up and the pieces
 // integrated by adaptive Gauss and by bounded Gauss-Legendre.
 TEST(inversion_test, round_trips_within_tolerance) {
     int checked = 0;
     for (const auto& h : test::hard_curves()) {
         for (int e = 2; e <= 13; ++e) {
             const double tol = std::pow(10.0, -e);
-            for (auto m : {inversion_method::bisection, inversion_method::newton})
+            for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::itp})
             for (auto q : {arclength_method::gauss, arclength_method::gauss_legendre_bounded}) {
                 const arclength_inverse<double, 3> inv(h.curve, with(m, tol, 0, q));
                 const double L = inv.length();
@@ -52,14 +53,14 @@ TEST(inversion_test, round_trips_within_tolerance) {
 }
 
 // Bounded Gauss-Legendre pieces on the curves chosen to defeat estimates (hairpins, non-dyadic
-// cusps, near-cusps, scales 1e-9 to 1e6): Newton and bisection meet |s_ref(U) - s| <= T; and
+// cusps, near-cusps, scales 1e-9 to 1e6): Newton, bisection and ITP meet |s_ref(U) - s| <= T; and
 // only gauss and gauss-legendre-bounded are accepted as the inversion's quadrature.
 TEST(inversion_test, bounded_pieces_meet_the_tolerance_on_adversarial_curves) {
     int checked = 0;
     for (const auto& nc : test::adversarial_curves(404)) {
         const spline<double, 3> sp{{nc.c}};
         for (double tol : {1e-8, 1e-12})
-            for (auto m : {inversion_method::bisection, inversion_method::newton}) {
+            for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::itp}) {
                 const arclength_inverse<double, 3> inv(sp, with(m, tol, 0, arclength_method::gauss_legendre_bounded));
                 const double L = inv.length();
                 for (double f : fractions) {
@@ -75,6 +76,26 @@ TEST(inversion_test, bounded_pieces_meet_the_tolerance_on_adversarial_curves) {
     EXPECT_THROW((arclength_inverse<double, 3>(spline<double, 3>{{test::smooth_curve()}},
                                                with(inversion_method::newton, 1e-9, 0, arclength_method::simpson))),
                  std::invalid_argument);
+}
+
+// ITP keeps bisection's worst case and beats its average: on the hard and random curves at 1e-12
+// it needs at most bisection's iterations per query plus n0 = 1, and on average under half.
+TEST(inversion_test, itp_needs_fewer_iterations_than_bisection) {
+    std::vector<spline<double, 3>> curves;
+    for (const auto& h : test::hard_curves()) curves.push_back(h.curve);
+    for (const auto& c : random_beziers(9, 16)) curves.push_back(spline<double, 3>{{c}});
+    double itp = 0, bisection = 0;
+    for (const auto& sp : curves) {
+        const arclength_inverse<double, 3> a(sp, with(inversion_method::itp, 1e-12)), b(sp, with(inversion_method::bisection, 1e-12));
+        for (double f : fractions) {
+            const auto ri = a(f * a.length()), rb = b(f * b.length());
+            EXPECT_TRUE(ri.met_tolerance);
+            EXPECT_LE(ri.iterations, rb.iterations + 1);
+            itp += ri.iterations, bisection += rb.iterations;
+        }
+    }
+    std::printf("iterations per query: itp %.2f, bisection %.2f\n", itp / (4.0 * curves.size()), bisection / (4.0 * curves.size()));
+    EXPECT_LT(itp, bisection / 2);
 }
 
 // The table meets the tolerance when its size bound allows it (here down to 1e-8), and says

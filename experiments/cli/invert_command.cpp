@@ -1,6 +1,6 @@
 // invert_command.cpp: `arcbench invert`, the global parameter U at given distances.
 //
-//   arcbench invert --curves FILE [--curve NAME] --method bisection|newton|table|reference
+//   arcbench invert --curves FILE [--curve NAME] --method bisection|newton|table|itp|reference
 //                   [--tol T | --abs-tol T] (--fractions LIST | --s LIST) [--precision float|double]
 //                   [--out-of-range clamp|error] [--backend cpu|gpu] [--device INDEX|NAME]
 //                   [--quadrature gauss|gauss-legendre-bounded]
@@ -80,6 +80,8 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
     } catch (const std::invalid_argument& e) {
         throw input_error(std::string("option --method: ") + e.what());
     }
+    if (!reference && opt.method == inversion_method::itp && o.backend != "cpu")
+        throw input_error("option --backend: itp has no GPU twin (it runs on the cpu backend only)");
     if (o.quadrature != "gauss" && o.quadrature != "gauss-legendre-bounded")
         throw input_error("option --quadrature: expected gauss or gauss-legendre-bounded, got '" + o.quadrature + "'");
     opt.quadrature = parse_arclength_method(o.quadrature);
@@ -118,7 +120,7 @@ void add_invert_command(CLI::App& app) {
     auto o = std::make_shared<invert_options>();
     auto* sub = app.add_subcommand("invert", "Global parameter U at given distances along each curve");
     add_curve_options(sub, o->curves, o->curve);
-    sub->add_option("--method", o->method, "bisection, newton, table or reference")->capture_default_str();
+    sub->add_option("--method", o->method, "bisection, newton, table, itp (kurbo's root finder; cpu) or reference")->capture_default_str();
     auto* tol = sub->add_option("--tol", o->tol, "Tolerance on the distance, relative to the length")->capture_default_str();
     auto* abs_tol = sub->add_option("--abs-tol", o->abs_tol, "Absolute tolerance on the distance");
     auto* fr = sub->add_option("--fractions", o->fractions, "Comma-separated distances as fractions of the length");

@@ -13,6 +13,14 @@
 //              inside a bracket from the table and shrunk at every step; a step that would leave
 //              the bracket (or a speed of zero) is replaced by bisection.  Each iteration
 //              integrates only the piece between the previous and the new u.
+//   itp        the ITP method (Oliveira and Takahashi, "An Enhancement of the Bisection Method
+//              Average Performance Preserving Minmax Optimality", ACM TOMS 47(1), 2020), as kurbo's
+//              inv_arclen uses it: in the table's bracket, each step interpolates (regula falsi),
+//              truncates toward the midpoint by kappa1 w^kappa2 and projects into the minmax
+//              interval around it (kappa1 = 0.2 / w0, kappa2 = 2, n0 = 1, the paper's choices),
+//              with epsilon = T / (4 sup |Q'|), so a bracket of width 2 epsilon holds |F| <= T/2;
+//              each F(x) integrates only the piece from the nearer end of the bracket; stops, like
+//              Newton, when |F| <= T/2.  CPU only.
 //   table      what most engines do: a table of (u_j, s_j) per segment, binary search on s_j and
 //              linear interpolation.  Its residual is bounded by h^2/8 max|s''(u)| with h = 1/M
 //              and |s''| = |Q'.Q''| / |Q'| <= |Q''| (linear interpolation error, e.g. Davis,
@@ -50,20 +58,22 @@ enum class inversion_method {
     bisection = ARCBENCH_INVERSION_BISECTION,
     newton = ARCBENCH_INVERSION_NEWTON,
     table = ARCBENCH_INVERSION_TABLE,
+    itp = ARCBENCH_INVERSION_ITP,
 };
 
 inline std::string_view to_string(inversion_method m) {
     switch (m) {
         case inversion_method::bisection: return "bisection";
         case inversion_method::newton: return "newton";
+        case inversion_method::itp: return "itp";
         default: return "table";
     }
 }
 
 inline inversion_method parse_inversion_method(std::string_view s) {
-    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table})
+    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table, inversion_method::itp})
         if (s == to_string(m)) return m;
-    throw std::invalid_argument("unknown inversion method '" + std::string(s) + "' (expected bisection, newton or table)");
+    throw std::invalid_argument("unknown inversion method '" + std::string(s) + "' (expected bisection, newton, table or itp)");
 }
 
 enum class out_of_range_policy { clamp, error };
@@ -265,6 +275,7 @@ private:
         switch (method) {
             case inversion_method::table: solve_table(b, s, r); break;
             case inversion_method::bisection: solve_bisection(segment, b, s, r); break;
+            case inversion_method::itp: solve_itp(segment, b, s, r); break;
             default: solve_newton(segment, b, s, r); break;
         }
         r.U = Real(segment) + r.U;
@@ -357,6 +368,55 @@ private:
         using std::abs;
         r.residual = abs(b.s_lo + piece.value - s);
         r.met_tolerance = r.residual <= target_width;
+    }
+
+    void solve_itp(std::size_t c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
+        using std::abs;
+        using std::ceil;
+        using std::log2;
+        const Real target = tolerance_ / Real(2);
+        const auto& f = pieces_[c].f;
+        // sup |Q'| on [0, 1] of the rescaled segment, back in this curve's scale.
+        const Real sup_speed = times_two_to(f.norms[0] + f.norms[1] + f.norms[2], pieces_[c].e);
+        const Real eps = sup_speed > Real(0) ? target / (Real(2) * sup_speed) : Real(1);
+        Real fa = b.s_lo - s, fb = b.s_hi - s;
+        const Real kappa1 = Real(0.2) / (b.hi - b.lo);
+        const Real w0 = b.hi - b.lo;
+        const int n_half = w0 > Real(2) * eps ? int(ceil(log2(w0 / (Real(2) * eps)))) : 0;
+        const int n_max = n_half + 1;
+        Real u = b.lo, fu = fa;
+        bool done = abs(fa) <= target;
+        for (int j = 0; !done && b.hi - b.lo > Real(2) * eps && r.iterations < options_.max_iterations; ++j) {
+            const Real w = b.hi - b.lo, mid = (b.lo + b.hi) / Real(2);
+            const Real radius = eps * std::ldexp(Real(1), n_max - j) - w / Real(2);
+            const Real delta = kappa1 * w * w;
+            const Real xf = fb != fa ? (b.hi * fa - b.lo * fb) / (fa - fb) : mid;
+            const Real sigma = mid >= xf ? Real(1) : Real(-1);
+            const Real xt = delta <= abs(mid - xf) ? xf + sigma * delta : mid;
+            Real x = abs(xt - mid) <= radius ? xt : mid - sigma * radius;
+            if (!(x > b.lo && x < b.hi)) x = mid;
+            if (!(x > b.lo && x < b.hi)) break;  // two adjacent doubles
+            ++r.iterations;
+            // F(x) from the nearer end of the bracket: only that piece is integrated.
+            const bool from_lo = x - b.lo <= b.hi - x;
+            const auto piece = from_lo ? integrate(c, b.lo, x, piece_tol_) : integrate(c, x, b.hi, piece_tol_);
+            r.evaluations += piece.evaluations;
+            const Real sx = from_lo ? b.s_lo + piece.value : b.s_hi - piece.value;
+            u = x, fu = sx - s;
+            if (abs(fu) <= target) done = true;
+            else if (fu < Real(0)) b.lo = x, b.s_lo = sx, fa = fu;
+            else b.hi = x, b.s_hi = sx, fb = fu;
+        }
+        if (!done) {
+            // The bracket is below 2 epsilon (or the iterations ran out): its interpolated point.
+            u = interpolate(b, s);
+            const auto piece = integrate(c, b.lo, u, piece_tol_);
+            r.evaluations += piece.evaluations;
+            fu = b.s_lo + piece.value - s;
+        }
+        r.U = u;
+        r.residual = abs(fu);
+        r.met_tolerance = r.residual <= target;
     }
 
     void solve_newton(std::size_t c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
