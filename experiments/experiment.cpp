@@ -231,10 +231,13 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
         operation_spec op;
         const std::string kind = r.string(t, "kind", sec);
         std::vector<std::string> methods;
-        if (kind == "arclength") op.kind = operation_kind::arclength, methods = {"simpson", "simpson-quartic", "gauss", "gauss-legendre-bounded", "gauss-legendre", "chord", "chord-richardson",
-                                                                          "gauss-legendre-estimated", "romberg", "chord-wang"};
-        else if (kind == "inversion") op.kind = operation_kind::inversion, methods = {"bisection", "newton", "table", "itp"};
-        else if (kind == "evaluation") op.kind = operation_kind::evaluation, methods = {"horner"};
+        if (kind == "arclength") {
+            op.kind = operation_kind::arclength;
+            for (const auto& m : arclength_methods) methods.emplace_back(m.name);
+        } else if (kind == "inversion") {
+            op.kind = operation_kind::inversion;
+            for (const auto m : inversion_methods) methods.emplace_back(to_string(m));
+        } else if (kind == "evaluation") op.kind = operation_kind::evaluation, methods = {"horner"};
         else r.fail(t.get("kind"), sec + ".kind: unknown operation '" + kind + "' (expected arclength, inversion or evaluation)");
         const bool evaluation = op.kind == operation_kind::evaluation, arclength = op.kind == operation_kind::arclength;
         op.methods = r.strings(t, "methods", sec, methods, evaluation ? std::vector<std::string>{"horner"} : std::vector<std::string>{});
@@ -243,13 +246,12 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
             op.precisions.push_back(p == "float" ? precision_kind::float32 : precision_kind::float64);
         op.backends.clear();
         for (const auto& b : r.strings(t, "backends", sec, {"cpu", "gpu"}, {"cpu"})) op.backends.push_back(parse_backend(b));
-        if (op.kind == operation_kind::inversion && std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end() &&
-            std::find(op.methods.begin(), op.methods.end(), "itp") != op.methods.end())
-            r.fail(t.get("backends"), sec + ".backends: itp has no GPU twin (it runs on the cpu backend only)");
-        if (arclength && std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end())
-            for (const auto& m : op.methods)
-                if (!has_gpu_twin(parse_arclength_method(m)))
-                    r.fail(t.get("backends"), sec + ".backends: " + m + " has no GPU twin (it runs on the cpu backend only)");
+        if (std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end())
+            for (const auto& m : op.methods) {
+                const bool twin = arclength ? has_gpu_twin(parse_arclength_method(m))
+                                            : evaluation || has_gpu_twin(parse_inversion_method(m));
+                if (!twin) r.fail(t.get("backends"), sec + ".backends: " + m + " has no GPU twin (it runs on the cpu backend only)");
+            }
         long long most_curves = 1;
         for (const auto& cs : ex.curve_sets) most_curves = std::max(most_curves, cs.count);
         op.queries = r.size(t, "queries", sec, 16, 1, queries_per_curve_limit, double(most_curves));

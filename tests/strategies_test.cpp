@@ -114,8 +114,8 @@ TEST(strategies_test, wang_count_guarantees_its_flatness) {
     }
 }
 
-// kurbo's strategy: a straight segment costs one 8-point rule (plus the 8-point estimate and, for
-// a relative tolerance, the 8-point length); a tighter accuracy never costs less; and the true
+// kurbo's strategy: a straight segment costs one 8-point rule (plus the 8-point estimate); a
+// tighter accuracy never costs less; and the true
 // error is within the accuracy on every random curve from 1e-4 to 1e-10 absolute (the fitted
 // formulas are meant to be conservative; measured here, not assumed).
 TEST(strategies_test, estimated_gauss_legendre_behaves_as_described) {

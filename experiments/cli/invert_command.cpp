@@ -80,8 +80,8 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
     } catch (const std::invalid_argument& e) {
         throw input_error(std::string("option --method: ") + e.what());
     }
-    if (!reference && opt.method == inversion_method::itp && o.backend != "cpu")
-        throw input_error("option --backend: itp has no GPU twin (it runs on the cpu backend only)");
+    if (!reference && !has_gpu_twin(opt.method) && o.backend != "cpu")
+        throw input_error("option --backend: " + o.method + " has no GPU twin (it runs on the cpu backend only)");
     if (o.quadrature != "gauss" && o.quadrature != "gauss-legendre-bounded")
         throw input_error("option --quadrature: expected gauss or gauss-legendre-bounded, got '" + o.quadrature + "'");
     opt.quadrature = parse_arclength_method(o.quadrature);

@@ -211,7 +211,7 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
     const gauss_legendre_rule<Real>* fixed_rule = fixed ? &gauss_legendre_rule_of<Real>(opt.n) : nullptr;
     return timed_operation(n, [&](gpu_timing& timing) {
         struct curve_state {
-            int e = 0;
+            std::optional<scaled_segment<Real, 3>> form;
             bool active = false;
             std::optional<speed_function<Real, 3>> f;
             tolerance<Real> tol{};
@@ -225,20 +225,18 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
         for (std::size_t i = 0; i < n; ++i) {
             auto& c = st[i];
             c.r.status = fixed ? quadrature_status::not_adaptive : quadrature_status::converged;
-            cubic<Real, 3> q = curves[i].to_cubic();
+            const cubic<Real, 3> q = curves[i].to_cubic();
             try {
-                c.e = scale_exponent(q);
+                c.form.emplace(q);  // segment_arclength's scaled form
             } catch (const std::domain_error&) {
                 c.r.value = std::numeric_limits<Real>::quiet_NaN();
                 c.r.status = quadrature_status::invalid_input;
                 continue;
             }
             if (q.is_point()) continue;
-            q = q.times_power_of_two(-c.e);
-            q.p[0] = vec<Real, 3>{};
-            scaled[i] = curve_record<Real>::from(q);
-            c.f.emplace(q);
-            c.tol = {opt.tol.relative, times_two_to(opt.tol.absolute, -c.e)};
+            scaled[i] = curve_record<Real>::from(c.form->s);
+            c.f.emplace(c.form->s);
+            c.tol = c.form->scaled(opt.tol);
             if (!fixed) {
                 c.allowed = gauss_legendre_allowance(*c.f, Real(0), Real(1), c.tol);
                 c.r.evaluations = 1;
@@ -309,12 +307,7 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
             }
         }
         for (std::size_t i = 0; i < n; ++i) {
-            auto r = st[i].r;
-            if (r.status != quadrature_status::invalid_input) {
-                r.value = times_two_to(r.value, st[i].e);
-                r.error_estimate = times_two_to(r.error_estimate, st[i].e);
-            }
-            out[i] = to_record(r);
+            out[i] = to_record(st[i].form ? st[i].form->unscaled(st[i].r) : st[i].r);
         }
     });
 }
@@ -356,7 +349,7 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
                 throw gpu_error("the inversion tables are too large for one dispatch");
             for (const auto& seg : st.curve.segments) curves.push_back(curve_record<Real>::from(seg));
             for (const auto& p : st.pieces)
-                pieces.push_back({curve_record<Real>::from(p.s), {{p.minima[0], p.minima[1], Real(p.count), Real(p.e)}},
+                pieces.push_back({curve_record<Real>::from(p.form.s), {{p.minima[0], p.minima[1], Real(p.count), Real(p.form.e)}},
                                   speed_zeros_record<Real>::of(p.f.zeros)});
             nodes.insert(nodes.end(), st.nodes.begin(), st.nodes.end());
             infos.push_back(info);

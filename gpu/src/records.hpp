@@ -47,16 +47,11 @@ static_assert(sizeof(speed_zeros_record<double>) == 96 && sizeof(speed_zeros_rec
 // that form's factored speed (none for a record that is not finite, which the shader flags).
 template <class Real>
 speed_zeros_record<Real> speed_zeros_of(const curve_record<Real>& record) {
-    cubic<Real, 3> c = record.to_cubic();
-    int e = 0;
     try {
-        e = scale_exponent(c);
+        return speed_zeros_record<Real>::of(speed_function<Real, 3>(scaled_segment<Real, 3>(record.to_cubic()).s).zeros);
     } catch (const std::domain_error&) {
         return speed_zeros_record<Real>::of(speed_zeros<Real>{});
     }
-    c = c.times_power_of_two(-e);
-    c.p[0] = vec<Real, 3>{};
-    return speed_zeros_record<Real>::of(speed_function<Real, 3>(c).zeros);
 }
 
 // One per segment of an inversion batch, the `piece_info` of shaders/inverse.comp (std430): the

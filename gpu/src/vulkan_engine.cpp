@@ -40,7 +40,8 @@ void vulkan_engine::answers(std::span<const arclength_inverse<Real, 3>* const> i
                             std::span<const Real> s, inversion_method method, std::span<inversion_result<Real>> out) {
     // inverse.comp integrates its pieces by adaptive Gauss (solve_bisection, solve_newton); an
     // inversion set up for bounded Gauss-Legendre pieces runs on the CPU engine.
-    if (method == inversion_method::itp) throw std::invalid_argument("itp has no GPU twin (use the cpu backend)");
+    if (!has_gpu_twin(method))
+        throw std::invalid_argument(std::string(to_string(method)) + " has no GPU twin (it runs on the cpu engine only)");
     for (const auto* inv : inverses)
         if (inv->options().quadrature != arclength_method::gauss)
             throw std::invalid_argument("the Vulkan engine's inversion integrates its pieces by gauss, not " +

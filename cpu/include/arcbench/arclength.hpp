@@ -21,6 +21,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -56,53 +57,54 @@ enum class arclength_method {
     chord_wang = ARCBENCH_METHOD_CHORD_WANG,                              // Skia's: chord_sum_wang, flatness tol
 };
 
-// Whether the method takes a tolerance (and its results say converged or why not), or is a
-// fixed rule (not_adaptive).
-inline bool is_adaptive(arclength_method m) { return m == arclength_method::gauss || m == arclength_method::gauss_legendre_bounded; }
+// What the rest of the program needs to know of a method, in one row per method:
+//   name           its name in the CLI, experiments and results;
+//   by_tolerance   sized by a tolerance (tol) rather than by n;
+//   adaptive       its results say converged, or why not (the others say not_adaptive, or
+//                  max_depth where a cap bound them): it claims convergence only with an error
+//                  estimate that bounds the true error;
+//   proven_bound   its error estimate is a proven bound on the true error (speed_error_bound.hpp),
+//                  which the report's calibration table checks against the reference;
+//   gpu_twin       the Vulkan backend has its GLSL twin.
+struct arclength_method_traits {
+    arclength_method method;
+    std::string_view name;
+    bool by_tolerance, adaptive, proven_bound, gpu_twin;
+};
 
-// Whether the method is sized by a tolerance (tol) rather than by n: the adaptive ones, and the
-// field's strategies that choose their work from a tolerance without claiming convergence.
-inline bool takes_tolerance(arclength_method m) {
-    return is_adaptive(m) || m == arclength_method::gauss_legendre_estimated || m == arclength_method::chord_wang;
+inline constexpr std::array<arclength_method_traits, 10> arclength_methods = {{
+    {arclength_method::simpson, "simpson", false, false, false, true},
+    {arclength_method::simpson_quartic, "simpson-quartic", false, false, false, true},
+    {arclength_method::gauss, "gauss", true, true, true, true},
+    {arclength_method::gauss_legendre_bounded, "gauss-legendre-bounded", true, true, true, true},
+    {arclength_method::gauss_legendre, "gauss-legendre", false, false, true, true},
+    {arclength_method::chord, "chord", false, false, false, true},
+    {arclength_method::chord_richardson, "chord-richardson", false, false, false, true},
+    {arclength_method::gauss_legendre_estimated, "gauss-legendre-estimated", true, false, false, false},
+    {arclength_method::romberg, "romberg", false, false, false, false},
+    {arclength_method::chord_wang, "chord-wang", true, false, false, false},
+}};
+
+constexpr const arclength_method_traits& traits_of(arclength_method m) {
+    for (const auto& t : arclength_methods)
+        if (t.method == m) return t;
+    return arclength_methods.front();  // unreachable: every enumerator has a row
 }
 
-// Whether the Vulkan backend has a GLSL twin of the method.
-inline bool has_gpu_twin(arclength_method m) {
-    return m != arclength_method::gauss_legendre_estimated && m != arclength_method::romberg && m != arclength_method::chord_wang;
-}
+inline bool is_adaptive(arclength_method m) { return traits_of(m).adaptive; }
+inline bool takes_tolerance(arclength_method m) { return traits_of(m).by_tolerance; }
+inline bool has_gpu_twin(arclength_method m) { return traits_of(m).gpu_twin; }
+inline bool returns_error_bound(arclength_method m) { return traits_of(m).proven_bound; }
+inline std::string_view to_string(arclength_method m) { return traits_of(m).name; }
 
-// Whether the method's error estimate is a proven bound on its true error (adaptive Gauss and
-// both Gauss-Legendre methods: speed_error_bound.hpp), which the report's calibration table
-// checks against the reference; the fixed rules' estimates are not.
-inline bool returns_error_bound(arclength_method m) {
-    return m == arclength_method::gauss || m == arclength_method::gauss_legendre_bounded || m == arclength_method::gauss_legendre;
-}
-
-inline std::string_view to_string(arclength_method m) {
-    switch (m) {
-        case arclength_method::simpson: return "simpson";
-        case arclength_method::simpson_quartic: return "simpson-quartic";
-        case arclength_method::gauss: return "gauss";
-        case arclength_method::chord: return "chord";
-        case arclength_method::gauss_legendre_bounded: return "gauss-legendre-bounded";
-        case arclength_method::gauss_legendre: return "gauss-legendre";
-        case arclength_method::gauss_legendre_estimated: return "gauss-legendre-estimated";
-        case arclength_method::romberg: return "romberg";
-        case arclength_method::chord_wang: return "chord-wang";
-        default: return "chord-richardson";
-    }
-}
-
-// Throws std::invalid_argument naming the unknown method.
+// Throws std::invalid_argument naming the unknown method and the known ones.
 inline arclength_method parse_arclength_method(std::string_view s) {
-    for (auto m : {arclength_method::simpson, arclength_method::simpson_quartic, arclength_method::gauss,
-                   arclength_method::gauss_legendre_bounded, arclength_method::gauss_legendre, arclength_method::chord,
-                   arclength_method::chord_richardson, arclength_method::gauss_legendre_estimated, arclength_method::romberg,
-                   arclength_method::chord_wang})
-        if (s == to_string(m)) return m;
-    throw std::invalid_argument("unknown arclength method '" + std::string(s) +
-                                "' (expected simpson, simpson-quartic, gauss, gauss-legendre-bounded, gauss-legendre, chord, "
-                                "chord-richardson, gauss-legendre-estimated, romberg or chord-wang)");
+    std::string known;
+    for (std::size_t i = 0; i < arclength_methods.size(); ++i) {
+        if (s == arclength_methods[i].name) return arclength_methods[i].method;
+        known += std::string(i == 0 ? "" : i + 1 == arclength_methods.size() ? " or " : ", ") + std::string(arclength_methods[i].name);
+    }
+    throw std::invalid_argument("unknown arclength method '" + std::string(s) + "' (expected " + known + ")");
 }
 
 // Defaults: n = 64 intervals, the middle of the sweeps, not an accuracy promise (Simpson at
@@ -164,6 +166,30 @@ int scale_exponent(const cubic<Real, Dim>& c) {
     return e;
 }
 
+// The form every length integrates (segment_arclength, its batch and GPU twins, the inversion's
+// pieces): s = c times 2^-e with e = scale_exponent(c), exact, so that speeds neither overflow nor
+// underflow, and p0 dropped (no length depends on it); lengths in that form are scaled back by
+// 2^e, tolerances brought to it by scaled().  Throws std::domain_error as scale_exponent.
+template <class Real, int Dim>
+struct scaled_segment {
+    cubic<Real, Dim> s;
+    int e = 0;
+
+    explicit scaled_segment(const cubic<Real, Dim>& c) : e(scale_exponent(c)) {
+        s = c.times_power_of_two(-e);
+        s.p[0] = vec<Real, Dim>{};
+    }
+    // (e = 0, most curves, skips the scaling: the same bits without the calls.)
+    tolerance<Real> scaled(const tolerance<Real>& t) const { return {t.relative, e == 0 ? t.absolute : times_two_to(t.absolute, -e)}; }
+    // A result of the form, in the scale of c.
+    quadrature_result<Real> unscaled(quadrature_result<Real> r) const {
+        if (e == 0) return r;
+        r.value = times_two_to(r.value, e);
+        r.error_estimate = times_two_to(r.error_estimate, e);
+        return r;
+    }
+};
+
 // Length of c between a and b (0 <= a <= b <= 1).
 template <class Real, int Dim>
 quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real& a, const Real& b,
@@ -171,13 +197,13 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
     using std::sqrt;
     quadrature_result<Real> r;
     if (is_adaptive(opt.method)) r.status = quadrature_status::converged;
-    const int e = scale_exponent(c);
+    const scaled_segment<Real, Dim> form(c);
     if (c.is_point() || !(b > a)) {
         // Exactly zero, with the work a method would report on a general curve left at zero.
         return r;
     }
-    cubic<Real, Dim> s = c.times_power_of_two(-e);
-    s.p[0] = vec<Real, Dim>{};
+    const cubic<Real, Dim>& s = form.s;
+    const tolerance<Real> t = form.scaled(opt.tol);
     switch (opt.method) {
         case arclength_method::simpson:
             r = simpson([&](const Real& u) { return s.speed(u); }, a, b, opt.n);
@@ -195,18 +221,15 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
         case arclength_method::gauss: {
             std::array<Real, 2> breaks{};
             const int nb = speed_splits(s, a, b, opt.split_ratio, breaks);
-            tolerance<Real> t{opt.tol.relative, times_two_to(opt.tol.absolute, -e)};
             const speed_function<Real, Dim> f(s);
             r = with_gauss_kronrod_pair(opt.rule_points, [&](auto pair) {
                 return adaptive_gauss_kronrod<decltype(pair)::value>(f, a, b, t, breaks.data(), nb, opt.max_depth);
             });
             break;
         }
-        case arclength_method::gauss_legendre_bounded: {
-            tolerance<Real> t{opt.tol.relative, times_two_to(opt.tol.absolute, -e)};
+        case arclength_method::gauss_legendre_bounded:
             r = bounded_gauss_legendre(speed_function<Real, Dim>(s), a, b, t);
             break;
-        }
         case arclength_method::gauss_legendre:
             r = fixed_gauss_legendre(speed_function<Real, Dim>(s), a, b, opt.n);
             break;
@@ -215,28 +238,20 @@ quadrature_result<Real> segment_arclength(const cubic<Real, Dim>& c, const Real&
             r = chord_sum(s, a, b, opt.n, opt.method == arclength_method::chord_richardson);
             break;
         case arclength_method::gauss_legendre_estimated:
-            r = estimated_gauss_legendre(s, a, b, tolerance<Real>{opt.tol.relative, times_two_to(opt.tol.absolute, -e)});
+            r = estimated_gauss_legendre(s, a, b, t);
             break;
-        case arclength_method::romberg: {
-            const speed_function<Real, Dim> f(s);
-            r = romberg([&](const Real& u) { return f(u); }, a, b, opt.n);
+        case arclength_method::romberg:
+            r = romberg([&](const Real& u) { return s.speed(u); }, a, b, opt.n);
             break;
-        }
         case arclength_method::chord_wang: {
             // The flatness: the absolute tolerance, or the relative one times the control
             // polygon's length (at least the arc's), whichever is larger.
-            const Real w = b - a;
-            const auto p0 = s.position(a), p3 = s.position(b);
-            const auto p1 = p0 + s.velocity(a) * (w / Real(3)), p2 = p3 - s.velocity(b) * (w / Real(3));
-            const Real polygon = norm(p1 - p0) + norm(p2 - p1) + norm(p3 - p2);
-            const Real abs_tol = times_two_to(opt.tol.absolute, -e), rel_tol = opt.tol.relative * polygon;
-            r = chord_sum_wang(s, a, b, abs_tol > rel_tol ? abs_tol : rel_tol);
+            const Real relative = t.relative * control_polygon_length(bezier_piece(s, a, b));
+            r = chord_sum_wang(s, a, b, t.absolute > relative ? t.absolute : relative);
             break;
         }
     }
-    r.value = times_two_to(r.value, e);
-    r.error_estimate = times_two_to(r.error_estimate, e);
-    return r;
+    return form.unscaled(r);
 }
 
 template <class Real, int Dim>

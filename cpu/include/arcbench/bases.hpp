@@ -116,6 +116,23 @@ bezier_form<Real, Dim> to_bezier(const cubic<Real, Dim>& c) {
     return {detail::apply(inverse_bezier_matrix<Real>(), detail::matrix_rows(c))};
 }
 
+// The control points of the piece of c over [a, b], as a Bezier cubic in t = (u - a) / (b - a):
+// the ends Q(a), Q(b), and the inner points a third of the end tangents (b - a) Q' inward (the
+// Hermite-to-Bezier relation P1 = P0 + D0 / 3, P2 = P3 - D1 / 3).
+template <class Real, int Dim>
+bezier_form<Real, Dim> bezier_piece(const cubic<Real, Dim>& c, const Real& a, const Real& b) {
+    const Real third = (b - a) / Real(3);
+    const auto p0 = c.position(a), p3 = c.position(b);
+    return {{p0, p0 + c.velocity(a) * third, p3 - c.velocity(b) * third, p3}};
+}
+
+// The length of the control polygon, an upper bound of the arc's (the curve lies in the convex
+// hull of every subdivision of its polygon, whose lengths decrease to the arc's).
+template <class Real, int Dim>
+Real control_polygon_length(const bezier_form<Real, Dim>& b) {
+    return norm(b.points[1] - b.points[0]) + norm(b.points[2] - b.points[1]) + norm(b.points[3] - b.points[2]);
+}
+
 template <class Real, int Dim>
 hermite_form<Real, Dim> to_hermite(const cubic<Real, Dim>& c) {
     auto r = detail::apply(inverse_hermite_matrix<Real>(), detail::matrix_rows(c));

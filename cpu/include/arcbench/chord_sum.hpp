@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "arcbench/bases.hpp"
 #include "arcbench/cubic.hpp"
 #include "arcbench/quadrature_result.hpp"
 
@@ -81,21 +82,17 @@ quadrature_result<Real> chord_sum(const cubic<Real, Dim>& c, const Real& a, cons
     return r;
 }
 
-// At most this many chords from Wang's count (a curve of size 1 at flatness 1e-12 needs about
-// 1e6).
+// At most this many chords from Wang's count (a maximal second difference of 1 at flatness 1e-12
+// needs sqrt(0.75e12), 8.7e5).
 inline constexpr int wang_max_chords = 1 << 22;
 
-// Wang's count for the piece [a, b] of c at flatness tol (file comment), before the cap; the
-// piece's Bezier control points are those of c restricted to [a, b].
+// Wang's count for the piece [a, b] of c at flatness tol (file comment), before the cap.
 template <class Real, int Dim>
 Real wang_chord_count(const cubic<Real, Dim>& c, const Real& a, const Real& b, const Real& tol) {
     using std::ceil;
     using std::sqrt;
-    // Control points of the piece: with u = a + (b - a) t, B(t) = Q(u), B'(t) = (b - a) Q'(u).
-    const Real w = b - a;
-    const auto p0 = c.position(a), p3 = c.position(b);
-    const auto p1 = p0 + c.velocity(a) * (w / Real(3)), p2 = p3 - c.velocity(b) * (w / Real(3));
-    const Real m0 = norm(p0 - p1 * Real(2) + p2), m1 = norm(p1 - p2 * Real(2) + p3);
+    const auto& p = bezier_piece(c, a, b).points;
+    const Real m0 = norm(p[0] - p[1] * Real(2) + p[2]), m1 = norm(p[1] - p[2] * Real(2) + p[3]);
     const Real m = m0 > m1 ? m0 : m1;
     const Real n = ceil(sqrt(Real(3 * 2) / Real(8) * m / tol));
     return n >= Real(1) ? n : Real(1);

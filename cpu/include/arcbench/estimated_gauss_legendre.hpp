@@ -8,14 +8,15 @@
 // the length is the integral of |D| over [-1, 1].  The strategy:
 //   est   = sum_i w_i |D'(x_i)|^2 / |D(x_i)|^2 over the 8-point Gauss-Legendre rule (an integral of
 //           |Q''|^2 / |Q'|^2, large where the speed nearly vanishes);
-//   lp_lc = the piece's Bezier control polygon length minus its chord (0 for a straight piece);
+//   lp_lc = the piece's Bezier control polygon length minus its chord (bezier_piece; 0 for a
+//           straight piece);
 //   the estimated errors of the 8-, 16- and 24-point rules are kurbo's fitted formulas
 //           min(2.5e-6 est^3, 3e-2) lp_lc,  min(1.5e-11 est^6, 9e-3) lp_lc,  min(3.5e-16 est^9, 3.5e-3) lp_lc;
 //   the first rule whose estimate is below the accuracy is applied; when none is, the piece is
 //   split in half, each half with half the accuracy, to depth 20, where the 24-point rule is
 //   applied whatever its estimate.
 // The accuracy is absolute, as in kurbo: a relative tolerance is turned into one with the
-// length's 8-point estimate (8 more evaluations).  The returned error estimate is the sum of the
+// length's 8-point estimate, from the speeds at the estimate's nodes.  The returned error estimate is the sum of the
 // chosen rules' fitted estimates: not a bound (the report's calibration table shows how often it
 // is below the true error), so the status is not_adaptive; max_depth when depth 20 was reached.
 #pragma once
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "arcbench/bases.hpp"
 #include "arcbench/cubic.hpp"
 #include "arcbench/gauss_legendre.hpp"
 #include "arcbench/quadrature_result.hpp"
@@ -55,21 +57,26 @@ Real rule_length(const piece_derivative<Real, Dim>& d, int n) {
     return s.value();
 }
 
+// One piece to `accuracy`; at depth 0 with relative > 0 the accuracy is first raised to relative
+// times the 8-point length, from the speeds the estimate evaluates anyway.
 template <class Real, int Dim>
-void estimated_gauss_legendre_piece(const cubic<Real, Dim>& q, const Real& a, const Real& b, const Real& accuracy, int depth,
-                                    compensated_sum<Real>& value, compensated_sum<Real>& estimate, quadrature_result<Real>& r) {
+void estimated_gauss_legendre_piece(const cubic<Real, Dim>& q, const Real& a, const Real& b, Real accuracy, const Real& relative,
+                                    int depth, compensated_sum<Real>& value, compensated_sum<Real>& estimate, quadrature_result<Real>& r) {
+    using std::sqrt;
     const auto d = piece_derivative_of(q, a, b);
     const auto& rule8 = gauss_legendre_rule_of<Real>(8);
-    Real est(0);
+    const bool raise = depth == 0 && relative > Real(0);
+    Real est(0), length8(0);
     for (int i = 0; i < rule8.n; ++i) {
         const vec<Real, Dim> v = d.at(rule8.x[i]), s = d.slope(rule8.x[i]);
-        est += rule8.w[i] * (dot(s, s) / dot(v, v));
+        const Real v2 = dot(v, v);
+        est += rule8.w[i] * (dot(s, s) / v2);
+        if (raise) length8 += rule8.w[i] * sqrt(v2);
     }
     r.evaluations += 8;
-    // The control polygon: P1 - P0 = 2/3 D(-1), P3 - P2 = 2/3 D(1), P2 - P1 = 2/3 (e0 - e2), P3 - P0 = 2 e0 + 2/3 e2.
-    const Real two_thirds = Real(2) / Real(3);
-    const Real lp_lc = two_thirds * (norm(d.at(Real(-1))) + norm(d.e0 - d.e2) + norm(d.at(Real(1)))) -
-                       norm(d.e0 * Real(2) + d.e2 * two_thirds);
+    if (raise && relative * length8 > accuracy) accuracy = relative * length8;
+    const auto polygon = bezier_piece(q, a, b);
+    const Real lp_lc = control_polygon_length(polygon) - norm(polygon.points[3] - polygon.points[0]);
     auto fitted = [&](Real k, int power, Real cap) {
         Real p(1);
         for (int i = 0; i < power; ++i) p *= est;
@@ -92,8 +99,8 @@ void estimated_gauss_legendre_piece(const cubic<Real, Dim>& q, const Real& a, co
     }
     ++r.subdivisions;
     const Real mid = (a + b) / Real(2);
-    estimated_gauss_legendre_piece(q, a, mid, accuracy / Real(2), depth + 1, value, estimate, r);
-    estimated_gauss_legendre_piece(q, mid, b, accuracy / Real(2), depth + 1, value, estimate, r);
+    estimated_gauss_legendre_piece(q, a, mid, accuracy / Real(2), relative, depth + 1, value, estimate, r);
+    estimated_gauss_legendre_piece(q, mid, b, accuracy / Real(2), relative, depth + 1, value, estimate, r);
 }
 
 }  // namespace detail
@@ -104,14 +111,8 @@ quadrature_result<Real> estimated_gauss_legendre(const cubic<Real, Dim>& q, cons
     quadrature_result<Real> r;
     r.status = quadrature_status::not_adaptive;
     if (!(b > a)) return r;
-    Real accuracy = tol.absolute;
-    if (tol.relative > Real(0)) {
-        const Real l8 = detail::rule_length(detail::piece_derivative_of(q, a, b), 8);
-        r.evaluations += 8;
-        accuracy = accuracy > tol.relative * l8 ? accuracy : tol.relative * l8;
-    }
     compensated_sum<Real> value, estimate;
-    detail::estimated_gauss_legendre_piece(q, a, b, accuracy, 0, value, estimate, r);
+    detail::estimated_gauss_legendre_piece(q, a, b, tol.absolute, tol.relative, 0, value, estimate, r);
     r.value = value.value();
     r.error_estimate = estimate.value();
     return r;

@@ -3,8 +3,7 @@
 // batch_gauss_legendre_bounded.
 //
 // The work is cut into blocks of gauss_legendre_block curves.  Within a block:
-//   plan     every curve is prepared as segment_arclength prepares it (rescaled by 2^-e, p0
-//            dropped, the absolute tolerance rescaled) and planned (plan_gauss_legendre); the
+//   plan     every curve is prepared as segment_arclength prepares it (scaled_segment) and planned (plan_gauss_legendre); the
 //            panels of all of them go into one flat list of (curve, a, b, rule);
 //   evaluate the flat list is grouped by rule, and each group is evaluated lane_width panels at
 //            a time: at node k, lane l computes panel l's f(c_l + h_l x_k) and adds w_k f and
@@ -29,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -42,13 +42,13 @@ inline constexpr std::size_t gauss_legendre_block = 128;
 
 namespace detail {
 
-// One curve of a block: its prepared speed, scale and tolerance, its plan's outcome and where
+// One curve of a block: its scaled form, that form's speed and tolerance, its plan's outcome and where
 // its panels lie in the block's flat list.
 template <class Real>
 struct planned_curve {
     speed_function<Real, 3> f;
-    int e = 0;
-    tolerance<Real> tol{};
+    scaled_segment<Real, 3> form;
+    tolerance<Real> tol;
     Real allowed{0};
     plan_outcome outcome = plan_outcome::met;
     std::uint32_t first = 0, count = 0;
@@ -122,16 +122,14 @@ void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arcle
             for (auto& v : by_rule) v.clear();
             for (std::size_t i = begin; i < end; ++i) {
                 const cubic<Real, 3> c = cubic_of(i);
-                int e = 0;
-                bool invalid = false;
+                std::optional<scaled_segment<Real, 3>> form;
                 try {
-                    e = scale_exponent(c);
+                    form.emplace(c);
                 } catch (const std::domain_error&) {
-                    invalid = true;
                 }
-                cubic<Real, 3> s = invalid ? cubic<Real, 3>{} : c.times_power_of_two(-e);
-                s.p[0] = vec<Real, 3>{};
-                curves.push_back({speed_function<Real, 3>(s), e, {opt.tol.relative, times_two_to(opt.tol.absolute, -e)}});
+                const bool invalid = !form;
+                if (invalid) form.emplace(cubic<Real, 3>{});
+                curves.push_back({speed_function<Real, 3>(form->s), *form, form->scaled(opt.tol)});
                 auto& pc = curves.back();
                 pc.invalid = invalid;
                 pc.empty = invalid || c.is_point();
@@ -163,8 +161,7 @@ void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arcle
                     Real allowed = pc.allowed;
                     if (!finish_gauss_legendre(pc.f, mine, their, pc.outcome, pc.tol, 0, allowed, r))
                         r = bounded_gauss_legendre(pc.f, Real(0), Real(1), pc.tol);  // planned again: the scalar form
-                    r.value = times_two_to(r.value, pc.e);
-                    r.error_estimate = times_two_to(r.error_estimate, pc.e);
+                    r = pc.form.unscaled(r);
                 }
                 emit(begin + j, r);
             }

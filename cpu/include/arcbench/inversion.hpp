@@ -42,6 +42,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -70,8 +71,14 @@ inline std::string_view to_string(inversion_method m) {
     }
 }
 
+inline constexpr std::array<inversion_method, 4> inversion_methods = {inversion_method::bisection, inversion_method::newton,
+                                                                     inversion_method::table, inversion_method::itp};
+
+// Whether the Vulkan backend has the method's GLSL twin (shaders/inverse.comp).
+inline bool has_gpu_twin(inversion_method m) { return m != inversion_method::itp; }
+
 inline inversion_method parse_inversion_method(std::string_view s) {
-    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table, inversion_method::itp})
+    for (auto m : inversion_methods)
         if (s == to_string(m)) return m;
     throw std::invalid_argument("unknown inversion method '" + std::string(s) + "' (expected bisection, newton, table or itp)");
 }
@@ -185,19 +192,16 @@ public:
     // to its largest coefficient in [1/2, 1) with p0 dropped (as segment_arclength does), its
     // speed in vector form, and its interior speed minima on (0, 1).
     struct piece_setup {
-        cubic<Real, Dim> s;
+        scaled_segment<Real, Dim> form;
         speed_function<Real, Dim> f;
-        int e;
         bool point;
         std::array<Real, 2> minima;
         int count;
         static piece_setup of(const cubic<Real, Dim>& c) {
-            const int e = scale_exponent(c);
-            cubic<Real, Dim> s = c.times_power_of_two(-e);
-            s.p[0] = vec<Real, Dim>{};
+            const scaled_segment<Real, Dim> form(c);
             std::array<Real, 2> m{};
-            const int count = speed_minima(s, Real(0), Real(1), m);
-            return {s, speed_function<Real, Dim>(s), e, c.is_point(), m, count};
+            const int count = speed_minima(form.s, Real(0), Real(1), m);
+            return {form, speed_function<Real, Dim>(form.s), c.is_point(), m, count};
         }
     };
 
@@ -307,27 +311,15 @@ private:
         quadrature_result<Real> r;
         r.status = quadrature_status::converged;
         if (p.point || !(b > a)) return r;
-        if (options_.quadrature == arclength_method::gauss_legendre_bounded) {
-            r = bounded_gauss_legendre(p.f, a, b, {t.relative, p.e == 0 ? t.absolute : times_two_to(t.absolute, -p.e)});
-            if (p.e != 0) {
-                r.value = times_two_to(r.value, p.e);
-                r.error_estimate = times_two_to(r.error_estimate, p.e);
-            }
-            return r;
-        }
+        const tolerance<Real> tt = p.form.scaled(t);
+        if (options_.quadrature == arclength_method::gauss_legendre_bounded) return p.form.unscaled(bounded_gauss_legendre(p.f, a, b, tt));
         std::array<Real, 2> breaks{};
         int nb = 0;
         for (int i = 0; i < p.count; ++i) {
             const Real m = p.minima[i];
-            if (m > a && m < b && p.s.speed(m) < split_ratio() * (b - a) * norm(p.s.acceleration(m))) breaks[nb++] = m;
+            if (m > a && m < b && p.form.s.speed(m) < split_ratio() * (b - a) * norm(p.form.s.acceleration(m))) breaks[nb++] = m;
         }
-        const tolerance<Real> tt{t.relative, p.e == 0 ? t.absolute : times_two_to(t.absolute, -p.e)};
-        r = adaptive_gauss_kronrod<15>(p.f, a, b, tt, breaks.data(), nb, default_max_depth);
-        if (p.e != 0) {
-            r.value = times_two_to(r.value, p.e);
-            r.error_estimate = times_two_to(r.error_estimate, p.e);
-        }
-        return r;
+        return p.form.unscaled(adaptive_gauss_kronrod<15>(p.f, a, b, tt, breaks.data(), nb, default_max_depth));
     }
     static Real split_ratio() { return arclength_options<Real>{}.split_ratio; }
 
@@ -377,11 +369,10 @@ private:
         const Real target = tolerance_ / Real(2);
         const auto& f = pieces_[c].f;
         // sup |Q'| on [0, 1] of the rescaled segment, back in this curve's scale.
-        const Real sup_speed = times_two_to(f.norms[0] + f.norms[1] + f.norms[2], pieces_[c].e);
+        const Real sup_speed = times_two_to(f.norms[0] + f.norms[1] + f.norms[2], pieces_[c].form.e);
         const Real eps = sup_speed > Real(0) ? target / (Real(2) * sup_speed) : Real(1);
         Real fa = b.s_lo - s, fb = b.s_hi - s;
-        const Real kappa1 = Real(0.2) / (b.hi - b.lo);
-        const Real w0 = b.hi - b.lo;
+        const Real w0 = b.hi - b.lo, kappa1 = Real(0.2) / w0;
         const int n_half = w0 > Real(2) * eps ? int(ceil(log2(w0 / (Real(2) * eps)))) : 0;
         const int n_max = n_half + 1;
         Real u = b.lo, fu = fa;
