@@ -8,9 +8,11 @@
 //   evaluate the flat list is grouped by rule, and each group is evaluated lane_width panels at
 //            a time: at node k, lane l computes panel l's f(c_l + h_l x_k) and adds w_k f and
 //            w_k |f| to its own compensated sums.  One vector register holds a node of
-//            lane_width panels (8 doubles or 16 floats on AVX-512), so the square roots, the
-//            Horner forms and the sums run full width whatever the panels' orders, where the
-//            scalar form (gauss_legendre_panel_sum) vectorizes over the nodes of one panel only;
+//            lane_width panels (8 doubles or 16 floats on AVX-512: `objdump -d` of
+//            arcbench_benchmarks shows vsqrtpd and vsqrtps on zmm registers in
+//            evaluate_panel_group), so the square roots, the Horner forms and the sums run full
+//            width whatever the panels' orders, where the scalar form (gauss_legendre_panel_sum)
+//            vectorizes over the nodes of one panel only;
 //   finish   every curve's result from its panels (finish_gauss_legendre); the rare curve that
 //            must be planned again (gauss_legendre.hpp, "The tolerance") is finished by the
 //            scalar form.
@@ -37,13 +39,18 @@
 
 namespace arcbench {
 
-// Curves per block: enough panels per rule to fill the vectors, few enough to stay in L1/L2.
-inline constexpr std::size_t gauss_legendre_block = 128;
+// Curves per block.  Measured in one run each (`arcbench_benchmarks
+// --benchmark_filter='arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|hard)/threads:(1|2)'
+// --benchmark_min_time=0.3 --benchmark_repetitions=3`, medians, curves/s): random, 1 and 2
+// threads: 858 k and 1.84 M with 32, 867 k and 1.71 M with 128, 864 k and 1.73 M with 512; hard:
+// 2.05 M and 4.00 M, 1.80 M and 3.75 M, 1.94 M and 3.88 M.  Within the runs' noise on one thread;
+// 32 the fastest on two (smaller blocks balance better).
+inline constexpr std::size_t gauss_legendre_block = 32;
 
 namespace detail {
 
-// One curve of a block: its scaled form, that form's speed and tolerance, its plan's outcome and where
-// its panels lie in the block's flat list.
+// One curve of a block: its scaled form, that form's speed and tolerance, its plan's outcome and
+// where its panels lie in the block's flat list.
 template <class Real>
 struct planned_curve {
     speed_function<Real, 3> f;
