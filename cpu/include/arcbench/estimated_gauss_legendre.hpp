@@ -45,8 +45,8 @@ struct piece_derivative {
 template <class Real, int Dim>
 piece_derivative<Real, Dim> piece_derivative_of(const cubic<Real, Dim>& q, const Real& a, const Real& b) {
     const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
-    const vec<Real, Dim> third = q.p[3] * Real(3);  // Q''' / 2
-    return {q.velocity(c) * h, q.acceleration(c) * (h * h), third * (h * h * h)};
+    const vec<Real, Dim> half_q3 = q.p[3] * Real(3);  // Q''' / 2
+    return {q.velocity(c) * h, q.acceleration(c) * (h * h), half_q3 * (h * h * h)};
 }
 
 template <class Real, int Dim>
