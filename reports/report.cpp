@@ -233,6 +233,11 @@ void write_report(const std::string& dir_name) {
                            "length), not the length's error."},
             {"bisection", "The seed document's binary search on the arclength, then linear interpolation."},
             {"newton", "Newton's method on s(u) - s, safeguarded by a bracket, from a 16-interval table."},
+            {"itp", "kurbo's inv_arclen: ITP root finding (Oliveira and Takahashi 2020) on s(u) - s in the table's "
+                    "bracket, each step integrating only the piece from the nearer end."},
+            {"wang-table", "Skia's and Rive's contour measures: a table of chords per segment, their count from Wang's "
+                           "formula for a flatness, then binary search and linear interpolation on the cumulative chord "
+                           "lengths; no quadrature. The tolerance is the flatness, not the distance's error."},
             {"table", "A table of (u, s) per segment with binary search and linear interpolation, its size from an a-priori bound."},
             {"horner", "Evaluation of the power basis by Horner's rule."},
         };

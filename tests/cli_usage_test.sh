@@ -24,6 +24,7 @@ expect_usage_error --tol length --curves "$curves" --tol -1
 expect_usage_error --bogus length --curves "$curves" --bogus
 expect_usage_error --method invert --curves "$curves" --method secant --fractions 0.5
 expect_usage_error --backend invert --curves "$curves" --method itp --backend gpu --fractions 0.5
+expect_usage_error --backend invert --curves "$curves" --method wang-table --backend gpu --fractions 0.5
 expect_usage_error --precision invert --curves "$curves" --precision half --fractions 0.5
 expect_usage_error --out-of-range invert --curves "$curves" --out-of-range wrap --fractions 0.5
 expect_usage_error --quadrature invert --curves "$curves" --quadrature simpson --fractions 0.5

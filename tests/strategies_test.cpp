@@ -6,7 +6,11 @@
 //                             curve, the chords never exceed the length, and a smaller flatness
 //                             gives a smaller error;
 //   gauss-legendre-estimated  one 8-point rule on a straight line, more work for a tighter
-//                             accuracy, and its (absolute) accuracy met on random curves.
+//                             accuracy, and its (absolute) accuracy met on random curves;
+//   wang-table inversion      the table is Wang's chords (count and length those of chord-wang),
+//                             every answer lies on the polygon at the distance asked, its true
+//                             distance error is within the chords' deficit plus one chord, and
+//                             it falls in proportion to the flatness.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +20,7 @@
 
 #include "arcbench/arclength.hpp"
 #include "arcbench/curve_sets.hpp"
+#include "arcbench/inversion.hpp"
 #include "arcbench/reference.hpp"
 #include "test_support.hpp"
 
@@ -140,4 +145,74 @@ TEST(strategies_test, estimated_gauss_legendre_behaves_as_described) {
     }
     std::printf("estimated gauss-legendre: %d of %d results outside their accuracy\n", missed, total);
     EXPECT_EQ(missed, 0);
+}
+
+// Skia's contour measure as an inversion (wang-table): per segment Wang's count of chords for the
+// flatness, then binary search and linear interpolation on the cumulative chord lengths.
+//   - Its set-up is Wang's chords: the count of chord-wang at the same flatness (positions
+//     counted in setup_evaluations) and the same length, to the rounding of n chords.
+//   - Each answer U lies on the polygon at the distance asked: recomputed here from the chords
+//     of the segment up to U, independently of the table.
+//   - Its true distance error, against the 50-digit reference, is at most the table's deficit
+//     (L_ref - L_table, the sum over chords of arc minus chord) plus the longest chord: the
+//     answer lies between two nodes, where the table is at most the arc's, and the chord spans
+//     them.  It falls with the flatness by at least 10x per 100x (the error is first order in
+//     it: deficit and interpolation both go as h^2 ~ flatness).
+//   - It answers only from its own set-up, and its tolerance must be positive.
+TEST(strategies_test, wang_table_inversion_behaves_as_described) {
+    const double eps = std::numeric_limits<double>::epsilon();
+    const auto curves = random_beziers(13, 16);
+    double previous = 1;
+    for (double flatness : {1e-2, 1e-4, 1e-6}) {
+        double worst = 0, worst_claimed = 0;
+        for (const auto& c : curves) {
+            const spline<double, 3> sp{{c}};
+            inversion_options<double> o;
+            o.method = inversion_method::wang_table;
+            o.tol = {flatness, 0};
+            const arclength_inverse<double, 3> inv(sp, o);
+            const double f = flatness * control_polygon_length(bezier_piece(c, 0.0, 1.0));
+            const int n = wang_chords_used(wang_chord_count(c, 0.0, 1.0, f));
+            EXPECT_EQ(inv.setup_evaluations(), std::size_t(n) + 1);
+            const double chords = chord_sum_wang(c, 0.0, 1.0, f).value;
+            EXPECT_NEAR(inv.length(), chords, 4 * n * eps * chords);
+            const reference_real ref = checked_reference_arclength(c);
+            const double deficit = double(ref) - inv.length();
+            EXPECT_GE(deficit, -4 * n * eps * chords) << "the chords exceed the arc";
+            double longest = 0;
+            for (int j = 0; j < n; ++j) longest = std::max(longest, norm(c.position(double(j + 1) / n) - c.position(double(j) / n)));
+            for (double fraction : {0.013, 0.25, 0.37, 0.5, 0.77, 0.999}) {
+                const double s = fraction * inv.length();
+                const auto r = inv(s);
+                EXPECT_TRUE(r.met_tolerance);
+                EXPECT_EQ(r.evaluations, 0u);
+                // On the polygon: the chords before U's interval, and the part of its chord.
+                const int j = std::min(n - 1, int(std::floor(r.U * n)));
+                double polygon = 0;
+                for (int k = 0; k < j; ++k) polygon += norm(c.position(double(k + 1) / n) - c.position(double(k) / n));
+                const double a = double(j) / n, b = j + 1 == n ? 1.0 : double(j + 1) / n;
+                polygon += norm(c.position(b) - c.position(a)) * (r.U - a) / (b - a);
+                EXPECT_NEAR(polygon, s, 8 * n * eps * chords) << "flatness " << flatness;
+                const double e = std::fabs(double(test::reference_distance(sp, r.U) - reference_real(s)));
+                EXPECT_LE(e, deficit + longest) << "flatness " << flatness << " fraction " << fraction;
+                worst = std::max(worst, e / double(ref));
+                worst_claimed = std::max(worst_claimed, r.residual / double(ref));
+            }
+        }
+        std::printf("wang-table, flatness %g: worst relative distance error %.3g, worst residual estimate %.3g\n", flatness,
+                    worst, worst_claimed);
+        EXPECT_LT(worst, previous / 10) << "flatness " << flatness;
+        previous = worst;
+    }
+    const spline<double, 3> sp{{curves[0]}};
+    inversion_options<double> o;
+    o.method = inversion_method::wang_table;
+    const arclength_inverse<double, 3> inv(sp, o);
+    EXPECT_THROW((void)inv.invert(0.5, inversion_method::newton), std::invalid_argument);
+    o.method = inversion_method::newton;
+    const arclength_inverse<double, 3> newton(sp, o);
+    EXPECT_THROW((void)newton.invert(0.5, inversion_method::wang_table), std::invalid_argument);
+    o.method = inversion_method::wang_table;
+    o.tol = {0, 0};
+    EXPECT_THROW((arclength_inverse<double, 3>(sp, o)), std::invalid_argument);
 }

@@ -28,6 +28,7 @@
 #define ARCBENCH_INVERSION_TABLE 2
 // CPU only (no GLSL twin).
 #define ARCBENCH_INVERSION_ITP 3
+#define ARCBENCH_INVERSION_WANG_TABLE 4
 
 // The status of a quadrature (quadrature_status), inside the shaders as on the CPU; one more
 // that only a device has: its loop limiter stopped the invocation before the work was done

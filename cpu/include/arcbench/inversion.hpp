@@ -26,6 +26,15 @@
 //              and |s''| = |Q'.Q''| / |Q'| <= |Q''| (linear interpolation error, e.g. Davis,
 //              "Interpolation and Approximation", 1963, th. 3.1.1); M is chosen from that bound to
 //              meet the tolerance, capped at max_table_size (when capped, met_tolerance says so).
+//   wang-table the chord table of Skia's and Rive's contour measures: per segment, Wang's count of
+//              chords (chord_sum.hpp) for the flatness f = max(abs, rel * the segment's control
+//              polygon length), as chord-wang does, capped at max_table_size; the cumulative chord
+//              lengths at u_j = j / n_i, binary search and linear interpolation.  No quadrature
+//              at all: the table's length is the polygon's, short of L by the chords' deficit.
+//              Its tolerance is that flatness, not a distance: met_tolerance says the flatness was
+//              reached (the count was not capped); the residual is an estimate, not a bound: the
+//              chord sums' deficit estimates (C_n - C_(n/2)) / 3 summed over the segments up to
+//              the answer's.  CPU only.
 //
 // Splines: the segment is found by binary search on the cumulative table at the keys, the
 // inversion is local, and the result is the global U = segment + u.
@@ -60,6 +69,7 @@ enum class inversion_method {
     newton = ARCBENCH_INVERSION_NEWTON,
     table = ARCBENCH_INVERSION_TABLE,
     itp = ARCBENCH_INVERSION_ITP,
+    wang_table = ARCBENCH_INVERSION_WANG_TABLE,
 };
 
 inline std::string_view to_string(inversion_method m) {
@@ -67,20 +77,22 @@ inline std::string_view to_string(inversion_method m) {
         case inversion_method::bisection: return "bisection";
         case inversion_method::newton: return "newton";
         case inversion_method::itp: return "itp";
+        case inversion_method::wang_table: return "wang-table";
         default: return "table";
     }
 }
 
-inline constexpr std::array<inversion_method, 4> inversion_methods = {inversion_method::bisection, inversion_method::newton,
-                                                                     inversion_method::table, inversion_method::itp};
+inline constexpr std::array<inversion_method, 5> inversion_methods = {inversion_method::bisection, inversion_method::newton,
+                                                                     inversion_method::table, inversion_method::itp,
+                                                                     inversion_method::wang_table};
 
 // Whether the Vulkan backend has the method's GLSL twin (shaders/inverse.comp).
-inline bool has_gpu_twin(inversion_method m) { return m != inversion_method::itp; }
+inline bool has_gpu_twin(inversion_method m) { return m != inversion_method::itp && m != inversion_method::wang_table; }
 
 inline inversion_method parse_inversion_method(std::string_view s) {
     for (auto m : inversion_methods)
         if (s == to_string(m)) return m;
-    throw std::invalid_argument("unknown inversion method '" + std::string(s) + "' (expected bisection, newton, table or itp)");
+    throw std::invalid_argument("unknown inversion method '" + std::string(s) + "' (expected bisection, newton, table, itp or wang-table)");
 }
 
 enum class out_of_range_policy { clamp, error };
@@ -135,6 +147,10 @@ public:
             throw std::invalid_argument("inversion integrates by gauss or gauss-legendre-bounded, not " +
                                         std::string(to_string(options_.quadrature)));
         const std::size_t n = curve_.size();
+        if (options_.method == inversion_method::wang_table) {
+            build_wang_table();
+            return;
+        }
         // First pass: the lengths, to turn a relative tolerance into T.
         arclength_options<Real> first;
         first.method = options_.quadrature;
@@ -178,12 +194,15 @@ public:
                 setup_evaluations_ += r.evaluations;
                 nodes_[i * M + j + 1] = running.value();
             }
+        segment_first_.resize(n + 1);
+        for (std::size_t i = 0; i <= n; ++i) segment_first_[i] = i * M;
         length_ = nodes_.back();
     }
 
     Real length() const { return unscale(length_); }
     Real absolute_tolerance() const { return unscale(tolerance_); }
     std::size_t setup_evaluations() const { return setup_evaluations_; }
+    // Intervals per segment of the node table (wang-table: the chords of all segments).
     int table_size() const { return table_size_; }
     const spline<Real, Dim>& curve() const { return original_; }
     const inversion_options<Real>& options() const { return options_; }
@@ -222,7 +241,7 @@ public:
     }
 
     // Cumulative length at key i (0 <= i <= n).
-    Real cumulative(std::size_t key) const { return unscale(nodes_[key * static_cast<std::size_t>(table_size_)]); }
+    Real cumulative(std::size_t key) const { return unscale(nodes_[segment_first_[key]]); }
 
     // U with s(U) = s, by the configured method.  Throws std::domain_error for s outside [0, L]
     // under out_of_range_policy::error, and for a NaN s always.
@@ -231,7 +250,13 @@ public:
     // With a hint: the node interval of the previous query (animation steps move forward a
     // little each frame), checked first and then its successor, before the binary search; the
     // hint is updated.  The result is the same as without the hint.
+    // The chord table (wang-table) answers only from its own set-up, and the other methods only
+    // from theirs (std::invalid_argument).
     inversion_result<Real> invert(Real s, inversion_method method, std::size_t* hint = nullptr) const {
+        if ((method == inversion_method::wang_table) != (options_.method == inversion_method::wang_table))
+            throw std::invalid_argument("the wang-table inversion and the other methods need their own set-up (" +
+                                        std::string(to_string(method)) + " asked of a " +
+                                        std::string(to_string(options_.method)) + " set-up)");
         auto r = invert_scaled(times_two_to(s, -scale_), method, hint);
         r.s = unscale(r.s);
         r.residual = unscale(r.residual);
@@ -272,12 +297,18 @@ private:
         }
         // The node interval holding s: nodes_[k] <= s < nodes_[k+1] (skips zero-length pieces).
         const std::size_t k = find_node(s, hint);
-        const std::size_t M = static_cast<std::size_t>(table_size_);
-        const std::size_t segment = std::min(k / M, n - 1);
-        const std::size_t j = k - segment * M;
-        local_bracket b{node_u(j), node_u(j + 1), nodes_[k], nodes_[k + 1]};
+        const std::size_t segment = std::min(
+            static_cast<std::size_t>(std::upper_bound(segment_first_.begin(), segment_first_.end(), k) - segment_first_.begin()) - 1, n - 1);
+        const std::size_t j = k - segment_first_[segment];
+        const std::size_t M = segment_first_[segment + 1] - segment_first_[segment];
+        local_bracket b{node_u(j, M), node_u(j + 1, M), nodes_[k], nodes_[k + 1]};
         switch (method) {
             case inversion_method::table: solve_table(b, s, r); break;
+            case inversion_method::wang_table:
+                r.U = interpolate(b, s);
+                r.residual = chord_deficit_[segment];
+                r.met_tolerance = !wang_capped_;
+                break;
             case inversion_method::bisection: solve_bisection(segment, b, s, r); break;
             case inversion_method::itp: solve_itp(segment, b, s, r); break;
             default: solve_newton(segment, b, s, r); break;
@@ -292,8 +323,61 @@ private:
         Real s_lo, s_hi;  // global distances at lo and hi
     };
 
-    Real node_u(std::size_t j) const {
-        return j == static_cast<std::size_t>(table_size_) ? Real(1) : Real(j) / Real(table_size_);
+    // u_j = j / M of a segment's table of M intervals.
+    static Real node_u(std::size_t j, std::size_t M) { return j == M ? Real(1) : Real(j) / Real(M); }
+    Real node_u(std::size_t j) const { return node_u(j, static_cast<std::size_t>(table_size_)); }
+
+    // The wang-table set-up (file comment): per segment Wang's count for its flatness, capped at
+    // max_table_size, the positions at u_j = j / n_i and the cumulative chord lengths; the
+    // deficit estimate of every segment, summed.
+    void build_wang_table() {
+        const auto& t = options_.tol;
+        if (!(t.relative > Real(0) || t.absolute > Real(0)))
+            throw std::invalid_argument("wang-table needs a positive flatness tolerance");
+        const std::size_t n = curve_.size();
+        segment_first_.assign(n + 1, 0);
+        chord_deficit_.assign(n, Real(0));
+        nodes_.assign(1, Real(0));
+        compensated_sum<Real> running;
+        Real deficit(0), flattest(0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto& seg = curve_.segments[i];
+            const Real relative = t.relative * control_polygon_length(bezier_piece(seg, Real(0), Real(1)));
+            const Real flat = std::max(t.absolute, relative);
+            flattest = std::max(flattest, flat);
+            int m = 1;
+            if (flat > Real(0)) {
+                const Real count = wang_chord_count(seg, Real(0), Real(1), flat);
+                m = wang_chords_used(count);
+                if (!(count <= Real(options_.max_table_size))) {
+                    wang_capped_ = true;
+                    m = std::max(1, options_.max_table_size);
+                }
+            }
+            compensated_sum<Real> fine, coarse;
+            auto prev = seg.position(Real(0));
+            auto prev2 = prev;
+            for (int j = 1; j <= m; ++j) {
+                const auto q = seg.position(node_u(std::size_t(j), std::size_t(m)));
+                const Real chord = norm(q - prev);
+                running.add(chord);
+                fine.add(chord);
+                nodes_.push_back(running.value());
+                prev = q;
+                if (j % 2 == 0) {
+                    coarse.add(norm(q - prev2));
+                    prev2 = q;
+                }
+            }
+            using std::abs;
+            if (m % 2 == 0) deficit += abs(fine.value() - coarse.value()) / Real(3);
+            chord_deficit_[i] = deficit;
+            setup_evaluations_ += std::size_t(m) + 1;
+            segment_first_[i + 1] = nodes_.size() - 1;
+        }
+        table_size_ = static_cast<int>(std::min<std::size_t>(nodes_.size() - 1, std::size_t(std::numeric_limits<int>::max())));
+        tolerance_ = flattest;
+        length_ = nodes_.back();
     }
 
     // The length of segment `segment` between a and b, with its rescaling, its factored speed and
@@ -451,6 +535,9 @@ private:
     int scale_ = 0;
     inversion_options<Real> options_;
     std::vector<Real> nodes_;
+    std::vector<std::size_t> segment_first_;  // index in nodes_ of each segment's first node, and the end
+    std::vector<Real> chord_deficit_;         // wang-table: the deficit estimates summed up to each segment
+    bool wang_capped_ = false;
     Real length_{0};
     Real tolerance_{0};
     Real interpolation_bound_{0};
