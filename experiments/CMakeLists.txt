@@ -28,8 +28,8 @@ target_link_libraries(arcbench_experiment PUBLIC arcbench::cpu PRIVATE tomlplusp
 if(ARCBENCH_FUZZ)
   target_compile_options(arcbench_experiment PRIVATE -fsanitize=fuzzer-no-link)
 endif()
-add_library(arcbench_runner STATIC runner.cpp)
-target_link_libraries(arcbench_runner PUBLIC arcbench_experiment arcbench::gpu PRIVATE nlohmann_json::nlohmann_json arcbench_warnings)
+add_library(arcbench_runner STATIC runner.cpp score.cpp)
+target_link_libraries(arcbench_runner PUBLIC arcbench_experiment arcbench::gpu nlohmann_json::nlohmann_json PRIVATE arcbench_warnings)
 target_include_directories(arcbench_runner PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(arcbench_runner arcbench_provenance)
 
@@ -41,6 +41,7 @@ add_executable(arcbench
   cli/length_command.cpp
   cli/invert_command.cpp
   cli/animate_command.cpp
+  cli/score_command.cpp
 )
 target_link_libraries(arcbench PRIVATE arcbench_runner arcbench::reports CLI11::CLI11 nlohmann_json::nlohmann_json arcbench_warnings)
 target_include_directories(arcbench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

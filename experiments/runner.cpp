@@ -68,8 +68,10 @@ std::vector<spline<double, 3>> materialize(const curve_set_spec& cs) {
     return out;
 }
 
+}  // namespace
+
 // max, median, rms and 99th percentile of non-negative values.
-json statistics(std::vector<double> v) {
+json error_statistics(std::vector<double> v) {
     if (v.empty()) return json{{"max", 0.0}, {"median", 0.0}, {"rms", 0.0}, {"p99", 0.0}};
     std::sort(v.begin(), v.end());
     double ss = 0;
@@ -77,6 +79,8 @@ json statistics(std::vector<double> v) {
     auto pct = [&](double p) { return v[std::min(v.size() - 1, std::size_t(std::ceil(p * double(v.size()))) - (p > 0 ? 1 : 0))]; };
     return json{{"max", v.back()}, {"median", v[(v.size() - 1) / 2]}, {"rms", std::sqrt(ss / double(v.size()))}, {"p99", pct(0.99)}};
 }
+
+namespace {
 
 struct measurement {
     std::vector<double> abs_err, rel_err, ulps;
@@ -269,8 +273,8 @@ json run_one(const configuration& c, const std::vector<spline<double, 3>>& curve
     else if (c.operation == operation_kind::inversion) timing = f ? run_inversion<float>(c, curves, reps, threads, m) : run_inversion<double>(c, curves, reps, threads, m);
     else timing = f ? run_evaluation<float>(c, curves, reps, threads, m) : run_evaluation<double>(c, curves, reps, threads, m);
     const double items = double(std::max<long long>(1, m.items));
-    json error{{"absolute", statistics(m.abs_err)}, {"relative", statistics(m.rel_err)}, {"ulps", statistics(m.ulps)}};
-    if (c.operation == operation_kind::inversion) error["parameter"] = statistics(m.parameter_err);
+    json error{{"absolute", error_statistics(m.abs_err)}, {"relative", error_statistics(m.rel_err)}, {"ulps", error_statistics(m.ulps)}};
+    if (c.operation == operation_kind::inversion) error["parameter"] = error_statistics(m.parameter_err);
     if (c.operation == operation_kind::arclength && returns_error_bound(c.length_method)) {
         std::sort(m.estimate_ratio.begin(), m.estimate_ratio.end());
         const auto& v = m.estimate_ratio;
@@ -363,6 +367,14 @@ void write_results(const fs::path& file, const std::vector<json>& results) {
 }
 
 }  // namespace
+
+json current_provenance(const std::string& device) {
+    json p = identity();
+    p["machine"] = machine_description();
+    p["device"] = device.empty() ? gpu_device_name() : device;
+    p["date"] = utc_now();
+    return p;
+}
 
 void run_experiment(const experiment& ex, const run_options& opt) {
     if (opt.shards < 1 || opt.shard < 1 || opt.shard > opt.shards) throw input_error("option --shard: expected K/N with 1 <= K <= N");

@@ -14,6 +14,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "experiment.hpp"
 
@@ -28,6 +31,13 @@ struct run_options {
 };
 
 void run_experiment(const experiment& ex, const run_options& opt);
+
+// The parts of a result record that results scored from another program share (score.cpp):
+// the error statistics of a set of non-negative values (max, median, rms, p99), and the
+// provenance of this program on this machine now (device: the one arcbench picks, or
+// `device` where given).
+nlohmann::json error_statistics(std::vector<double> values);
+nlohmann::json current_provenance(const std::string& device = "");
 
 // Joins the results of shard folders into `out` (sorted by configuration key, duplicates refused).
 void merge_results(const std::vector<std::string>& shard_dirs, const std::string& out);

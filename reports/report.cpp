@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -22,7 +23,12 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
+// A number of a record, NaN where it is null (results scored from another program may report no
+// time or evaluation count); NaN prints as "-" in tables and is skipped by gnuplot.
+double num(const json& j) { return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN(); }
+
 std::string sci(double x) {
+    if (std::isnan(x)) return "-";
     if (x == 0) return "0";
     char b[32];
     std::snprintf(b, sizeof b, "%.2e", x);
@@ -30,6 +36,7 @@ std::string sci(double x) {
 }
 
 std::string fixed3(double x) {
+    if (std::isnan(x)) return "-";
     char b[32];
     std::snprintf(b, sizeof b, "%.3g", x);
     return b;
@@ -111,9 +118,10 @@ std::string provenance_caption(const std::vector<json>& results) {
     return s;
 }
 
+// NaN where the time was not measured or reported.
 double ns_per_item(const json& r) {
-    const double ips = r["throughput"]["items_per_second"].get<double>();
-    return ips > 0 ? 1e9 / ips : 0;
+    const double ips = num(r["throughput"]["items_per_second"]);
+    return ips > 0 ? 1e9 / ips : std::numeric_limits<double>::quiet_NaN();
 }
 
 void gnuplot(const fs::path& script) {
@@ -157,13 +165,13 @@ void write_report(const std::string& dir_name) {
     for (const auto& r : results) {
         const auto& rel = r["error"]["relative"];
         errors.rows.push_back({r["curve_set"], r["operation"], r["method"], parameter(r), r["precision"], r["backend"], sci(rel["max"]),
-                               sci(rel["median"]), sci(rel["p99"]), fixed3(r["error"]["ulps"]["max"].get<double>()),
+                               sci(rel["median"]), sci(rel["p99"]), fixed3(num(r["error"]["ulps"]["max"])),
                                r["error"].contains("parameter") ? sci(r["error"]["parameter"]["max"]) : std::string("-"),
                                std::to_string(r.value("not_converged", 0LL)),
-                               fixed3(r["work"]["evaluations_per_item"].get<double>())});
+                               fixed3(num(r["work"]["evaluations_per_item"]))});
         const auto& t = r["throughput"];
         speed.rows.push_back({r["curve_set"], r["operation"], r["method"], parameter(r), r["precision"], r["backend"],
-                              sci(t["items_per_second"]), sci(t["min"]), sci(t["max"])});
+                              sci(num(t["items_per_second"])), sci(num(t["min"])), sci(num(t["max"]))});
     }
     const std::string source = provenance_caption(results);
     errors.write(out / "error_by_method",
@@ -180,12 +188,15 @@ void write_report(const std::string& dir_name) {
     for (const auto& [g, rs] : groups) {
         std::vector<std::string> row = g;
         for (double target : {1e-6, 1e-9, 1e-12}) {
+            // The fastest; an unmeasured time ranks after every measured one.
+            auto time = [](const json* r) {
+                const double t = ns_per_item(*r);
+                return std::isnan(t) ? std::numeric_limits<double>::infinity() : t;
+            };
             const json* best = nullptr;
             for (const json* r : rs)
-                if ((*r)["error"]["relative"]["max"].get<double>() <= target &&
-                    (!best || ns_per_item(*r) < ns_per_item(*best)))
-                    best = r;
-            row.push_back(best ? fixed3((*best)["work"]["evaluations_per_item"].get<double>()) : "-");
+                if ((*r)["error"]["relative"]["max"].get<double>() <= target && (!best || time(r) < time(best))) best = r;
+            row.push_back(best ? fixed3(num((*best)["work"]["evaluations_per_item"])) : "-");
             row.push_back(best ? fixed3(ns_per_item(*best)) : "-");
         }
         cost.rows.push_back(row);
@@ -241,13 +252,26 @@ void write_report(const std::string& dir_name) {
             {"table", "A table of (u, s) per segment with binary search and linear interpolation, its size from an a-priori bound."},
             {"horner", "Evaluation of the power basis by Horner's rule."},
         };
+        // Methods scored from another program's results (arcbench score) are named by their files.
+        std::map<std::string, std::set<std::string>> scored;
         std::set<std::string> methods;
-        for (const auto& r : results) methods.insert(r["method"].get<std::string>());
+        for (const auto& r : results) {
+            methods.insert(r["method"].get<std::string>());
+            if (r.contains("scored") && r["scored"].is_object())
+                for (const auto& [field, name] : r["scored"].items())
+                    if (field != "curves" && name.is_string()) scored[r["method"]].insert(name.get<std::string>());
+        }
         std::ofstream md(out / "strategies.md");
         md << "# Where each strategy comes from\n\n";
         for (const auto& m : methods) {
             const auto it = origin.find(m);
-            md << "- **" << m << "**: " << (it == origin.end() ? std::string("(no note)") : it->second) << "\n";
+            std::string note = it == origin.end() ? std::string("(no note)") : it->second;
+            if (scored.count(m)) {
+                note = "Results of another program, scored against the reference by arcbench score from";
+                for (const auto& f : scored[m]) note += " " + f;
+                note += ".";
+            }
+            md << "- **" << m << "**: " << note << "\n";
         }
     }
 
@@ -263,18 +287,27 @@ void write_report(const std::string& dir_name) {
             std::ofstream d(dat);
             std::vector<const json*> sorted = pts;
             std::sort(sorted.begin(), sorted.end(), [](const json* a, const json* b) {
-                return (*a)["work"]["evaluations_per_item"].get<double>() < (*b)["work"]["evaluations_per_item"].get<double>();
+                auto evals = [](const json* r) {
+                    const double e = num((*r)["work"]["evaluations_per_item"]);
+                    return std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
+                };
+                return evals(a) < evals(b);
             });
-            for (const json* r : sorted)
-                d << (*r)["work"]["evaluations_per_item"].get<double>() << ' '
-                  << std::max(1e-18, (*r)["error"]["relative"]["max"].get<double>()) << ' ' << ns_per_item(*r) << '\n';
-            const std::string sep = k > 1 ? ", " : "";
-            conv += sep + "'" + dat.string() + "' using 1:2 with linespoints title '" + label + "'";
-            pareto += sep + "'" + dat.string() + "' using 3:2 with linespoints title '" + label + "'";
+            bool evaluations = false, times = false;  // a series without either (scored results) is left out of that plot
+            for (const json* r : sorted) {
+                const double e = num((*r)["work"]["evaluations_per_item"]), t = ns_per_item(*r);
+                evaluations = evaluations || !std::isnan(e);
+                times = times || !std::isnan(t);
+                d << e << ' ' << std::max(1e-18, (*r)["error"]["relative"]["max"].get<double>()) << ' ' << t << '\n';
+            }
+            if (evaluations) conv += std::string(conv.size() > 5 ? ", " : "") + "'" + dat.string() + "' using 1:2 with linespoints title '" + label + "'";
+            if (times) pareto += std::string(pareto.size() > 5 ? ", " : "") + "'" + dat.string() + "' using 3:2 with linespoints title '" + label + "'";
         }
         const std::string common = "set logscale xy\nset grid\nset key outside right\nset ylabel 'max relative error'\n";
-        plot(out, "convergence-" + set, common + "set xlabel 'integrand evaluations per curve'\nset title 'Arclength convergence, " + set + "'", conv);
-        plot(out, "pareto-" + set, common + "set xlabel 'time per curve (ns)'\nset title 'Error against time, " + set + "'", pareto);
+        if (conv.size() > 5)
+            plot(out, "convergence-" + set, common + "set xlabel 'integrand evaluations per curve'\nset title 'Arclength convergence, " + set + "'", conv);
+        if (pareto.size() > 5)
+            plot(out, "pareto-" + set, common + "set xlabel 'time per curve (ns)'\nset title 'Error against time, " + set + "'", pareto);
     }
     {
         const fs::path dat = out / "data" / "throughput.dat";
@@ -282,7 +315,7 @@ void write_report(const std::string& dir_name) {
         int i = 0;
         for (const auto& r : results)
             d << i++ << " \"" << std::string(r["method"]) << ' ' << parameter(r) << ' ' << std::string(r["precision"]) << ' '
-              << std::string(r["curve_set"]) << "\" " << r["throughput"]["items_per_second"].get<double>() << ' '
+              << std::string(r["curve_set"]) << "\" " << num(r["throughput"]["items_per_second"]) << ' '
               << std::string(r["backend"]) << '\n';
         d.close();
         plot(out, "throughput",

@@ -70,3 +70,7 @@ set_tests_properties(gpu_test.cli_equals_cpu PROPERTIES SKIP_RETURN_CODE 77)
 # The experiment parser's size limits (experiments/experiment.cpp).
 arcbench_test(experiment_limits_test)
 target_link_libraries(experiment_limits_test PRIVATE arcbench_experiment)
+
+# arcbench score: the docs' example program scored end to end, merged with a run, and bad input.
+add_test(NAME score_test.external_results
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/score_test.sh $<TARGET_FILE:arcbench> ${PROJECT_SOURCE_DIR}/docs/examples/external_program.py)

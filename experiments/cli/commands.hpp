@@ -10,6 +10,7 @@ void add_length_command(CLI::App& app);
 void add_invert_command(CLI::App& app);
 void add_animate_command(CLI::App& app);
 void add_run_commands(CLI::App& app);
+void add_score_command(CLI::App& app);
 void add_devices_command(CLI::App& app);
 
 }  // namespace arcbench::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     arcbench::cli::add_invert_command(app);
     arcbench::cli::add_animate_command(app);
     arcbench::cli::add_run_commands(app);
+    arcbench::cli::add_score_command(app);
     arcbench::cli::add_devices_command(app);
     if (argc == 1) {
         std::cout << app.help();
