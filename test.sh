@@ -4,7 +4,7 @@
 #   ./test.sh --sanitize  the same suite under AddressSanitizer and UndefinedBehaviorSanitizer too
 set -euo pipefail
 cd "$(dirname "$0")"
-tools/ensure-packages.sh
+tools/ensure-packages.sh --tests
 jobs=$(nproc)
 presets=(release)
 [ "${1:-}" = "--sanitize" ] && presets+=(sanitize)

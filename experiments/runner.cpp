@@ -85,13 +85,19 @@ namespace {
 struct measurement {
     std::vector<double> abs_err, rel_err, ulps;
     std::vector<double> parameter_err;  // inversion: |U - U_ref|
-    // arclength by a method that returns an error estimate: estimate / true absolute error per
-    // curve (curves whose true error is 0 left out), and how many estimates are below the error.
+    // arclength: estimate / true absolute error per curve (curves whose true error is 0 left
+    // out), how many estimates are below the error, and for the methods whose estimate steers
+    // them (by tolerance) or bounds their error, the (true error, estimate) pairs themselves.
     std::vector<double> estimate_ratio;
+    std::vector<std::pair<double, double>> estimate_points;
     long long estimate_below = 0;
     double evaluations = 0, iterations = 0;
     long long items = 0, not_converged = 0;
 };
+
+// The methods whose estimates the report's calibration figure draws curve by curve: those that
+// stop on their estimate (sized by a tolerance) and those whose estimate is a proven bound.
+bool calibrated(arclength_method m) { return takes_tolerance(m) || returns_error_bound(m); }
 
 template <class F>
 json time_it(F&& body, long long repetitions, long long items) {
@@ -132,12 +138,13 @@ json run_arclength(const configuration& c, const std::vector<spline<double, 3>>&
         m.abs_err.push_back(e_abs);
         m.rel_err.push_back(ref > 0 ? double(e_abs / ref) : e_abs);
         m.ulps.push_back(ref > 0 ? double(e_abs / ref) / epsilon_of(c.precision) : 0);
-        if (returns_error_bound(o.method)) {
-            // The estimate against the error it claims to bound, both in long double.
+        {
+            // The estimate against the true error, both in long double.
             const long double true_error = std::fabs(static_cast<long double>(out[i].value) - ref);
             const long double estimate = static_cast<long double>(out[i].error_estimate);
             m.estimate_below += estimate < true_error;
             if (true_error > 0) m.estimate_ratio.push_back(double(estimate / true_error));
+            if (calibrated(o.method)) m.estimate_points.emplace_back(double(true_error), double(estimate));
         }
     }
     m.items = (long long)curves.size();
@@ -275,12 +282,20 @@ json run_one(const configuration& c, const std::vector<spline<double, 3>>& curve
     const double items = double(std::max<long long>(1, m.items));
     json error{{"absolute", error_statistics(m.abs_err)}, {"relative", error_statistics(m.rel_err)}, {"ulps", error_statistics(m.ulps)}};
     if (c.operation == operation_kind::inversion) error["parameter"] = error_statistics(m.parameter_err);
-    if (c.operation == operation_kind::arclength && returns_error_bound(c.length_method)) {
+    if (c.operation == operation_kind::arclength) {
         std::sort(m.estimate_ratio.begin(), m.estimate_ratio.end());
         const auto& v = m.estimate_ratio;
         json ratio = v.empty() ? json{{"min", nullptr}, {"median", nullptr}, {"max", nullptr}}
                                : json{{"min", v.front()}, {"median", v[(v.size() - 1) / 2]}, {"max", v.back()}};
-        error["estimate"] = json{{"below_true_error", m.estimate_below}, {"ratio", ratio}, {"curves_with_error", (long long)v.size()}};
+        error["estimate"] = json{{"below_true_error", m.estimate_below},
+                                 {"ratio", ratio},
+                                 {"curves_with_error", (long long)v.size()},
+                                 {"proven_bound", returns_error_bound(c.length_method)}};
+        if (calibrated(c.length_method)) {
+            json points = json::array();
+            for (const auto& [e, est] : m.estimate_points) points.push_back({e, est});
+            error["estimate"]["points"] = std::move(points);  // [true error, estimate] per curve
+        }
     }
     return json{{"key", c.key()},
                 {"curve_set", c.curve_set},

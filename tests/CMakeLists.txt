@@ -44,8 +44,9 @@ add_test(NAME install_test.consumer_builds_against_installed_package
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(install_test.consumer_builds_against_installed_package PROPERTIES TIMEOUT 600)
 
-# Experiments end to end: every table and plot, kill and resume, shards merged.
-foreach(case report resume shards)
+# Experiments end to end: every table and figure, the LaTeX document compiled, kill and resume,
+# shards merged.
+foreach(case report latex resume shards)
   add_test(NAME experiment_test.${case}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_test.sh $<TARGET_FILE:arcbench> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/small.toml ${case})
   set_tests_properties(experiment_test.${case} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77

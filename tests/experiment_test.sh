@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # experiment_test.sh ARCBENCH SMALL.toml CASE: end-to-end tests of `arcbench run`, `merge` and
 # `report` on a small experiment.
-#   report   the run produces every table and plot, with the expected columns
+#   report   the run produces every table and figure in every form, with the expected columns,
+#            the recommended settings and costs recomputed, the PDFs' fonts embedded, the index
+#   latex    the report's figures.tex compiles with pdflatex (exit 77, skipped, without pdflatex)
 #   resume   a run killed in the middle of writing a result, resumed, equals an uninterrupted run
 #   shards   two shards merged equal the unsharded run
 #   inversion (with inversion.toml) every configuration's max error is within its tolerance; a
@@ -29,47 +31,115 @@ fail() { echo "FAIL: $*"; exit 1; }
 case "$case" in
   report)
     r="$work/full/report"
-    for t in error_by_method throughput cost_at_accuracy; do
-      for ext in md tex csv; do [ -s "$r/$t.$ext" ] || fail "missing $r/$t.$ext"; done
+    # The headline tables, per curve set and precision, as Markdown and LaTeX (booktabs, siunitx).
+    for s in random paths; do
+      for p in float double; do
+        for t in error_by_method cost_at_accuracy; do
+          for ext in md tex; do [ -s "$r/$t-$s-$p.$ext" ] || fail "missing $r/$t-$s-$p.$ext"; done
+          grep -q '\\toprule' "$r/$t-$s-$p.tex" && grep -q 'begin{tabular}{[lS]*S' "$r/$t-$s-$p.tex" || fail "$t-$s-$p.tex is not booktabs with S columns"
+          grep -q '\\caption{.*revision .*machine .*device .*reference' "$r/$t-$s-$p.tex" || fail "$t-$s-$p.tex has no provenance caption"
+        done
+      done
+      for ext in md tex; do [ -s "$r/estimate_calibration-$s.$ext" ] || fail "missing $r/estimate_calibration-$s.$ext"; done
     done
-    head -1 "$r/error_by_method.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,max rel. error,median rel. error,p99 rel. error,max ulps,max |U - U_ref|,not converged,evaluations/item' || fail "error_by_method columns: $(head -1 "$r/error_by_method.csv")"
+    # The full data, CSV only.
+    head -1 "$r/error_by_configuration.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,max rel. error,median rel. error,p99 rel. error,max ulps,max |U - U_ref|,not converged,evaluations/item' || fail "error_by_configuration columns: $(head -1 "$r/error_by_configuration.csv")"
+    head -1 "$r/throughput.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,items/s (median),min,max' || fail "throughput columns"
+    head -1 "$r/cost_at_accuracy.csv" | grep -q '^curve set,operation,method,precision,backend,1e-3: setting,1e-3: evals/item,1e-3: ns/item,1e-6: setting' || fail "cost columns"
+    head -1 "$r/error_by_method.csv" | grep -qx 'curve set,operation,method,precision,backend,setting,meets target,max rel. error,median rel. error,p99 rel. error,evaluations/item,ns/item' || fail "error_by_method columns"
     # The GPU rows (lavapipe here) have the same errors as the CPU rows of the same configuration:
     # the GPU computes the same bits.  Columns 1-5 name the configuration, 6 is the backend.
-    if grep -q ',gpu,' "$r/error_by_method.csv"; then
+    if grep -q ',gpu,' "$r/error_by_configuration.csv"; then
       awk -F, 'NR > 1 { key = $1 FS $2 FS $3 FS $4 FS $5; rest = $7 FS $8 FS $9 FS $10 FS $11 FS $12 FS $13;
                         if ($6 == "gpu") gpu[key] = rest; else cpu[key] = rest }
-               END { for (k in gpu) if (gpu[k] != cpu[k]) { print "differs: " k; bad = 1 } exit bad }' "$r/error_by_method.csv" \
+               END { for (k in gpu) if (gpu[k] != cpu[k]) { print "differs: " k; bad = 1 } exit bad }' "$r/error_by_configuration.csv" \
         || fail "gpu and cpu errors differ"
     elif "$bin" devices >/dev/null 2>&1; then
       fail "no gpu rows in the report although a Vulkan device exists"
     fi
-    head -1 "$r/throughput.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,items/s (median),min,max' || fail "throughput columns"
-    head -1 "$r/cost_at_accuracy.csv" | grep -q '^curve set,operation,method,precision,backend,1e-6: evals/item' || fail "cost columns"
-    grep -q '\\toprule' "$r/error_by_method.tex" || fail "LaTeX table is not booktabs"
+    # The recommended settings and the cost at accuracy, recomputed here from results.jsonl: per
+    # method, the fastest configuration meeting the target (1e-9 double, 1e-5 float), else the
+    # most accurate; the fastest meeting each of 1e-3 ... 1e-12.
+    python3 - "$work/full/results.jsonl" "$r" <<'PY' || fail "recommended settings or cost at accuracy"
+import csv, json, sys
+from collections import defaultdict
+groups = defaultdict(list)
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    groups[(r["curve_set"], r["operation"], r["method"], r["precision"], r["backend"])].append(r)
+def setting(r):
+    return "-" if r["parameter_name"] == "-" else r["parameter_name"] + "=" + (str(int(r["parameter"])) if r["parameter_name"] == "n" else f'{r["parameter"]:.2e}')
+def ns(r):
+    return 1e9 / r["throughput"]["items_per_second"]
+def evals(r):
+    return r["work"]["evaluations_per_item"]
+def fastest(rs, target):
+    ok = [r for r in rs if r["error"]["relative"]["max"] <= target]
+    return min(ok, key=lambda r: (ns(r), evals(r))) if ok else None
+rec = {tuple(row[k] for k in ("curve set", "operation", "method", "precision", "backend")): row for row in csv.DictReader(open(f"{sys.argv[2]}/error_by_method.csv"))}
+assert len(rec) == len(groups), (len(rec), len(groups))
+for k, rs in groups.items():
+    target = 1e-5 if k[3] == "float" else 1e-9
+    best = fastest(rs, target)
+    meets = best is not None
+    if best is None:
+        best = min(rs, key=lambda r: (r["error"]["relative"]["max"], ns(r), evals(r)))
+    row = rec[k]
+    assert row["setting"] == setting(best) and row["meets target"] == ("yes" if meets else "no"), (k, row, setting(best))
+cost = {tuple(row[k] for k in ("curve set", "operation", "method", "precision", "backend")): row for row in csv.DictReader(open(f"{sys.argv[2]}/cost_at_accuracy.csv"))}
+for k, rs in groups.items():
+    for t in ("1e-3", "1e-6", "1e-9", "1e-12"):
+        best = fastest(rs, float(t))
+        assert cost[k][f"{t}: setting"] == (setting(best) if best else "-"), (k, t)
+print(f"{len(groups)} recommended settings and cost rows recomputed")
+PY
     # Every method of the run has its origin note.
     for m in $(python3 -c 'import json,sys; print(" ".join(sorted({json.loads(l)["method"] for l in open(sys.argv[1])})))' "$work/full/results.jsonl"); do
       grep -q "^- \*\*$m\*\*: [^(]" "$r/strategies.md" || fail "strategies.md has no note for $m"
     done
-    for p in convergence-random pareto-random convergence-paths pareto-paths throughput; do
-      for ext in svg png; do [ -s "$r/$p.$ext" ] || fail "missing plot $r/$p.$ext"; done
+    # Every figure in its four forms; the PDFs with every font embedded.
+    for p in convergence-random pareto-random convergence-paths pareto-paths throughput-random throughput-paths calibration-random calibration-paths; do
+      for ext in .svg .png .pdf -latex.tex -latex.pdf; do [ -s "$r/$p$ext" ] || fail "missing figure $r/$p$ext"; done
+      fonts=$(pdffonts "$r/$p.pdf" | tail -n +3)
+      [ -n "$fonts" ] || fail "$p.pdf has no fonts"
+      awk '{ if ($(NF-4) != "yes") bad = 1 } END { exit bad }' <<<"$fonts" || fail "$p.pdf has a font that is not embedded: $fonts"
     done
-    # The calibration table: one row per configuration of a method whose estimate is a bound, its
-    # counts and ratios those of results.jsonl, and no estimate below its true error.
+    # The index lists every headline table and figure, and every link in it resolves.
+    for f in "$r"/error_by_method-*.md "$r"/cost_at_accuracy-*.md "$r"/estimate_calibration-*.md; do
+      grep -qF "[$(basename "$f")]" "$r/README.md" || fail "README.md does not list $(basename "$f")"
+    done
+    for f in "$r"/*.png; do grep -qF "($(basename "$f"))" "$r/README.md" || fail "README.md does not show $(basename "$f")"; done
+    for link in $(grep -o '](\([^)]*\))' "$r/README.md" | sed 's/^](//; s/)$//'); do
+      [ -s "$r/$link" ] || fail "README.md links to a missing $link"
+    done
+    grep -q '\\input{convergence-random-latex.tex}' "$r/figures.tex" || fail "figures.tex does not include the figures"
+    # The calibration table: one row per configuration that returns an estimate, its counts and
+    # ratios those of results.jsonl, and no estimate below its true error where it is a proven
+    # bound; the curve-by-curve points of the methods the figure draws.
     python3 - "$work/full/results.jsonl" "$r/estimate_calibration.csv" <<'PY' || fail "estimate calibration"
 import csv, json, sys
 rows = {(r["curve set"], r["method"], r["parameter"], r["precision"], r["backend"]): r for r in csv.DictReader(open(sys.argv[2]))}
 seen = 0
 for line in open(sys.argv[1]):
     r = json.loads(line)
-    if r["operation"] != "arclength" or r["method"] not in ("gauss", "gauss-legendre-bounded"):
+    if r["operation"] != "arclength":
         assert "estimate" not in r["error"], r["key"]
         continue
     e = r["error"]["estimate"]
-    row = rows[(r["curve_set"], r["method"], f'tol={r["parameter"]:.2e}', r["precision"], r["backend"])]
-    assert int(row["estimate below true error"]) == e["below_true_error"] == 0, (r["key"], e)
+    p = f'tol={r["parameter"]:.2e}' if r["parameter_name"] == "tol" else f'n={int(r["parameter"])}'
+    row = rows[(r["curve_set"], r["method"], p, r["precision"], r["backend"])]
+    assert int(row["estimate below true error"]) == e["below_true_error"], (r["key"], e)
     assert int(row["curves"]) == r["items"]
+    assert row["proven bound"] == ("yes" if e["proven_bound"] else "no")
+    if e["proven_bound"]:
+        assert e["below_true_error"] == 0, (r["key"], e)
+        if e["curves_with_error"]:
+            assert e["ratio"]["min"] >= 1, (r["key"], e)
+    if r["parameter_name"] == "tol" or e["proven_bound"]:
+        assert len(e["points"]) == r["items"] and all(len(q) == 2 for q in e["points"]), r["key"]
+        assert sum(q[1] < q[0] for q in e["points"]) == e["below_true_error"], r["key"]
     if e["curves_with_error"]:
-        assert float(row["median"]) == float(f'{e["ratio"]["median"]:.2e}') and e["ratio"]["min"] >= 1, (r["key"], e)
+        assert float(row["median"]) == float(f'{e["ratio"]["median"]:.2e}'), (r["key"], e)
     seen += 1
 assert seen == len(rows) > 0, (seen, len(rows))
 PY
@@ -83,6 +153,18 @@ PY
     grep -q '"git_revision"' "$work/full/run.json" || fail "run.json lacks the git revision"
     # Running again without --resume refuses to touch the results.
     if "$bin" run "$experiment" --out "$work/full" 2>/dev/null; then fail "a second run overwrote results"; fi
+    ;;
+  latex)
+    command -v pdflatex >/dev/null || {
+      echo "skipped: pdflatex is not installed (Debian texlive-latex-base, texlive-latex-recommended, texlive-science)"; exit 77; }
+    r="$work/full/report"
+    (cd "$r" && pdflatex -interaction=nonstopmode -halt-on-error figures.tex > latex.log 2>&1) || {
+      tail -40 "$r/latex.log"; fail "figures.tex does not compile"; }
+    pages=$(pdfinfo "$r/figures.pdf" | awk '/^Pages:/ { print $2 }')
+    [ "$pages" -ge 8 ] || fail "figures.pdf has $pages pages"
+    fonts=$(pdffonts "$r/figures.pdf" | tail -n +3)
+    awk '{ if ($(NF-4) != "yes") bad = 1 } END { exit bad }' <<<"$fonts" || fail "figures.pdf has a font that is not embedded: $fonts"
+    echo "figures.tex compiles: $pages pages"
     ;;
   resume)
     set +e
@@ -99,7 +181,7 @@ PY
     "$bin" run "$experiment" --out "$work/s2" --shard 2/2 >/dev/null
     "$bin" merge --out "$work/merged" "$work/s1" "$work/s2" >/dev/null
     diff <(strip "$work/full/results.jsonl") <(strip "$work/merged/results.jsonl") >/dev/null || fail "merged shards differ"
-    [ -s "$work/merged/report/error_by_method.md" ] || fail "merge did not report"
+    [ -s "$work/merged/report/error_by_method.csv" ] || fail "merge did not report"
     ;;
   inversion)
     # Every double configuration meets its tolerance on the true distance error |s_ref(U) - s| / L.

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "arcbench/kinetic.hpp"
 #include "arcbench/kochanek_bartels.hpp"
@@ -132,4 +134,49 @@ TEST(kinetic_test, orientation_interpolates_proper_rotations) {
         EXPECT_NEAR(q[3], std::sin(22.5 * deg), 1e-12);
     }
     EXPECT_THROW(orientation_track("ZZY", {0, 1}, {{0, 0, 0}, {0, 0, 0}}, orientation_interpolation::euler), std::invalid_argument);
+}
+
+// Angles from a rotation (Bernardes and Viollet's direct method): for every one of the 12 axis
+// orders, angles drawn at random, at zero and in gimbal lock (a2 = 0 or pi for the proper orders,
+// +-pi/2 for Tait-Bryan) give back the same rotation to 1e-12, with a2 in its range; away from
+// lock the angles themselves come back; and a slerp track's angles rebuild its rotation.
+TEST(kinetic_test, angles_from_quaternion_rebuild_the_rotation) {
+    const double pi = std::acos(-1.0);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> any(-pi, pi), middle(0.1, pi - 0.1);
+    int checked = 0;
+    for (const char* axes : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"}) {
+        const bool proper = axes[0] == axes[2];
+        std::vector<std::array<double, 3>> cases = {{0, 0, 0}, {0.3, proper ? 0.0 : pi / 2, -0.4}, {0.3, proper ? pi : -pi / 2, 0.7}};
+        for (int k = 0; k < 200; ++k) {
+            const double a2 = proper ? middle(rng) : middle(rng) - pi / 2;
+            cases.push_back({any(rng), a2, any(rng)});
+        }
+        for (std::size_t c = 0; c < cases.size(); ++c) {
+            const auto R = rotation_from_angles(axes, cases[c]);
+            const auto a = angles_from_quaternion(axes, quaternion_from_matrix(R));
+            const auto back = rotation_from_angles(axes, a);
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) ASSERT_NEAR(back[i][j], R[i][j], 1e-12) << axes << " case " << c;
+            if (proper) {
+                EXPECT_TRUE(a[1] >= 0 && a[1] <= pi) << axes;
+            } else {
+                EXPECT_TRUE(a[1] >= -pi / 2 - 1e-12 && a[1] <= pi / 2 + 1e-12) << axes;
+            }
+            if (c >= 3) {
+                for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], cases[c][i], 1e-9) << axes << " case " << c;
+            }
+            ++checked;
+        }
+    }
+    const orientation_track track("ZYX", {0, 1, 2}, {{0, 0, 0}, {1, 0.5, -0.3}, {2.5, -0.2, 0.4}}, orientation_interpolation::slerp);
+    for (double t = 0; t <= 2; t += 0.1) {
+        const auto R = track.rotation(t), back = rotation_from_angles("ZYX", track.angles(t));
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) EXPECT_NEAR(back[i][j], R[i][j], 1e-12);
+    }
+    const orientation_track euler("ZYX", {0, 1}, {{0, 0, 0}, {1, 0.5, -0.3}}, orientation_interpolation::euler);
+    EXPECT_NEAR(euler.angles(1)[0], 1.0, 1e-15);
+    EXPECT_NEAR(euler.angles(1)[2], -0.3, 1e-15);
+    std::printf("%d rotations decomposed\n", checked);
 }

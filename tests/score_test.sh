@@ -43,7 +43,7 @@ assert abs(got - worst) <= Decimal("1e-9") * worst, (got, worst)
 assert records["inversion"]["items"] == len(U) and records["inversion"]["throughput"]["items_per_second"] is None
 print("the length and parameter errors recomputed")
 PY
-grep -q "| gl5-python |" "$work/scored/report/error_by_method.md" || fail "the report lacks the scored method"
+grep -q "| gl5-python" "$work/scored/report/error_by_method-curves-double.md" || fail "the report lacks the scored method"
 
 # Beside arcbench's own gauss on the same curves (the curve set is named after the file).
 cat > "$work/own.toml" <<TOML
@@ -65,7 +65,7 @@ TOML
 "$bin" run "$work/own.toml" --out "$work/own" --no-report >/dev/null
 "$bin" merge --out "$work/merged" "$work/own" "$work/scored" >/dev/null
 for m in gauss gl5-python; do
-  grep -q "^| curves | arclength | $m |" "$work/merged/report/error_by_method.md" || fail "merged report lacks $m"
+  grep -q "^curves,arclength,$m," "$work/merged/report/error_by_configuration.csv" || fail "merged report lacks $m"
 done
 grep -q "^- \*\*gl5-python\*\*: [^(]" "$work/merged/report/strategies.md" || fail "no note for the scored method"
 # The external rule is arcbench's gauss-legendre with n = 5: the same errors, to the rounding of

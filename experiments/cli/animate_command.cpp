@@ -3,7 +3,8 @@
 //   arcbench animate --curves FILE --kinetic FILE (--dt DT | --frames N)
 //                    [--inversion newton|bisection] [--tol T] [--acceleration]
 // CSV: t,s,U,x,y,z,vx,vy,vz,speed, then ax,ay,az with --acceleration, then with orientation keys
-// r00..r22 (the rotation matrix, row by row) and qw,qx,qy,qz.
+// r00..r22 (the rotation matrix, row by row), qw,qx,qy,qz and a1,a2,a3 (the three angles about
+// the file's axes, in degrees: interpolated (euler) or those of the interpolated rotation (slerp)).
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -52,7 +53,7 @@ void run_animate(const animate_options& o, bool by_dt) {
 
     std::cout << "t,s,U,x,y,z,vx,vy,vz,speed";
     if (o.acceleration) std::cout << ",ax,ay,az";
-    if (spec.orientation) std::cout << ",r00,r01,r02,r10,r11,r12,r20,r21,r22,qw,qx,qy,qz";
+    if (spec.orientation) std::cout << ",r00,r01,r02,r10,r11,r12,r20,r21,r22,qw,qx,qy,qz,a1,a2,a3";
     std::cout << '\n';
     const bool is3d = curve.dimension == 3;
     auto coord = [&](const vec<double, 3>& v, int d) { return d < 2 || is3d ? format_number(v[d]) : std::string(); };
@@ -70,6 +71,7 @@ void run_animate(const animate_options& o, bool by_dt) {
             for (const auto& row : R)
                 for (double x : row) std::cout << ',' << format_number(x);
             for (double x : quaternion_from_matrix(R)) std::cout << ',' << format_number(x);
+            for (double a : spec.orientation->angles(t)) std::cout << ',' << format_number(a * 180 / std::acos(-1.0));
         }
         std::cout << '\n';
     }

@@ -2,7 +2,7 @@
 //
 //   arcbench run EXPERIMENT.toml [--out DIR] [--resume [--rerun-stale]] [--shard K/N] [--threads T] [--no-report]
 //   arcbench merge --out DIR SHARD_DIR...      (then reports DIR)
-//   arcbench report DIR
+//   arcbench report DIR [--select FIELD=VALUE[,VALUE...]]... [--out REPORT_DIR]
 #include <memory>
 
 #include "report.hpp"
@@ -57,10 +57,17 @@ void add_run_commands(CLI::App& app) {
         write_report(m->out);
     });
 
-    auto dir = std::make_shared<std::string>();
-    auto* report = app.add_subcommand("report", "Render tables and plots from a results folder");
-    report->add_option("dir", *dir, "Results folder")->required();
-    report->callback([dir] { write_report(*dir); });
+    struct report_args {
+        std::string dir;
+        report_options options;
+    };
+    auto ra = std::make_shared<report_args>();
+    auto* report = app.add_subcommand("report", "Render tables and figures from a results folder");
+    report->add_option("dir", ra->dir, "Results folder")->required();
+    report->add_option("--select", ra->options.select,
+                       "Keep only results with FIELD=VALUE[,VALUE...] (method, set, precision, backend, operation); repeatable");
+    report->add_option("--out", ra->options.out, "Report folder (default DIR/report)");
+    report->callback([ra] { write_report(ra->dir, ra->options); });
 }
 
 }  // namespace arcbench::cli

@@ -111,6 +111,46 @@ inline quaternion slerp(quaternion a, const quaternion& b, double x) {
     return r;
 }
 
+// The angles (a1, a2, a3) with R_A(a1) R_B(a2) R_C(a3) = the rotation of q, for axes "ABC", in
+// radians: the direct method of Bernardes and Viollet ("Quaternion to Euler angles conversion: a
+// direct, general and computationally efficient method", PLoS ONE 17(11), 2022), which covers
+// the proper (A = C) and the Tait-Bryan orders alike.  a1 and a3 lie in [-pi, pi]; a2 in [0, pi]
+// (proper) or [-pi/2, pi/2] (Tait-Bryan).  In gimbal lock (a2 at an end of its range) only a1 + a3
+// or a1 - a3 is determined: a1 is then 0.
+inline std::array<double, 3> angles_from_quaternion(const std::string& axes, const quaternion& q) {
+    if (!valid_axis_order(axes)) throw std::invalid_argument("unknown axis order '" + axes + "'");
+    // The paper's sequence (i, j, k) is extrinsic: R = R_k(t3) R_j(t2) R_i(t1), which is ours
+    // read backwards: i = C, j = B, k = A, (t1, t2, t3) = (a3, a2, a1).
+    int i = axes[2] - 'X' + 1, j = axes[1] - 'X' + 1, k = axes[0] - 'X' + 1;
+    const bool proper = i == k;
+    if (proper) k = 6 - i - j;
+    const double eps = double((i - j) * (j - k) * (k - i)) / 2;
+    double a, b, c, d;
+    if (proper) {
+        a = q[0], b = q[i], c = q[j], d = q[k] * eps;
+    } else {
+        a = q[0] - q[j], b = q[i] + q[k] * eps, c = q[j] + q[0], d = q[k] * eps - q[i];
+    }
+    const double pi = std::acos(-1.0);
+    double t2 = 2 * std::atan2(std::hypot(c, d), std::hypot(a, b));
+    const double plus = std::atan2(b, a), minus = std::atan2(d, c);
+    double t1, t3;
+    const double lock = 1e-12;
+    if (std::fabs(t2) < lock) {
+        t1 = 0, t3 = 2 * plus;
+    } else if (std::fabs(t2 - pi) < lock) {
+        t1 = 0, t3 = 2 * minus;
+    } else {
+        t1 = plus - minus, t3 = plus + minus;
+    }
+    if (!proper) {
+        t3 *= eps;
+        t2 -= pi / 2;
+    }
+    auto wrap = [&](double x) { return x > pi ? x - 2 * pi : x < -pi ? x + 2 * pi : x; };
+    return {wrap(t3), t2, wrap(t1)};
+}
+
 enum class orientation_interpolation { euler, slerp };
 
 class orientation_track {
@@ -135,6 +175,15 @@ public:
             return matrix_from_quaternion(slerp(quaternions_[k], quaternions_[k + 1], x));
         const auto a = angle_spline_.evaluate(double(k) + x, 0).position;
         return rotation_from_angles(axes_, {a[0], a[1], a[2]});
+    }
+
+    // The three angles at t, in radians: the interpolated angles (euler), or those of the
+    // interpolated rotation (slerp, by angles_from_quaternion).
+    std::array<double, 3> angles(double t) const {
+        const auto [k, x] = locate_time(t);
+        if (mode_ == orientation_interpolation::slerp) return angles_from_quaternion(axes_, slerp(quaternions_[k], quaternions_[k + 1], x));
+        const auto a = angle_spline_.evaluate(double(k) + x, 0).position;
+        return {a[0], a[1], a[2]};
     }
 
 private:
