@@ -113,6 +113,16 @@ PY
       [ -s "$r/$link" ] || fail "README.md links to a missing $link"
     done
     grep -q '\\input{convergence-random-latex.tex}' "$r/figures.tex" || fail "figures.tex does not include the figures"
+    # A selection for a paper: only its methods, set and precision, into another folder; a field
+    # or value that does not exist is refused (exit 2).
+    "$bin" report "$work/full" --select method=gauss,simpson --select set=random --select precision=double --out "$work/sel" >/dev/null
+    [ "$(tail -n +2 "$work/sel/error_by_configuration.csv" | cut -d, -f1,3,5 | sort -u | tr '\n' ' ')" = "random,gauss,double random,simpson,double " ] \
+      || fail "the selection kept $(tail -n +2 "$work/sel/error_by_configuration.csv" | cut -d, -f1,3,5 | sort -u | tr '\n' ' ')"
+    [ -s "$work/sel/convergence-random.pdf" ] && [ ! -e "$work/sel/convergence-paths.pdf" ] || fail "the selection's figures"
+    for bad in "method=trapezoid" "colour=red" "method"; do
+      set +e; err=$("$bin" report "$work/full" --select "$bad" --out "$work/sel2" 2>&1); rc=$?; set -e
+      [ "$rc" -eq 2 ] && grep -q "option --select" <<<"$err" || fail "--select $bad: exit $rc: $err"
+    done
     # The calibration table: one row per configuration that returns an estimate, its counts and
     # ratios those of results.jsonl, and no estimate below its true error where it is a proven
     # bound; the curve-by-curve points of the methods the figure draws.
