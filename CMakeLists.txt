@@ -37,10 +37,35 @@ if(ARCBENCH_BUILD_TESTS)
   enable_testing()
 endif()
 
+# The Python module (python/): pybind11 and Debian's interpreter, whose dist-packages hold
+# Debian's numpy.  Not with sanitizers or fuzzers (an instrumented module cannot be loaded by
+# an uninstrumented interpreter).  Its libraries are linked into a shared object: position
+# independent code throughout (the executables are PIE anyway).
+option(ARCBENCH_BUILD_PYTHON "Build the Python module arcbench (pybind11, numpy)" ON)
+if(ARCBENCH_BUILD_PYTHON AND (ARCBENCH_SANITIZE OR ARCBENCH_FUZZ))
+  set(ARCBENCH_BUILD_PYTHON OFF)
+endif()
+if(ARCBENCH_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(WARNING "arcbench: the Python module is not built: it needs Debian's python3-dev and pybind11-dev")
+    set(ARCBENCH_BUILD_PYTHON OFF)
+  endif()
+endif()
+
 add_subdirectory(cpu)
 add_subdirectory(gpu)
 add_subdirectory(reports)
 add_subdirectory(experiments)
+if(ARCBENCH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ARCBENCH_BUILD_TESTS)
   add_subdirectory(tests)
