@@ -379,10 +379,12 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
                                  // The same decades on both axes, so that the diagonal is the diagonal.
                                  if (range.count(precs[i])) {
                                      const auto [lo, hi] = range.at(precs[i]);
-                                     char b[96];
-                                     std::snprintf(b, sizeof b, "set xrange [1e%d:1e%d]\nset yrange [1e%d:1e%d]\n", int(std::floor(std::log10(lo))),
-                                                   int(std::ceil(std::log10(hi))), int(std::floor(std::log10(lo))), int(std::ceil(std::log10(hi))));
-                                     s += b;
+                                     const int a = int(std::floor(std::log10(lo))), b = int(std::ceil(std::log10(hi)));
+                                     const int step = std::max(1, (b - a + 5) / 6);  // at most about 7 labelled decades
+                                     char cmd[160];
+                                     std::snprintf(cmd, sizeof cmd, "set xrange [1e%d:1e%d]\nset yrange [1e%d:1e%d]\nset xtics 1e%d\nset ytics 1e%d\n", a, b,
+                                                   a, b, step, step);
+                                     s += cmd;
                                  }
                                  std::string cmd = plot_command(cal[precs[i]], cal_all, "1:2", "points", i + 1 == n);
                                  cmd.pop_back();

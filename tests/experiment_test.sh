@@ -93,6 +93,30 @@ for k, rs in groups.items():
         assert cost[k][f"{t}: setting"] == (setting(best) if best else "-"), (k, t)
 print(f"{len(groups)} recommended settings and cost rows recomputed")
 PY
+    # The Pareto frontiers drawn, recomputed: per method, precision and backend, the settings by
+    # time whose error is below that of every faster one (errors below 1e-17 drawn at 1e-17).
+    python3 - "$work/full/results.jsonl" "$r/data" <<'PY' || fail "Pareto frontiers"
+import json, os, sys
+from collections import defaultdict
+groups = defaultdict(list)
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    if r["operation"] == "arclength":
+        groups[(r["curve_set"], r["precision"], r["method"], r["backend"])].append(r)
+checked = 0
+for (cs, p, m, b), rs in groups.items():
+    pts = sorted((1e9 / r["throughput"]["items_per_second"], max(1e-17, r["error"]["relative"]["max"])) for r in rs)
+    front, best = [], float("inf")
+    for t, e in pts:
+        if e < best:
+            front.append((t, e))
+            best = e
+    drawn = [tuple(map(float, l.split())) for l in open(os.path.join(sys.argv[2], f"arclength-{cs}-{p}-{m}-{b}.front.dat"))]
+    assert len(drawn) == len(front) and all(abs(a - c) <= 1e-5 * c and abs(e - f) <= 1e-5 * f for (a, e), (c, f) in zip(drawn, front)), (cs, p, m, b)
+    checked += 1
+assert checked > 0
+print(f"{checked} Pareto frontiers recomputed")
+PY
     # Every method of the run has its origin note.
     for m in $(python3 -c 'import json,sys; print(" ".join(sorted({json.loads(l)["method"] for l in open(sys.argv[1])})))' "$work/full/results.jsonl"); do
       grep -q "^- \*\*$m\*\*: [^(]" "$r/strategies.md" || fail "strategies.md has no note for $m"
