@@ -310,7 +310,7 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
                 figure f{"throughput-" + set, 4.2 + 3.2 * n, 4.2, [&, n](bool latex) {
                              std::string s = "set logscale y\nset grid ytics lc rgb '#dddddd'\n" + decades("y", latex) +
                                              "set boxwidth 0.38 absolute\nset style fill solid 0.75 noborder\nset bmargin 8\n";
-                             s += "set multiplot layout 1," + std::to_string(n) + " margins 0.07,0.86,0.30,0.84 spacing 0.06,0 title '" +
+                             s += "set multiplot layout 1," + std::to_string(n) + " margins 0.07,0.84,0.30,0.84 spacing 0.06,0 title '" +
                                   label("Throughput at each method's recommended setting, set " + set) + "'\n";
                              for (int i = 0; i < n; ++i) {
                                  const auto& t = tics[precs[i]];
@@ -321,7 +321,7 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
                                  s += "set xrange [-0.7:" + std::to_string(double(t.size()) - 0.3) + "]\n";
                                  s += "set title '" + precs[i] + "'\n" +
                                       (i == 0 ? "set ylabel 'items per second (curves or queries)'\n" : "unset ylabel\n");
-                                 s += (i + 1 == n ? "set key at screen 0.87,0.84 left top Left reverse box opaque\n" : "unset key\n");
+                                 s += (i + 1 == n ? "set key at screen 0.855,0.84 left top Left reverse box opaque\n" : "unset key\n");
                                  const std::string base = "'data/throughput-" + set + "-" + precs[i];
                                  s += "plot " + base + "-cpu.dat' using 1:2:3 with boxes lc variable fs solid 0.8 noborder notitle, " + base +
                                       "-gpu.dat' using 1:2:3 with boxes lc variable fs pattern 2 border notitle";
