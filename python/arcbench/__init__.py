@@ -221,11 +221,17 @@ def load_results(out_dir, dataframe=None):
     path = os.path.join(os.fspath(out_dir), "results.jsonl")
     try:
         with open(path, encoding="utf-8") as f:
-            records = [json.loads(line) for line in f if line.strip()]
+            lines = [(n, line) for n, line in enumerate(f, 1) if line.strip()]
     except OSError as e:
         raise InputError(f"{path}: no results ({e.strerror})") from None
-    except json.JSONDecodeError as e:
-        raise InputError(f"{path}:{e.lineno}: not a JSON record ({e.msg})") from None
+    records = []
+    for k, (n, line) in enumerate(lines):
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError as e:
+            if k + 1 == len(lines):
+                break  # the torn last line of an interrupted run, as `arcbench run --resume` drops it
+            raise InputError(f"{path}:{n}: not a JSON record ({e.msg})") from None
     if dataframe is False:
         return records
     try:

@@ -203,6 +203,13 @@ def test_run_experiment_and_load_results(tmp_path):
         assert len(df) == 2 and "error.relative.max" in df.columns
     with pytest.raises(arcbench.InputError, match="results already exist"):
         arcbench.run_experiment(str(toml), str(out), report=False)
+    # A torn last line (an interrupted run) is dropped; a malformed line before it is an error.
+    text = (out / "results.jsonl").read_text()
+    (out / "results.jsonl").write_text(text + text[: len(text) // 3])
+    assert len(arcbench.load_results(out, dataframe=False)) == 2
+    (out / "results.jsonl").write_text("{not json\n" + text)
+    with pytest.raises(arcbench.InputError, match=r"results.jsonl:1: not a JSON record"):
+        arcbench.load_results(out, dataframe=False)
 
 
 def test_the_docs_example_runs(tmp_path):
