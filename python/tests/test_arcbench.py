@@ -242,3 +242,32 @@ def test_cmake_install_puts_an_importable_package(tmp_path):
                        capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(site)}, cwd=str(tmp_path))
     assert p.returncode == 0, p.stderr
     assert p.stdout.startswith(str(site)) and p.stdout.split()[1] == arcbench.__version__
+
+
+def test_the_gpu_backend_meets_the_same_tolerances():
+    if subprocess.run([CLI, "devices"], capture_output=True).returncode != 0:
+        pytest.skip("no Vulkan device")
+    points = random_points(32, 3, seed=8)
+    c = arcbench.bezier(points)
+    ref = arcbench.reference_length(c).float64
+    g = arcbench.length(c, tol=1e-10, backend="gpu")
+    assert list(g.status) == ["converged"] * 32
+    # Within the tolerance of the reference, whether or not the device rounds sqrt and division
+    # correctly (on lavapipe it does, and the bits equal the CPU's).
+    assert np.all(np.abs(g.length - ref) <= 1e-10 * ref)
+    u = np.linspace(0, 1, 9)
+    np.testing.assert_allclose(arcbench.evaluate(c, u, backend="gpu"), arcbench.evaluate(c, u), rtol=0, atol=1e-13)
+    s = np.outer(ref, [0.25, 0.5, 0.75])
+    inv = arcbench.invert(c, s, tol=1e-10, backend="gpu")
+    assert np.all(inv.status == "ok")
+    # The true distance of each U: the reference length of the Bezier cut at U (de Casteljau).
+    left = []
+    for i in range(len(c)):
+        for t in inv.U[i]:
+            p0, p1, p2, p3 = points[i]
+            a, b, d = p0 + t * (p1 - p0), p1 + t * (p2 - p1), p2 + t * (p3 - p2)
+            e, f = a + t * (b - a), b + t * (d - b)
+            left.append([p0, a, e, e + t * (f - e)])
+    true = arcbench.reference_length(arcbench.bezier(np.array(left))).float64.reshape(s.shape)
+    # 1e-10 L, and the rounding of the cut control points (a few ulps of the unit-size points).
+    assert np.all(np.abs(true - s) <= 1e-10 * ref[:, None] + 1e-14), np.max(np.abs(true - s) / ref[:, None])
