@@ -189,7 +189,7 @@ struct scoring {
                     {"error", std::move(error)},
                     {"work", {{"evaluations_per_item", evaluations.empty() ? json(nullptr) : json(mean(evaluations))},
                               {"iterations_per_item", nullptr}}},
-                    {"not_converged", 0},
+                    {"not_converged", nullptr},  // another program's results carry no convergence flag
                     {"throughput", throughput_of(std::move(ns))},
                     {"scored", {{"curves", o.curves}, {operation == "arclength" ? "lengths" : "inverses", file}}},
                     {"provenance", std::move(provenance)}};

@@ -20,7 +20,8 @@
 //             the parameter error |U - U_ref|.
 // The curves are scored as the file gives them (double); `precision` names the precision the
 // program worked in, for the ulps.  Throughput: 1e9 / the median of the ns column (min and max
-// from its extremes), or null when the program reported no time; evaluations per item likewise.
+// from its extremes), or null when the program reported no time; evaluations per item likewise;
+// not_converged is null (a scored program reports no convergence).
 //
 // Output: one record per input file in DIR/results.jsonl (operation arclength or inversion,
 // method NAME, backend "external", the curve set named after the curve file unless given, the

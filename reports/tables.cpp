@@ -137,7 +137,7 @@ std::vector<report_entry> write_tables(const fs::path& out, const std::vector<js
             all.rows.push_back({k.set, k.operation, k.method, setting(r), k.precision, k.backend, sci(num(rel["max"])),
                                 sci(num(rel["median"])), sci(num(rel["p99"])), fixed3(num(r["error"]["ulps"]["max"])),
                                 r["error"].contains("parameter") ? sci(num(r["error"]["parameter"]["max"])) : std::string("-"),
-                                std::to_string(r.value("not_converged", 0LL)), fixed3(num(r["work"]["evaluations_per_item"]))});
+                                (r.contains("not_converged") && r["not_converged"].is_number() ? std::to_string(r["not_converged"].get<long long>()) : std::string("-")), fixed3(num(r["work"]["evaluations_per_item"]))});
             const auto& t = r["throughput"];
             speed.rows.push_back({k.set, k.operation, k.method, setting(r), k.precision, k.backend, sci(num(t["items_per_second"])),
                                   sci(num(t["min"])), sci(num(t["max"]))});

@@ -34,7 +34,7 @@ worst = max(abs(mine[c] - ref[c]) / ref[c] for c in ref)
 got = Decimal(records["arclength"]["error"]["relative"]["max"])
 assert abs(got - worst) <= Decimal("1e-9") * worst, (got, worst)
 assert records["arclength"]["items"] == len(ref) and records["arclength"]["method"] == "gl5-python"
-assert records["arclength"]["work"]["evaluations_per_item"] == 5
+assert records["arclength"]["work"]["evaluations_per_item"] == 5 and records["arclength"]["not_converged"] is None
 U_ref = [Decimal(line.split(",")[5]) for line in open(f"{w}/ref_inverses.csv")]
 U = [Decimal(r["U"]) for r in csv.DictReader(open(f"{w}/ext/inverses.csv"))]
 worst = max(abs(a - b) for a, b in zip(U, U_ref))
