@@ -70,3 +70,7 @@ endif()
 # The split-ratio study (arclength_options::split_ratio).
 add_executable(arcbench_split_ratio split_ratio.cpp)
 target_link_libraries(arcbench_split_ratio PRIVATE arcbench::cpu arcbench_warnings)
+
+# Where the bounded Gauss-Legendre estimate's slack lies, term by term (docs/performance.md).
+add_executable(arcbench_bound_slack bound_slack.cpp)
+target_link_libraries(arcbench_bound_slack PRIVATE arcbench::cpu arcbench_warnings)
