@@ -28,7 +28,7 @@ target_link_libraries(arcbench_experiment PUBLIC arcbench::cpu PRIVATE tomlplusp
 if(ARCBENCH_FUZZ)
   target_compile_options(arcbench_experiment PRIVATE -fsanitize=fuzzer-no-link)
 endif()
-add_library(arcbench_runner STATIC runner.cpp score.cpp)
+add_library(arcbench_runner STATIC runner.cpp scoring.cpp score.cpp)
 target_link_libraries(arcbench_runner PUBLIC arcbench_experiment arcbench::gpu nlohmann_json::nlohmann_json PRIVATE arcbench_warnings)
 target_include_directories(arcbench_runner PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(arcbench_runner arcbench_provenance)

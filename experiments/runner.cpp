@@ -13,6 +13,8 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <mutex>
+#include <tuple>
 #include <set>
 #include <sstream>
 
@@ -25,6 +27,7 @@
 #include "arcbench/gpu/vulkan_engine.hpp"
 #include "arcbench/input_error.hpp"
 #include "arcbench/reference.hpp"
+#include "scoring.hpp"
 
 #include "arcbench_provenance.hpp"
 
@@ -34,16 +37,11 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-// The engine of a backend for this run, opened at the first configuration that needs it and
-// kept (the CPU one with the run's threads; the Vulkan one on the device arcbench picks,
-// ARCBENCH_VULKAN_DEVICE overrides).  A machine without a Vulkan device makes a configuration
-// with backend "gpu" fail with gpu_error: a clear message and exit code 2.
-engine& engine_of(backend b, int threads) {
-    static std::map<std::pair<backend, int>, std::unique_ptr<engine>> open;
-    auto& e = open[{b, b == backend::cpu ? threads : 0}];
-    if (!e) e = gpu::open_engine(b, "", threads);
-    return *e;
-}
+// The engine of a backend for this run (shared_engine): the CPU one with the run's threads; the
+// Vulkan one on the device arcbench picks, ARCBENCH_VULKAN_DEVICE overrides.  A machine without
+// a Vulkan device makes a configuration with backend "gpu" fail with gpu_error: a clear message
+// and exit code 2.
+engine& engine_of(backend b, int threads) { return shared_engine(b, "", threads); }
 
 std::string gpu_device_name() {
     try {
@@ -70,27 +68,15 @@ std::vector<spline<double, 3>> materialize(const curve_set_spec& cs) {
 
 }  // namespace
 
-// max, median, rms and 99th percentile of non-negative values.
-json error_statistics(std::vector<double> v) {
-    if (v.empty()) return json{{"max", 0.0}, {"median", 0.0}, {"rms", 0.0}, {"p99", 0.0}};
-    std::sort(v.begin(), v.end());
-    double ss = 0;
-    for (double x : v) ss += x * x;
-    auto pct = [&](double p) { return v[std::min(v.size() - 1, std::size_t(std::ceil(p * double(v.size()))) - (p > 0 ? 1 : 0))]; };
-    return json{{"max", v.back()}, {"median", v[(v.size() - 1) / 2]}, {"rms", std::sqrt(ss / double(v.size()))}, {"p99", pct(0.99)}};
-}
-
 namespace {
 
+double epsilon_of(precision_kind precision) {
+    return precision == precision_kind::float32 ? double(std::numeric_limits<float>::epsilon()) : std::numeric_limits<double>::epsilon();
+}
+
 struct measurement {
-    std::vector<double> abs_err, rel_err, ulps;
-    std::vector<double> parameter_err;  // inversion: |U - U_ref|
-    // arclength: estimate / true absolute error per curve (curves whose true error is 0 left
-    // out), how many estimates are below the error, and for the methods whose estimate steers
-    // them (by tolerance) or bounds their error, the (true error, estimate) pairs themselves.
-    std::vector<double> estimate_ratio;
-    std::vector<std::pair<double, double>> estimate_points;
-    long long estimate_below = 0;
+    explicit measurement(precision_kind p) : errors(epsilon_of(p)) {}
+    error_tally errors;  // scoring.hpp
     double evaluations = 0, iterations = 0;
     long long items = 0, not_converged = 0;
 };
@@ -113,10 +99,6 @@ json time_it(F&& body, long long repetitions, long long items) {
                 {"repetitions", repetitions}};
 }
 
-double epsilon_of(precision_kind precision) {
-    return precision == precision_kind::float32 ? double(std::numeric_limits<float>::epsilon()) : std::numeric_limits<double>::epsilon();
-}
-
 template <class Real>
 json run_arclength(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads, measurement& m) {
     arclength_options<Real> o;
@@ -132,20 +114,9 @@ json run_arclength(const configuration& c, const std::vector<spline<double, 3>>&
     for (std::size_t i = 0; i < curves.size(); ++i) {
         m.evaluations += double(out[i].evaluations);
         m.not_converged += severity(out[i].status) > 0;
-        // The reference in long double, not rounded to double first (that alone is half an ulp).
         const long double ref = static_cast<long double>(reference_spline_length(splines[i].template cast<double>()));
-        const double e_abs = double(std::fabs(static_cast<long double>(out[i].value) - ref));
-        m.abs_err.push_back(e_abs);
-        m.rel_err.push_back(ref > 0 ? double(e_abs / ref) : e_abs);
-        m.ulps.push_back(ref > 0 ? double(e_abs / ref) / epsilon_of(c.precision) : 0);
-        {
-            // The estimate against the true error, both in long double.
-            const long double true_error = std::fabs(static_cast<long double>(out[i].value) - ref);
-            const long double estimate = static_cast<long double>(out[i].error_estimate);
-            m.estimate_below += estimate < true_error;
-            if (true_error > 0) m.estimate_ratio.push_back(double(estimate / true_error));
-            if (calibrated(o.method)) m.estimate_points.emplace_back(double(true_error), double(estimate));
-        }
+        const long double estimate = static_cast<long double>(out[i].error_estimate);
+        m.errors.add_length(static_cast<long double>(out[i].value), ref, &estimate, calibrated(o.method));
     }
     m.items = (long long)curves.size();
     return time_it(body, reps, m.items);
@@ -177,11 +148,8 @@ std::vector<Real> query_distances(const reference_real& L, long long q) {
     return out;
 }
 
-// Each answer U to the distance s_j is scored by its true distance error
-//   |s_ref(0, U) - s_j| = |s_ref(U_ref, U)|          (s_ref(0, U_ref) = s_j to 45 digits),
-// a 50-digit integral over the short piece between the answer and the reference inverse; the
-// parameter error |U - U_ref| is kept as its own statistic.  (The first-order |U - U_ref| |Q'|
-// reads 0 at a cusp, where the speed vanishes.)
+// Each answer U to the distance s_j is scored by its true distance error |s_ref(U_ref, U)|
+// (s_ref(0, U_ref) = s_j to 45 digits) and its parameter error (error_tally, scoring.hpp).
 template <class Real>
 json run_inversion(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads, measurement& m) {
     inversion_options<Real> o;
@@ -217,14 +185,7 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
         for (long long j = 0; j < q; ++j) {
             const std::size_t k = i * std::size_t(q) + std::size_t(j);
             const auto& r = out[k];
-            const reference_real& U_ref = reference_inverse_of(widened[i], double(distances[k]));
-            const reference_real U(double(r.U));
-            const double e = static_cast<double>(abs(reference_spline_length_between(widened[i], U_ref, U)));
-            const double du = static_cast<double>(abs(U - U_ref));
-            m.abs_err.push_back(e);
-            m.rel_err.push_back(L > 0 ? static_cast<double>(e / L) : e);
-            m.ulps.push_back(du / (epsilon_of(c.precision) * std::max(1.0, static_cast<double>(U_ref))));
-            m.parameter_err.push_back(du);
+            m.errors.add_inverse(widened[i], reference_inverse_of(widened[i], double(distances[k])), double(r.U), L);
             m.evaluations += double(r.evaluations);
             m.iterations += double(std::max(0, r.iterations));
             m.not_converged += !r.met_tolerance;
@@ -263,9 +224,7 @@ json run_evaluation(const configuration& c, const std::vector<spline<double, 3>>
             for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(double(q[d])));
         const double e = std::sqrt(std::pow(double(p[0]) - double(out[k].x), 2) + std::pow(double(p[1]) - double(out[k].y), 2) +
                                    std::pow(double(p[2]) - double(out[k].z), 2));
-        m.abs_err.push_back(e);
-        m.rel_err.push_back(scale > 0 ? e / scale : e);
-        m.ulps.push_back(scale > 0 ? e / scale / epsilon_of(c.precision) : 0);
+        m.errors.add_point(e, scale);
     }
     m.evaluations = double(out.size());
     m.items = (long long)out.size();
@@ -273,30 +232,14 @@ json run_evaluation(const configuration& c, const std::vector<spline<double, 3>>
 }
 
 json run_one(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads) {
-    measurement m;
+    measurement m(c.precision);
     json timing;
     const bool f = c.precision == precision_kind::float32;
     if (c.operation == operation_kind::arclength) timing = f ? run_arclength<float>(c, curves, reps, threads, m) : run_arclength<double>(c, curves, reps, threads, m);
     else if (c.operation == operation_kind::inversion) timing = f ? run_inversion<float>(c, curves, reps, threads, m) : run_inversion<double>(c, curves, reps, threads, m);
     else timing = f ? run_evaluation<float>(c, curves, reps, threads, m) : run_evaluation<double>(c, curves, reps, threads, m);
     const double items = double(std::max<long long>(1, m.items));
-    json error{{"absolute", error_statistics(m.abs_err)}, {"relative", error_statistics(m.rel_err)}, {"ulps", error_statistics(m.ulps)}};
-    if (c.operation == operation_kind::inversion) error["parameter"] = error_statistics(m.parameter_err);
-    if (c.operation == operation_kind::arclength) {
-        std::sort(m.estimate_ratio.begin(), m.estimate_ratio.end());
-        const auto& v = m.estimate_ratio;
-        json ratio = v.empty() ? json{{"min", nullptr}, {"median", nullptr}, {"max", nullptr}}
-                               : json{{"min", v.front()}, {"median", v[(v.size() - 1) / 2]}, {"max", v.back()}};
-        error["estimate"] = json{{"below_true_error", m.estimate_below},
-                                 {"ratio", ratio},
-                                 {"curves_with_error", (long long)v.size()},
-                                 {"proven_bound", returns_error_bound(c.length_method)}};
-        if (calibrated(c.length_method)) {
-            json points = json::array();
-            for (const auto& [e, est] : m.estimate_points) points.push_back({e, est});
-            error["estimate"]["points"] = std::move(points);  // [true error, estimate] per curve
-        }
-    }
+    const json error = m.errors.to_json(c.operation == operation_kind::arclength && returns_error_bound(c.length_method));
     return json{{"key", c.key()},
                 {"curve_set", c.curve_set},
                 {"operation", to_string(c.operation)},
@@ -383,6 +326,15 @@ void write_results(const fs::path& file, const std::vector<json>& results) {
 
 }  // namespace
 
+engine& shared_engine(backend b, const std::string& device, int threads) {
+    static std::mutex m;
+    static std::map<std::tuple<backend, std::string, int>, std::unique_ptr<engine>> open;
+    const std::lock_guard<std::mutex> lock(m);
+    auto& e = open[{b, b == backend::cpu ? std::string() : device, b == backend::cpu ? threads : 0}];
+    if (!e) e = gpu::open_engine(b, device, threads);
+    return *e;
+}
+
 json current_provenance(const std::string& device) {
     json p = identity();
     p["machine"] = machine_description();
@@ -427,15 +379,12 @@ void run_experiment(const experiment& ex, const run_options& opt) {
     else
         set_reference_cache_file((dir / "reference-cache.txt").string());
 
-    const std::string machine = machine_description(), device = gpu_device_name();
-    json provenance = current;
-    provenance["machine"] = machine;
-    provenance["device"] = device;
+    json provenance = current_provenance();
     json meta{{"experiment", ex.file},
               {"name", ex.name},
-              {"machine", machine},
-              {"device", device},
-              {"date", utc_now()},
+              {"machine", provenance["machine"]},
+              {"device", provenance["device"]},
+              {"date", provenance["date"]},
               {"provenance", current},
               {"shard", std::to_string(opt.shard) + "/" + std::to_string(opt.shards)},
               {"threads", batch_threads(opt.threads)}};

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arcbench/engine.hpp"
 #include "experiment.hpp"
 
 namespace arcbench {
@@ -32,11 +33,14 @@ struct run_options {
 
 void run_experiment(const experiment& ex, const run_options& opt);
 
-// The parts of a result record that results scored from another program share (score.cpp):
-// the error statistics of a set of non-negative values (max, median, rms, p99), and the
-// provenance of this program on this machine now (device: the one arcbench picks, or
-// `device` where given).
-nlohmann::json error_statistics(std::vector<double> values);
+// The engine of a backend, opened on first use and kept for the life of the program, one per
+// backend, device and (CPU) thread count: what the runner and the Python module run on.
+// Thread-safe.
+engine& shared_engine(backend b, const std::string& device, int threads);
+
+// The provenance of this program on this machine now, as every record carries it (device: the
+// one arcbench picks, or `device` where given); results scored from another program
+// (score.cpp) carry it too.
 nlohmann::json current_provenance(const std::string& device = "");
 
 // Joins the results of shard folders into `out` (sorted by configuration key, duplicates refused).

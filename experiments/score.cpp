@@ -19,6 +19,7 @@
 #include "arcbench/input_limits.hpp"
 #include "arcbench/reference.hpp"
 #include "runner.hpp"
+#include "scoring.hpp"
 
 namespace arcbench {
 namespace {
@@ -222,27 +223,13 @@ struct scoring {
             if (shown < missing.size()) names += " and " + std::to_string(missing.size() - shown) + " more";
             throw input_error(o.lengths + ": no row for curve " + names + " of " + o.curves + " (one row per curve)");
         }
-        const double eps = epsilon_of(o.precision);
-        std::vector<double> abs_err, rel_err, ulps, ratio;
-        long long below = 0;
+        error_tally errors(epsilon_of(o.precision));
         for (std::size_t i = 0; i < curves.curves.size(); ++i) {
-            const long double ref = static_cast<long double>(length_of(i));
-            const long double e = std::fabs(static_cast<long double>(value[i]) - ref);
-            abs_err.push_back(double(e));
-            rel_err.push_back(ref > 0 ? double(e / ref) : double(e));
-            ulps.push_back(ref > 0 ? double(e / ref) / eps : 0);
-            if (c_est >= 0) {
-                below += static_cast<long double>(estimate_of[i]) < e;
-                if (e > 0) ratio.push_back(double(static_cast<long double>(estimate_of[i]) / e));
-            }
+            const long double estimate = estimate_of[i];
+            errors.add_length(static_cast<long double>(value[i]), static_cast<long double>(length_of(i)), c_est >= 0 ? &estimate : nullptr,
+                              c_est >= 0);
         }
-        json error{{"absolute", error_statistics(abs_err)}, {"relative", error_statistics(rel_err)}, {"ulps", error_statistics(ulps)}};
-        if (c_est >= 0) {
-            std::sort(ratio.begin(), ratio.end());
-            json r = ratio.empty() ? json{{"min", nullptr}, {"median", nullptr}, {"max", nullptr}}
-                                   : json{{"min", ratio.front()}, {"median", ratio[(ratio.size() - 1) / 2]}, {"max", ratio.back()}};
-            error["estimate"] = json{{"below_true_error", below}, {"ratio", r}, {"curves_with_error", (long long)ratio.size()}};
-        }
+        json error = errors.to_json(false);
         return record("arclength", o.lengths, (long long)curves.curves.size(), std::move(error), std::move(ns), evaluations);
     }
 
@@ -267,8 +254,7 @@ struct scoring {
             if (c_ev >= 0) evaluations.push_back(number(f, r, c_ev, sign::positive));
             queries.push_back({i, s, U, &r});
         }
-        const double eps = epsilon_of(o.precision);
-        std::vector<double> abs_err, rel_err, ulps, parameter_err;
+        error_tally errors(epsilon_of(o.precision));
         for (const auto& q : queries) {
             const auto& sp = curves.curves[q.curve].curve;
             const reference_real& L = length_of(q.curve);
@@ -280,19 +266,9 @@ struct scoring {
                                       curves.curves[q.curve].name + "' (" + to_string(L, 17) + ")");
                 s = L;
             }
-            const reference_real U_ref = reference_spline_inverse(sp, s);
-            const reference_real U(q.U);
-            const double e = static_cast<double>(abs(reference_spline_length_between(sp, U_ref, U)));
-            const double du = static_cast<double>(abs(U - U_ref));
-            abs_err.push_back(e);
-            rel_err.push_back(L > 0 ? static_cast<double>(e / L) : e);
-            ulps.push_back(du / (eps * std::max(1.0, static_cast<double>(U_ref))));
-            parameter_err.push_back(du);
+            errors.add_inverse(sp, reference_spline_inverse(sp, s), q.U, L);
         }
-        json error{{"absolute", error_statistics(abs_err)},
-                   {"relative", error_statistics(rel_err)},
-                   {"ulps", error_statistics(ulps)},
-                   {"parameter", error_statistics(parameter_err)}};
+        json error = errors.to_json(false);
         return record("inversion", o.inverses, (long long)queries.size(), std::move(error), std::move(ns), evaluations);
     }
 };

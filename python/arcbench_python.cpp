@@ -11,10 +11,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
-#include <map>
-#include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -48,14 +46,9 @@ std::string default_precision(const curves& c, const std::string& precision) {
     return precision;
 }
 
-// The engine of a backend, opened once per (backend, device, threads).
+// The engine of a backend ("cpu" or "gpu"), as the runner opens and keeps it.
 engine& engine_for(const std::string& backend, const std::string& device, int threads) {
-    static std::mutex m;
-    static std::map<std::tuple<std::string, std::string, int>, std::unique_ptr<engine>> open;
-    std::lock_guard<std::mutex> lock(m);
-    auto& e = open[{backend, device, threads}];
-    if (!e) e = gpu::open_engine(parse_backend(backend), device, threads);
-    return *e;
+    return shared_engine(parse_backend(backend), device, threads);
 }
 
 // An array of shape (n, 4, d) with d = 2 or 3, float32 or float64, every value finite: the
@@ -155,22 +148,21 @@ curves hermite(const py::array& p0, const py::array& p1, const py::array& d0, co
     return make_curves(segs, int(d), dtype_name(p0), "hermite", names);
 }
 
-curves parse_curves(const std::string& text, const std::string& source, const std::string& dtype) {
+// A batch of a curve set: its dimension the largest of its curves'.
+curves of_set(curve_set set, const std::string& dtype) {
     curves c;
-    c.set = parse_curve_text(text, source);
+    c.set = std::move(set);
     c.dtype = dtype;
     c.dimension = 2;
     for (const auto& nc : c.set.curves) c.dimension = std::max(c.dimension, nc.dimension);
     return c;
 }
 
-curves read_curves(const std::string& path) {
-    curves c;
-    c.set = load_curve_file(path);
-    c.dimension = 2;
-    for (const auto& nc : c.set.curves) c.dimension = std::max(c.dimension, nc.dimension);
-    return c;
+curves parse_curves(const std::string& text, const std::string& source, const std::string& dtype) {
+    return of_set(parse_curve_text(text, source), dtype);
 }
+
+curves read_curves(const std::string& path) { return of_set(load_curve_file(path), "float64"); }
 
 template <class Real>
 std::vector<spline<Real, 3>> cast_all(const curves& c) {
@@ -229,7 +221,6 @@ arclength_options<Real> length_options(const std::string& method, int n, double 
     o.max_depth = max_depth;
     if (!(tol >= 0 && std::isfinite(tol))) throw input_error("tol: must be a finite number >= 0");
     if (!(abs_tol >= 0 && std::isfinite(abs_tol))) throw input_error("abs_tol: must be a finite number >= 0");
-    if (takes_tolerance(o.method) && tol == 0 && abs_tol == 0) throw input_error("tol: the adaptive method needs a positive tolerance");
     check_options(o);
     return o;
 }
@@ -270,33 +261,17 @@ py::dict length(const curves& c, const std::string& method, int n, double tol, d
     return length_as<double>(c, length_options<double>(method, n, tol, abs_tol, max_depth), e);
 }
 
-// cumulative_lengths: per curve, s at every key (0 first, the length last), each segment
-// measured as spline_lengths measures it and summed in order (segment_sum).
+// cumulative_lengths: per curve, s at every key (spline_cumulative_lengths, engine.hpp).
 template <class Real>
 std::vector<py::array> cumulative_as(const curves& c, const arclength_options<Real>& o, engine& e) {
     const auto splines = cast_all<Real>(c);
-    std::vector<std::vector<Real>> sums(splines.size());
+    std::vector<std::vector<Real>> sums;
     {
         py::gil_scoped_release release;
-        for (std::size_t i = 0; i < splines.size(); ++i) {
-            std::vector<curve_record<Real>> records;
-            for (const auto& seg : splines[i].segments) records.push_back(curve_record<Real>::from(seg));
-            std::vector<quadrature_result<Real>> parts(records.size());
-            e.segment_lengths(records, per_segment_options(splines[i], o), parts);
-            segment_sum<Real> total(is_adaptive(o.method));
-            sums[i].push_back(Real(0));
-            for (const auto& p : parts) {
-                total.add(p);
-                sums[i].push_back(total.result().value);
-            }
-        }
+        sums = spline_cumulative_lengths<Real>(e, splines, o);
     }
     std::vector<py::array> out;
-    for (const auto& s : sums) {
-        py::array_t<Real> a(py::ssize_t(s.size()));
-        for (std::size_t k = 0; k < s.size(); ++k) a.mutable_at(py::ssize_t(k)) = s[k];
-        out.push_back(a);
-    }
+    for (const auto& s : sums) out.push_back(py::array_t<Real>(py::ssize_t(s.size()), s.data()));
     return out;
 }
 
@@ -500,15 +475,12 @@ PYBIND11_MODULE(_arcbench, m) {
         .def_property_readonly("dimension", [](const curves& c) { return c.dimension; })
         .def_property_readonly("dtype", [](const curves& c) { return c.dtype; })
         .def("select", [](const curves& c, const std::vector<std::size_t>& which) {
-            curves o;
-            o.dtype = c.dtype, o.dimension = c.dimension, o.set.file = c.set.file;
-            o.dimension = 2;
+            curve_set picked{c.set.file, {}};
             for (std::size_t i : which) {
                 if (i >= c.set.curves.size()) throw py::index_error("curve index " + std::to_string(i) + " out of range");
-                o.set.curves.push_back(c.set.curves[i]);
-                o.dimension = std::max(o.dimension, c.set.curves[i].dimension);
+                picked.curves.push_back(c.set.curves[i]);
             }
-            return o;
+            return of_set(std::move(picked), c.dtype);
         })
         .def("__repr__", [](const curves& c) {
             return "<arcbench.Curves: " + std::to_string(c.set.curves.size()) + " curves, " + std::to_string(c.dimension) + "D, " + c.dtype + ">";

@@ -115,6 +115,8 @@ bool same_errors(const std::vector<const json*>& a, const std::vector<const json
 
 constexpr double error_floor = 1e-17;  // errors below it (exact results) drawn at it
 
+// A series of a panel; one without a title is drawn as faint points, outside the key (a Pareto
+// figure's dominated settings).
 struct series {
     std::string file, title;
     int style;
@@ -129,9 +131,13 @@ std::string plot_command(const std::vector<series>& here, const std::vector<seri
     bool first = true;
     std::set<std::string> titled;
     for (const auto& s : here) {
-        cmd += std::string(first ? "" : ", ") + "'" + s.file + "' using " + using_ + " with " + with + " lt " +
-               std::to_string(s.style) + (s.dashed ? " dt 2" : " dt 1") + " title '" + label(s.title) + "'";
-        titled.insert(s.title);
+        cmd += std::string(first ? "" : ", ") + "'" + s.file + "' using " + using_;
+        if (s.title.empty()) {
+            cmd += " with points pt 6 ps 0.6 lc rgb '#A0" + color_of(s.style).substr(1) + "' notitle";
+        } else {
+            cmd += " with " + with + " lt " + std::to_string(s.style) + (s.dashed ? " dt 2" : " dt 1") + " title '" + label(s.title) + "'";
+            titled.insert(s.title);
+        }
         first = false;
     }
     if (last)
@@ -143,6 +149,29 @@ std::string plot_command(const std::vector<series>& here, const std::vector<seri
             }
     if (first) cmd += "NaN notitle";
     return cmd + "\n";
+}
+
+// The body of a log-log figure with one panel per precision: the axes labelled by decade, the
+// key beside the last panel; panel_setup(precision) adds a panel's own settings and
+// plot_suffix is appended to every panel's plot command.
+std::string log_panels(const std::vector<std::string>& precs, bool latex, const std::string& title, const std::string& xlabel,
+                       const std::string& ylabel, const std::string& setup, const std::map<std::string, std::vector<series>>& per,
+                       const std::vector<series>& all, const std::string& with,
+                       const std::function<std::string(const std::string&)>& panel_setup = {}, const std::string& plot_suffix = "") {
+    static const std::vector<series> none;
+    const int n = int(precs.size());
+    std::string s = "set logscale xy\nset grid xtics ytics lc rgb '#dddddd'\n" + decades("x", latex) + decades("y", latex) +
+                    "set xlabel '" + label(xlabel) + "'\n" + setup + panels{n}.begin(title);
+    for (int i = 0; i < n; ++i) {
+        s += "set title '" + precs[i] + "'\n" + (i == 0 ? "set ylabel '" + label(ylabel) + "'\n" : std::string("unset ylabel\n"));
+        s += panels::key(i + 1 == n);
+        if (panel_setup) s += panel_setup(precs[i]);
+        const auto it = per.find(precs[i]);
+        std::string cmd = plot_command(it == per.end() ? none : it->second, all, "1:2", with, i + 1 == n);
+        cmd.pop_back();
+        s += cmd + plot_suffix + "\n";
+    }
+    return s + "unset multiplot\n";
 }
 
 }  // namespace
@@ -219,18 +248,11 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
             }
         if (!conv_all.empty()) {
             const int n = int(precs.size());
-            figure f{"convergence-" + set, 4.2 + 2.6 * n, 4.2, [&, n](bool latex) {
-                         std::string s = "set logscale xy\nset grid xtics ytics lc rgb '#dddddd'\n" + decades("x", latex) + decades("y", latex) +
-                                         "set xlabel 'speed evaluations per curve'\n";
-                         if (!merged_note.empty())
-                             s += "set label 99 '" + label(merged_note) + "' at screen 0.07,0.025 font ',8'\n";
-                         s += panels{n}.begin("Arclength convergence, set " + set);
-                         for (int i = 0; i < n; ++i) {
-                             s += "set title '" + precs[i] + "'\n" + (i == 0 ? "set ylabel 'max relative error'\n" : "unset ylabel\n");
-                             s += panels::key(i + 1 == n);
-                             s += plot_command(conv[precs[i]], conv_all, "1:2", "linespoints", i + 1 == n);
-                         }
-                         return s + "unset multiplot\n";
+            figure f{"convergence-" + set, 4.2 + 2.6 * n, 4.2, [&](bool latex) {
+                         const std::string note =
+                             merged_note.empty() ? "" : "set label 99 '" + label(merged_note) + "' at screen 0.07,0.025 font ',8'\n";
+                         return log_panels(precs, latex, "Arclength convergence, set " + set, "speed evaluations per curve",
+                                           "max relative error", note, conv, conv_all, "linespoints");
                      }};
             render(out, f, linetypes);
             index.push_back({f.name + ".png", "Arclength: max relative error against speed evaluations per curve, set " + set +
@@ -238,37 +260,9 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
         }
         if (!pareto_all.empty()) {
             const int n = int(precs.size());
-            figure f{"pareto-" + set, 4.2 + 2.6 * n, 4.6, [&, n](bool latex) {
-                         std::string s = "set logscale xy\nset grid xtics ytics lc rgb '#dddddd'\n" + decades("x", latex) + decades("y", latex) +
-                                         "set xlabel 'median time per curve (ns)'\n";
-                         s += panels{n}.begin("Error against time, set " + set + ": each method's frontier; faint, its dominated settings");
-                         for (int i = 0; i < n; ++i) {
-                             s += "set title '" + precs[i] + "'\n" + (i == 0 ? "set ylabel 'max relative error'\n" : "unset ylabel\n");
-                             s += panels::key(i + 1 == n);
-                             std::string cmd = "plot ";
-                             bool first = true;
-                             std::set<std::string> titled;
-                             for (const auto& se : pareto[precs[i]]) {
-                                 cmd += std::string(first ? "" : ", ") + "'" + se.file + "' using 1:2 ";
-                                 if (se.title.empty()) {
-                                     cmd += "with points pt 6 ps 0.6 lc rgb '#A0" + color_of(se.style).substr(1) + "' notitle";
-                                 } else {
-                                     cmd += "with linespoints lt " + std::to_string(se.style) + (se.dashed ? " dt 2" : " dt 1") + " title '" +
-                                            label(se.title) + "'";
-                                     titled.insert(se.title);
-                                 }
-                                 first = false;
-                             }
-                             if (i + 1 == n)
-                                 for (const auto& se : pareto_all)
-                                     if (titled.insert(se.title).second) {
-                                         cmd += std::string(first ? "" : ", ") + "NaN with linespoints lt " + std::to_string(se.style) +
-                                                (se.dashed ? " dt 2" : " dt 1") + " title '" + label(se.title) + "'";
-                                         first = false;
-                                     }
-                             s += (first ? std::string("plot NaN notitle") : cmd) + "\n";
-                         }
-                         return s + "unset multiplot\n";
+            figure f{"pareto-" + set, 4.2 + 2.6 * n, 4.6, [&](bool latex) {
+                         return log_panels(precs, latex, "Error against time, set " + set + ": each method's frontier; faint, its dominated settings",
+                                           "median time per curve (ns)", "max relative error", "", pareto, pareto_all, "linespoints");
                      }};
             render(out, f, linetypes);
             index.push_back({f.name + ".png", "Arclength: max relative error against median time per curve, set " + set +
@@ -278,7 +272,6 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
         // Throughput at the recommended setting: CPU and GPU side by side.
         {
             std::map<std::string, std::vector<std::string>> tics;  // precision -> method labels
-            std::map<std::string, std::string> files;
             bool any = false;
             for (const auto& p : precs) {
                 std::ofstream cpu_d(data / ("throughput-" + set + "-" + p + "-cpu.dat")), gpu_d(data / ("throughput-" + set + "-" + p + "-gpu.dat"));
@@ -369,28 +362,21 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
                 }
             if (!cal_all.empty()) {
                 const int n = int(precs.size());
-                figure f{"calibration-" + set, 4.2 + 2.6 * n, 3.8, [&, n](bool latex) {
-                             std::string s = "set logscale xy\nset grid xtics ytics lc rgb '#dddddd'\n" + decades("x", latex) +
-                                             decades("y", latex) + "set xlabel '" + label("true error |L - L_ref|") + "'\nset size square\n";
-                             s += panels{n}.begin("Error estimates against the true error, set " + set + " (above the diagonal: a bound)");
-                             for (int i = 0; i < n; ++i) {
-                                 s += "set title '" + precs[i] + "'\n" + (i == 0 ? "set ylabel 'returned error estimate'\n" : "unset ylabel\n");
-                                 s += panels::key(i + 1 == n);
-                                 // The same decades on both axes, so that the diagonal is the diagonal.
-                                 if (range.count(precs[i])) {
-                                     const auto [lo, hi] = range.at(precs[i]);
-                                     const int a = int(std::floor(std::log10(lo))), b = int(std::ceil(std::log10(hi)));
-                                     const int step = std::max(1, (b - a + 5) / 6);  // at most about 7 labelled decades
-                                     char cmd[160];
-                                     std::snprintf(cmd, sizeof cmd, "set xrange [1e%d:1e%d]\nset yrange [1e%d:1e%d]\nset xtics 1e%d\nset ytics 1e%d\n", a, b,
-                                                   a, b, step, step);
-                                     s += cmd;
-                                 }
-                                 std::string cmd = plot_command(cal[precs[i]], cal_all, "1:2", "points", i + 1 == n);
-                                 cmd.pop_back();
-                                 s += cmd + ", x with lines lc rgb '#555555' dt 3 lw 1 title 'estimate = true error'\n";
-                             }
-                             return s + "unset multiplot\n";
+                figure f{"calibration-" + set, 4.2 + 2.6 * n, 3.8, [&](bool latex) {
+                             // The same decades on both axes, so that the diagonal is the diagonal.
+                             auto same_decades = [&](const std::string& p) -> std::string {
+                                 if (!range.count(p)) return "";
+                                 const auto [lo, hi] = range.at(p);
+                                 const int a = int(std::floor(std::log10(lo))), b = int(std::ceil(std::log10(hi)));
+                                 const int step = std::max(1, (b - a + 5) / 6);  // at most about 7 labelled decades
+                                 char cmd[160];
+                                 std::snprintf(cmd, sizeof cmd, "set xrange [1e%d:1e%d]\nset yrange [1e%d:1e%d]\nset xtics 1e%d\nset ytics 1e%d\n", a, b, a,
+                                               b, step, step);
+                                 return cmd;
+                             };
+                             return log_panels(precs, latex, "Error estimates against the true error, set " + set + " (above the diagonal: a bound)",
+                                               "true error |L - L_ref|", "returned error estimate", "set size square\n", cal, cal_all, "points",
+                                               same_decades, ", x with lines lc rgb '#555555' dt 3 lw 1 title 'estimate = true error'");
                          }};
                 render(out, f, linetypes);
                 index.push_back({f.name + ".png", "The returned error estimate against the true error, curve by curve, set " + set +

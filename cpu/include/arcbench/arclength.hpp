@@ -130,7 +130,7 @@ struct arclength_options {
 
 // Throws std::invalid_argument, by the method's own precondition check, for options no
 // curve can be measured with (an odd or non-positive Simpson n, a non-positive chord count, an
-// odd extrapolated one, an unknown Kronrod pair).  The batch engines call it before their
+// odd extrapolated one, an unknown Kronrod pair, no tolerance for a method sized by one).  The batch engines call it before their
 // parallel loops, which an exception must not leave.
 template <class Real>
 void check_options(const arclength_options<Real>& opt) {
@@ -140,7 +140,7 @@ void check_options(const arclength_options<Real>& opt) {
     if (opt.method == m::gauss) with_gauss_kronrod_pair(opt.rule_points, [](auto) {});
     if (opt.method == m::gauss_legendre) gauss_legendre_rule_of<Real>(opt.n);
     if (opt.method == m::romberg) check_romberg_order(opt.n);
-    if ((opt.method == m::chord_wang || opt.method == m::gauss_legendre_estimated) && !(opt.tol.relative > Real(0) || opt.tol.absolute > Real(0)))
+    if (takes_tolerance(opt.method) && !(opt.tol.relative > Real(0) || opt.tol.absolute > Real(0)))
         throw std::invalid_argument(std::string(to_string(opt.method)) + " needs a positive tolerance");
 }
 

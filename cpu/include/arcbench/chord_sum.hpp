@@ -40,18 +40,26 @@ inline void check_chord_count(int n, bool richardson) {
     if (richardson && n % 2 != 0) throw std::invalid_argument("the extrapolated chord sum needs an even number of chords");
 }
 
-template <class Real, int Dim>
-quadrature_result<Real> chord_sum(const cubic<Real, Dim>& c, const Real& a, const Real& b, int n,
-                                  bool richardson = false) {
-    using std::abs;
-    check_chord_count(n, richardson);
+// The polygon sums over [a, b] with n chords at u_j = a + j (b - a) / n: of all n chords (fine),
+// of every other point (coarse) and of every fourth (quarter), each compensated; every chord's
+// length also goes to on_chord(j, length), j = 1..n, for a caller that keeps the polygon (the
+// wang-table inversion's table).
+template <class Real>
+struct polygon_sums {
+    Real fine, coarse, quarter;
+};
+
+template <class Real, int Dim, class OnChord>
+polygon_sums<Real> sum_chords(const cubic<Real, Dim>& c, const Real& a, const Real& b, int n, OnChord&& on_chord) {
     const Real h = (b - a) / Real(n);
     compensated_sum<Real> fine, coarse, quarter;
     auto prev = c.position(a);
     auto prev2 = prev, prev4 = prev;
     for (int j = 1; j <= n; ++j) {
         const auto q = c.position(j == n ? b : a + h * Real(j));
-        fine.add(norm(q - prev));
+        const Real chord = norm(q - prev);
+        fine.add(chord);
+        on_chord(j, chord);
         prev = q;
         if (j % 2 == 0) {
             coarse.add(norm(q - prev2));
@@ -62,19 +70,28 @@ quadrature_result<Real> chord_sum(const cubic<Real, Dim>& c, const Real& a, cons
             prev4 = q;
         }
     }
+    return {fine.value(), coarse.value(), quarter.value()};
+}
+
+template <class Real, int Dim>
+quadrature_result<Real> chord_sum(const cubic<Real, Dim>& c, const Real& a, const Real& b, int n,
+                                  bool richardson = false) {
+    using std::abs;
+    check_chord_count(n, richardson);
+    const auto sums = sum_chords(c, a, b, n, [](int, const Real&) {});
     quadrature_result<Real> r;
     r.evaluations = static_cast<std::size_t>(n) + 1;
     r.status = quadrature_status::not_adaptive;
-    const Real cn = fine.value();
+    const Real cn = sums.fine;
     if (!richardson) {
         r.value = cn;
-        r.error_estimate = n % 2 == 0 ? abs(cn - coarse.value()) / Real(3) : Real(0);
+        r.error_estimate = n % 2 == 0 ? abs(cn - sums.coarse) / Real(3) : Real(0);
         return r;
     }
-    const Real rn = (Real(4) * cn - coarse.value()) / Real(3);
+    const Real rn = (Real(4) * cn - sums.coarse) / Real(3);
     r.value = rn;
     if (n % 4 == 0) {
-        const Real rhalf = (Real(4) * coarse.value() - quarter.value()) / Real(3);
+        const Real rhalf = (Real(4) * sums.coarse - sums.quarter) / Real(3);
         r.error_estimate = abs(rn - rhalf) / Real(15);
     } else {
         r.error_estimate = abs(rn - cn);

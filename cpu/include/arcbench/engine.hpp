@@ -9,7 +9,8 @@
 //   segment_lengths  out[i] = the length of curves[i] (a NaN or infinite curve: invalid_input)
 //   invert           out[i] = U with s(U) = s[i] on *inverses[index[i]], whose set-up (length,
 //                    node tables) the CPU built; an invalid query: invalid_input, U NaN
-//   spline_lengths   (below) a spline's length from its segments', by segment_sum
+//   spline_lengths   (below) a spline's length from its segments', by segment_sum, and
+//                    spline_cumulative_lengths the distance at each of its keys
 // Both precisions are virtual overloads (a virtual function cannot be a template).  Engines
 // throw std::invalid_argument for invalid options (before any work) and their own error type
 // for a failure of the machine (gpu::gpu_error).
@@ -63,30 +64,53 @@ public:
                         std::span<const double> s, inversion_method method, std::span<inversion_result<double>> out) = 0;
 };
 
-// The length of every spline, as spline_arclength computes it (per_segment_options, segments in
-// order, segment_sum), with the segments of all splines measured by one or a few batches of e:
-// splines with the same number of segments share a batch (an absolute tolerance is shared among
-// a spline's segments, so their options differ with that number).
-template <class Real>
-std::vector<quadrature_result<Real>> spline_lengths(engine& e, std::span<const spline<Real, 3>> splines,
-                                                    const arclength_options<Real>& opt) {
+// The segments of every spline measured by one or a few batches of e: splines with the same
+// number of segments share a batch (an absolute tolerance is shared among a spline's segments, so
+// their options, per_segment_options, differ with that number).  visit(i, parts) receives the
+// results of spline i's segments, in order.
+template <class Real, class Visit>
+void for_each_spline_segments(engine& e, std::span<const spline<Real, 3>> splines, const arclength_options<Real>& opt, Visit&& visit) {
     std::map<std::size_t, std::vector<std::size_t>> by_segments;
     for (std::size_t i = 0; i < splines.size(); ++i) by_segments[splines[i].size()].push_back(i);
-    std::vector<quadrature_result<Real>> out(splines.size());
-    const bool adaptive = is_adaptive(opt.method);
     for (const auto& [count, members] : by_segments) {
         std::vector<curve_record<Real>> records;
         for (std::size_t i : members)
             for (const auto& seg : splines[i].segments) records.push_back(curve_record<Real>::from(seg));
         std::vector<quadrature_result<Real>> parts(records.size());
         if (!records.empty()) e.segment_lengths(records, per_segment_options(splines[members.front()], opt), parts);
-        std::size_t k = 0;
-        for (std::size_t i : members) {
-            segment_sum<Real> total(adaptive);
-            for (std::size_t j = 0; j < count; ++j) total.add(parts[k++]);
-            out[i] = total.result();
-        }
+        for (std::size_t k = 0; k < members.size(); ++k)
+            visit(members[k], std::span<const quadrature_result<Real>>(parts.data() + k * count, count));
     }
+}
+
+// The length of every spline, as spline_arclength computes it (per_segment_options, segments in
+// order, segment_sum).
+template <class Real>
+std::vector<quadrature_result<Real>> spline_lengths(engine& e, std::span<const spline<Real, 3>> splines,
+                                                    const arclength_options<Real>& opt) {
+    std::vector<quadrature_result<Real>> out(splines.size());
+    for_each_spline_segments<Real>(e, splines, opt, [&](std::size_t i, std::span<const quadrature_result<Real>> parts) {
+        segment_sum<Real> total(is_adaptive(opt.method));
+        for (const auto& p : parts) total.add(p);
+        out[i] = total.result();
+    });
+    return out;
+}
+
+// The distance at every key of every spline (0 first, the length last: the same sum as
+// spline_lengths', read after each segment).
+template <class Real>
+std::vector<std::vector<Real>> spline_cumulative_lengths(engine& e, std::span<const spline<Real, 3>> splines,
+                                                         const arclength_options<Real>& opt) {
+    std::vector<std::vector<Real>> out(splines.size());
+    for_each_spline_segments<Real>(e, splines, opt, [&](std::size_t i, std::span<const quadrature_result<Real>> parts) {
+        segment_sum<Real> total(is_adaptive(opt.method));
+        out[i].push_back(Real(0));
+        for (const auto& p : parts) {
+            total.add(p);
+            out[i].push_back(total.result().value);
+        }
+    });
     return out;
 }
 

@@ -29,7 +29,7 @@
 //   wang-table the chord table of Skia's and Rive's contour measures: per segment, Wang's count of
 //              chords (chord_sum.hpp) for the flatness f = max(abs, rel * the segment's control
 //              polygon length), as chord-wang does, capped at max_table_size; the cumulative chord
-//              lengths at u_j = j / n_i, binary search and linear interpolation.  No quadrature
+//              lengths at u_j = j / n_i (chord_sum's chords), binary search and linear interpolation.  No quadrature
 //              at all: the table's length is the polygon's, short of L by the chords' deficit.
 //              Its tolerance is that flatness, not a distance: met_tolerance says the flatness was
 //              reached (the count was not capped); the residual is an estimate, not a bound: the
@@ -92,7 +92,10 @@ inline bool has_gpu_twin(inversion_method m) { return m != inversion_method::itp
 inline inversion_method parse_inversion_method(std::string_view s) {
     for (auto m : inversion_methods)
         if (s == to_string(m)) return m;
-    throw std::invalid_argument("unknown inversion method '" + std::string(s) + "' (expected bisection, newton, table, itp or wang-table)");
+    std::string known;
+    for (std::size_t i = 0; i < inversion_methods.size(); ++i)
+        known += std::string(i == 0 ? "" : i + 1 == inversion_methods.size() ? " or " : ", ") + std::string(to_string(inversion_methods[i]));
+    throw std::invalid_argument("unknown inversion method '" + std::string(s) + "' (expected " + known + ")");
 }
 
 enum class out_of_range_policy { clamp, error };
@@ -297,11 +300,17 @@ private:
         }
         // The node interval holding s: nodes_[k] <= s < nodes_[k+1] (skips zero-length pieces).
         const std::size_t k = find_node(s, hint);
-        const std::size_t segment = std::min(
-            static_cast<std::size_t>(std::upper_bound(segment_first_.begin(), segment_first_.end(), k) - segment_first_.begin()) - 1, n - 1);
+        // The segment: by division for the uniform tables; by search in the chord table, whose
+        // segments have their own counts.
+        const std::size_t segment =
+            options_.method == inversion_method::wang_table
+                ? std::min(static_cast<std::size_t>(std::upper_bound(segment_first_.begin(), segment_first_.end(), k) - segment_first_.begin()) - 1,
+                           n - 1)
+                : std::min(k / static_cast<std::size_t>(table_size_), n - 1);
         const std::size_t j = k - segment_first_[segment];
         const std::size_t M = segment_first_[segment + 1] - segment_first_[segment];
         local_bracket b{node_u(j, M), node_u(j + 1, M), nodes_[k], nodes_[k + 1]};
+        if (options_.method == inversion_method::wang_table) b.lo = chord_u(j, M), b.hi = chord_u(j + 1, M);
         switch (method) {
             case inversion_method::table: solve_table(b, s, r); break;
             case inversion_method::wang_table:
@@ -326,9 +335,11 @@ private:
     // u_j = j / M of a segment's table of M intervals.
     static Real node_u(std::size_t j, std::size_t M) { return j == M ? Real(1) : Real(j) / Real(M); }
     Real node_u(std::size_t j) const { return node_u(j, static_cast<std::size_t>(table_size_)); }
+    // The wang-table's chord ends, where sum_chords evaluates them: u_j = j (1 / M).
+    static Real chord_u(std::size_t j, std::size_t M) { return j == M ? Real(1) : Real(1) / Real(M) * Real(j); }
 
     // The wang-table set-up (file comment): per segment Wang's count for its flatness, capped at
-    // max_table_size, the positions at u_j = j / n_i and the cumulative chord lengths; the
+    // max_table_size, the chords of sum_chords (chord_sum.hpp) and their cumulative lengths; the
     // deficit estimate of every segment, summed.
     void build_wang_table() {
         const auto& t = options_.tol;
@@ -354,23 +365,12 @@ private:
                     m = std::max(1, options_.max_table_size);
                 }
             }
-            compensated_sum<Real> fine, coarse;
-            auto prev = seg.position(Real(0));
-            auto prev2 = prev;
-            for (int j = 1; j <= m; ++j) {
-                const auto q = seg.position(node_u(std::size_t(j), std::size_t(m)));
-                const Real chord = norm(q - prev);
+            const auto sums = sum_chords(seg, Real(0), Real(1), m, [&](int, const Real& chord) {
                 running.add(chord);
-                fine.add(chord);
                 nodes_.push_back(running.value());
-                prev = q;
-                if (j % 2 == 0) {
-                    coarse.add(norm(q - prev2));
-                    prev2 = q;
-                }
-            }
+            });
             using std::abs;
-            if (m % 2 == 0) deficit += abs(fine.value() - coarse.value()) / Real(3);
+            if (m % 2 == 0) deficit += abs(sums.fine - sums.coarse) / Real(3);  // chord_sum's estimate
             chord_deficit_[i] = deficit;
             setup_evaluations_ += std::size_t(m) + 1;
             segment_first_[i + 1] = nodes_.size() - 1;
