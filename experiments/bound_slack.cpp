@@ -79,14 +79,18 @@ int main(int argc, char** argv) {
                 const int n = gauss_legendre_orders[std::size_t(p.rule)], degree = 2 * n - 1;
                 // The winning candidate of the bound at this degree.
                 int k_best = -1;
+                double fixed = 0, rho_best = 0;
                 for (int k = 0; k < terms.count; ++k)
-                    if (terms.fixed[k] + terms.coef[k] / std::pow(terms.rho[k], degree) <= p.bound * (1 + 1e-12)) k_best = k;
+                    if (terms.fixed[k] + terms.coef[k] / std::pow(terms.rho[k], degree) <= p.bound * (1 + 1e-12))
+                        k_best = k, fixed = terms.fixed[k], rho_best = terms.rho[k];
+                if (terms.variation && detail::variation_bound(terms.variation_rho, terms.variation_coef, degree) <= p.bound * (1 + 1e-12))
+                    k_best = terms.count, fixed = 0, rho_best = terms.variation_rho;
                 const double share = allowed * (p.b - p.a);
                 rung.push_back(share / p.bound);
                 if (!(err > 0) || k_best < 0) continue;
                 ratio.push_back(p.bound / err);
-                residual.push_back(terms.fixed[k_best] / p.bound);
-                rho.push_back(terms.rho[k_best]);
+                residual.push_back(fixed / p.bound);
+                rho.push_back(rho_best);
                 if (p.rule > 0) {
                     auto lower = p;
                     lower.rule = p.rule - 1;
@@ -96,7 +100,7 @@ int main(int argc, char** argv) {
                     if (err > floor && err_lower > err) {
                         const double rate = std::pow(err_lower / err, 1.0 / double(degree - degree_lower));
                         rho_true.push_back(rate);
-                        constant.push_back((p.bound / err) / std::pow(rate / terms.rho[k_best], degree));
+                        constant.push_back((p.bound / err) / std::pow(rate / rho_best, degree));
                     }
                 }
             }

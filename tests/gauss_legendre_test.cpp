@@ -16,6 +16,7 @@
 #include "arcbench/arclength.hpp"
 #include "arcbench/batch.hpp"
 #include "arcbench/curve_sets.hpp"
+#include "arcbench/gauss_legendre.hpp"
 #include "arcbench/reference.hpp"
 #include "test_support.hpp"
 
@@ -247,4 +248,61 @@ TEST(gauss_legendre_test, fixed_rule_estimate_bounds_its_error) {
     std::printf("fixed rule on random curves, median relative error: n = 4 %.3g, n = 8 %.3g, n = 24 %.3g\n", e4s[16], e8s[16], e24s[16]);
     EXPECT_LT(e24s[16], e8s[16]);
     EXPECT_LT(e8s[16], e4s[16]);
+}
+
+// The variation bound on its own (speed_error_bound.hpp, variation_term), with no other candidate
+// to fall back on: on panels beside and across each zero's real part, of widths 1 to 1e-4 of the
+// segment, for the adversarial and random 2D and 3D curves and the ladder's orders, it plus the
+// rounding bound is at least the rule's true error against the 50-digit reference.  It must apply
+// on most of them (a bound that never applies proves nothing), and it prints the median of
+// bound / error where the truncation is well above rounding.
+TEST(gauss_legendre_test, variation_bound_alone_bounds_the_error) {
+    std::vector<test::named_cubic> curves = test::adversarial_curves(404);
+    for (int dim : {2, 3}) {
+        int k = 0;
+        for (auto c : random_beziers(std::uint64_t(60 + dim), 12)) {
+            for (int j = 0; j < 4; ++j)
+                if (dim == 2) c.p[j][2] = 0;
+            curves.push_back({"random" + std::to_string(dim) + "d_" + std::to_string(k++), c});
+        }
+    }
+    constexpr int max_degree = 2 * gauss_legendre_max_order - 1;
+    const double cap = rho_cap<double>(max_degree);
+    int applied = 0, panels = 0, below = 0;
+    std::vector<double> ratios;
+    for (const auto& nc : curves) {
+        const scaled_segment<double, 3> form(nc.c);
+        const speed_function<double, 3> f(form.s);
+        std::vector<std::pair<double, double>> spans{{0.0, 1.0}};
+        for (int k = 0; k < f.zeros.count; ++k)
+            for (double w : {0.3, 1e-2, 1e-4}) {
+                const double x = std::clamp(f.zeros.re[k], 0.0, 1.0);
+                for (auto [a, b] : {std::pair{x - w, x + 0.7 * w}, std::pair{x + 0.1 * w, x + 1.1 * w}, std::pair{x - 2 * w, x - 0.05 * w}})
+                    if (a >= 0 && b <= 1 && b > a) spans.push_back({a, b});
+            }
+        for (const auto& [a, b] : spans) {
+            ++panels;
+            const auto t = speed_bound_terms_of<double, 3>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
+            if (!t.variation) continue;
+            ++applied;
+            const double ref = double(reference_arclength(form.s, a, b).value);
+            for (std::size_t i = 0; i < gauss_legendre_orders.size(); i += 2) {
+                const gauss_legendre_panel<double> p{a, b, int(i), 0.0};
+                const auto s = gauss_legendre_panel_sum(f, p);
+                const double err = std::fabs(s.value - ref);
+                const double bound = detail::variation_bound(t.variation_rho, t.variation_coef, 2 * gauss_legendre_orders[i] - 1);
+                const double rounding = f.rounding_bound(a, b, s.resabs);
+                if (!(bound + rounding >= err) && below++ < 10)
+                    ADD_FAILURE() << nc.name << " [" << a << ", " << b << "] n " << gauss_legendre_orders[i] << ": error " << err
+                                  << " above the bound " << bound << " + " << rounding;
+                if (err > 1e3 * rounding) ratios.push_back(bound / err);
+            }
+        }
+    }
+    EXPECT_EQ(below, 0);
+    EXPECT_GE(applied, panels / 2) << "the variation bound applies on " << applied << " of " << panels << " panels";
+    ASSERT_FALSE(ratios.empty());
+    std::sort(ratios.begin(), ratios.end());
+    std::printf("variation bound: applies on %d of %d panels; bound / error, %zu cases above rounding: min %.3g median %.3g max %.3g\n",
+                applied, panels, ratios.size(), ratios.front(), ratios[ratios.size() / 2], ratios.back());
 }

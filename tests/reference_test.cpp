@@ -13,6 +13,7 @@
 #include <boost/multiprecision/cpp_complex.hpp>
 
 #include "arcbench/curve_sets.hpp"
+#include "arcbench/speed_error_bound.hpp"
 #include "arcbench/speed_singularities.hpp"
 #include "test_support.hpp"
 
@@ -74,12 +75,13 @@ TEST(reference_test, speed_singularities_contain_the_zeros) {
 // start, R (0.4 + 0.9 i)^k with R the Cauchy bound, to 1e-40.  On random planar and twisted
 // cubics at scales 1e-9, 1 and 1e6: there are four disks, each holds a distinct 50-digit zero
 // (what the bounded Gauss-Legendre method's ellipses rely on), and they are tight: radius at most
-// 1e-12 of max(1, |z|) (the worst here is 3.8e-15).
+// 1e-12 of max(1, |z|) (the worst here is 3.8e-15).  The same holds for the factored speed's
+// zeros and radii (find_speed_zeros, whose variation bound relies on them; worst 4.4e-14).
 TEST(reference_test, speed_zeros_match_a_50_digit_solve) {
     using R = reference_real;
     using Z = boost::multiprecision::cpp_complex_50;
     int checked = 0;
-    double worst_distance = 0, worst_radius = 0;
+    double worst_distance = 0, worst_radius = 0, worst_factored = 0;
     for (int dim : {2, 3})
         for (double scale : {1e-9, 1.0, 1e6})
             for (const auto& c0 : random_beziers(std::uint64_t(31 + dim), 100)) {
@@ -135,10 +137,29 @@ TEST(reference_test, speed_zeros_match_a_50_digit_solve) {
                     worst_radius = std::max(worst_radius, s.radius[k] / size);
                 }
                 EXPECT_EQ(disks, 4);
+                // The factored speed's zeros (speed_error_bound.hpp), z_k and conj z_k with their
+                // certified radii, hold the four zeros too.
+                const auto fz = find_speed_zeros<double, 3>(d1, d2, d3);
+                EXPECT_EQ(fz.count, 2);
+                std::array<bool, 4> taken{};
+                for (int k = 0; k < fz.count; ++k)
+                    for (double sign : {1.0, -1.0}) {
+                        const Z centre(R(fz.re[std::size_t(k)]), R(sign * fz.im[std::size_t(k)]));
+                        int best = -1;
+                        R distance = 0;
+                        for (int j = 0; j < 4; ++j)
+                            if (!taken[std::size_t(j)] && (best < 0 || abs(z[std::size_t(j)] - centre) < distance))
+                                best = j, distance = R(abs(z[std::size_t(j)] - centre));
+                        taken[std::size_t(best)] = true;
+                        const double size = std::max(1.0, double(abs(centre)));
+                        EXPECT_LE(distance, R(fz.radius[std::size_t(k)])) << "factored zero " << k << ", dimension " << dim << " scale " << scale;
+                        EXPECT_LE(fz.radius[std::size_t(k)], 1e-12 * size) << "dimension " << dim << " scale " << scale;
+                        worst_factored = std::max(worst_factored, fz.radius[std::size_t(k)] / size);
+                    }
                 ++checked;
             }
-    std::printf("%d quartics: worst |z - z_50| %.2e and worst radius %.2e, relative to max(1, |z|)\n", checked, worst_distance,
-                worst_radius);
+    std::printf("%d quartics: worst |z - z_50| %.2e and worst radius %.2e, relative to max(1, |z|); factored zeros' worst radius %.2e\n",
+                checked, worst_distance, worst_radius, worst_factored);
 }
 
 // The cache file: another version's file is set aside; an entry whose text was altered, one

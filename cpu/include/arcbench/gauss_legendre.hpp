@@ -4,14 +4,16 @@
 //
 // The plan.  The speed f(u) = |Q'(u)| is factored once (speed_function: f = a |u - z_1| |u - z_2|
 // up to a rigorous residual, speed_error_bound.hpp).  For a panel [a, b], speed_bound_terms
-// gives the proven bound of any positive-weight rule exact to degree d as a function of d: the
-// Chebyshev-truncation bound 8 M h rho^-d / (rho - 1) on the Bernstein ellipses that avoid the
-// kept zeros (Trefethen, "Approximation Theory and Approximation Practice", SIAM 2013, Theorem
-// 8.2), with the zeros projected onto the real axis or the double-pair quadratic where that is
-// smaller, and 2 h sup f.  The n-point Gauss-Legendre rule has positive weights and degree
-// 2n - 1, so the least n with bound(2n - 1) <= the panel's share of the tolerance (its share
-// of the width) is solved for directly (order_for), rounded up to the ladder
-// of orders below.  A panel that no order of the ladder can bound is split: at the real part of
+// gives the proven bound of a symmetric positive-weight rule exact to degree d as a function of
+// d: the variation bound h V rho^-(d + 1) / (pi (d + 1) (1 - rho^-2)) (times 2 + 2 / ((d + 1)^2
+// - 1)) on the Bernstein ellipse through the nearest certified zero, which is what wins on
+// nearly every panel; the Chebyshev-truncation bound 8 M h rho^-d / (rho - 1) on the ellipses
+// that avoid the kept zeros (Trefethen, "Approximation Theory and Approximation Practice", SIAM
+// 2013, Theorem 8.2), with the zeros projected onto the real axis or the double-pair quadratic
+// where that is smaller; and 2 h sup f.  The n-point Gauss-Legendre rule is symmetric with
+// positive weights and degree 2n - 1, so the least n of the ladder below with bound(2n - 1) <=
+// the panel's share of the tolerance (its share of the width) is found by binary search
+// (order_for; the bound falls with n).  A panel that no order of the ladder can bound is split: at the real part of
 // the zero nearest to it when that lies well inside, else a fifth of the way from the end nearest
 // to that zero, so that panels grade geometrically toward cusps, near-cusps and hairpins
 // (hp-quadrature; e.g. Schwab, "p- and hp-Finite Element Methods", 1998, ch. 4) and stay few
@@ -133,54 +135,34 @@ const std::array<gauss_legendre_rule<Real>, gauss_legendre_orders.size()>& gauss
     return ladder;
 }
 
-// A panel's bound terms with, per candidate, rho^(2N - 1) for the largest order N, and the best
-// bound that order reaches: computed once per panel (the powers are the planner's main cost).
+// A panel's bound terms and the best bound the largest order reaches: computed once per panel.
 template <class Real>
 struct planned_terms {
     speed_bound_terms<Real> t;
-    Real top[4];
     Real best;  // t.bound(2N - 1)
 };
 
 template <class Real, int Dim>
 planned_terms<Real> planned_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& cap) {
-    constexpr int max_degree = 2 * gauss_legendre_max_order - 1;
     planned_terms<Real> p;
     p.t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
-    p.best = p.t.flat;
-    for (int k = 0; k < p.t.count; ++k) {
-        p.top[k] = power_of(p.t.rho[k], max_degree);
-        const Real candidate = p.t.fixed[k] + p.t.coef[k] / p.top[k];
-        p.best = candidate < p.best ? candidate : p.best;
-    }
+    p.best = p.t.bound(2 * gauss_legendre_max_order - 1);
     return p;
 }
 
 // The least order of the ladder (an index) whose proven bound t.bound(2n - 1) is at most
-// `allowance`, or -1 when none is: per candidate the degree from logarithms, rounded up to the
-// ladder, and the choice confirmed by t.bound itself (the logarithms round).
+// `allowance`, or -1 when none is: a binary search, since the bound falls with the order.
 template <class Real>
 int order_for(const planned_terms<Real>& p, const Real& allowance) {
-    using std::ceil;
-    using std::log;
     constexpr int last = int(gauss_legendre_orders.size()) - 1;
-    const speed_bound_terms<Real>& t = p.t;
-    if (t.flat <= allowance) return 0;
     if (!(p.best <= allowance)) return -1;
-    int best = last;
-    for (int k = 0; k < t.count; ++k) {
-        if (!(t.fixed[k] < allowance)) continue;
-        const Real need = t.coef[k] / (allowance - t.fixed[k]);  // rho^(2n - 1) >= need
-        if (!(p.top[k] >= need)) continue;
-        const Real degree = need > Real(1) ? log(need) / log(t.rho[k]) : Real(0);
-        for (int i = 0; i < best; ++i)
-            if (Real(2 * gauss_legendre_orders[std::size_t(i)] - 1) >= degree) {
-                best = i;
-                break;
-            }
+    int lo = 0, hi = last;  // bound(hi) <= allowance
+    while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (p.t.bound(2 * gauss_legendre_orders[std::size_t(mid)] - 1) <= allowance) hi = mid;
+        else lo = mid + 1;
     }
-    while (best <= last && !(t.bound(2 * gauss_legendre_orders[std::size_t(best)] - 1) <= allowance)) ++best;
-    return best > last ? -1 : best;
+    return hi;
 }
 
 // One planned panel: [a, b], its rule (an index into the ladder), its truncation bound.

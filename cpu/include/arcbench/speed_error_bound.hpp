@@ -46,6 +46,32 @@
 //   and, whatever the singularities: f >= 0, so I and Q both lie in [0, 2 h sup f]:
 //     |I - Q| <= 2 h sup f,  sup f <= |Q'(c)| + h |Q''(c)| + h^2 |d3|.
 //
+// The variation bound (variation_term; speed_bound_terms, so bounded and fixed Gauss-Legendre).
+// For a rule that is also symmetric (Gauss-Legendre), on the speed f itself, no residual: f is
+// analytic in the open Bernstein ellipse E_rho through the nearest certified disk (every zero of
+// P lies in the disks of radius `radius` about z_k, conj z_k: B. T. Smith's theorem, as in
+// speed_singularities.hpp), and continuous up to it.  With G(theta) = f on E_rho, the Chebyshev
+// coefficient a_j = (1/pi) rho^-j int G(theta) e^(-i j theta) d theta is, after one integration
+// by parts, at most V rho^-j / (pi j) with V the integral of |f'| along E_rho; |I(T_j) - Q(T_j)|
+// is 0 for odd j (symmetry) and at most 2 + 2 / (j^2 - 1) for even j, so for a rule exact to
+// degree d, k0 the least even number above d,
+//   |I - Q| <= h V (2 + 2 / (k0^2 - 1)) rho^-k0 / (pi k0 (1 - rho^-2)).
+// V: f' / f = (1/2) sum_j 1 / (u - zeta_j) over the four zeros, so |f'| <= (a/2) sum_j
+// prod_(i != j) |u - zeta_i|^(1/2) |u - zeta_j|^(-1/2); on E_rho, |u - zeta_i| <= D_k =
+// |c - z_k| + radius_k + h A for a zeta_i in pair k's disks, and the integral of
+// |u - zeta|^(-1/2) along E_rho, for any zeta outside the open ellipse, is at most
+//   sqrt(8 pi L), L = pi h sqrt(2 (A^2 + B^2)) >= the perimeter (B = sqrt(A^2 - 1)), since a
+//     convex curve has length at most 2 pi r within distance r of any point;
+//   10.4882 A sqrt(h / (2 B)), since |u(theta) - u(theta0)| >= 2 h B |sin((theta - theta0) / 2)|
+//     on the ellipse, |du / d theta| <= h A, the nearest point of the ellipse to zeta is at most
+//     as far as any other, and the integral of |sin(t / 2)|^(-1/2) over a period is 10.4882;
+//   L / sqrt(gap) where zeta is gap or more from the disk |u - c| <= h A.
+// So V <= sum_k a S_k sqrt(D_k) J_k, S_k the product of the other pair's D.  Where the two
+// pairs' disks meet, any zero may be in either, and every D and J is their largest.  This bound
+// carries the 1 / k0 that the sup-norm bound above lacks and needs no residual, so it is the
+// sharper one wherever the disks are small; the others remain for double zeros (whose radii are
+// infinite) and projections.
+//
 // Rounding (speed_rounding_bound).  The computed rule differs from the exact rule on the exact
 // speed by at most, with the unit roundoff u = eps / 2 and r = max(|a|, |b|):
 //   nodes      c + h x_k is off by at most u (|c| + 3 h + r), which moves f by at most that times
@@ -88,6 +114,10 @@ struct speed_zeros {
     Real scale{0};
     std::array<Real, 2> re{}, im{};
     std::array<Real, 5> residual{};
+    // Certified radii (B. T. Smith's theorem, speed_singularities.hpp): every zero of P lies in
+    // the union of the disks of radius radius[k] about z_k and conj z_k; infinite when the
+    // zeros could not be separated (a double zero).
+    std::array<Real, 2> radius{std::numeric_limits<Real>::infinity(), std::numeric_limits<Real>::infinity()};
 };
 
 namespace detail {
@@ -229,6 +259,10 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
             out.scale = modulus(f2);
             store(0, w[0]);
             store(1, w[1]);
+            const std::array<cplx<W>, 3> cc{F0, F1, F2};
+            const std::array<W, 3> cm{modulus(F0), modulus(F1), modulus(F2)};
+            const cplx<W> ws[2] = {w0, w1};
+            for (int k = 0; k < 2; ++k) out.radius[k] = round_up<Real>(smith_radius<W, 2>(cc, cm, ws, k));
         } else if (f1.x != Real(0) || f1.y != Real(0)) {
             const cplx<Real> w = cplx<Real>{-f0.x, -f0.y} / f1;
             const cplx<W> w0 = widen(w);
@@ -237,6 +271,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
             out.count = 1;
             out.scale = modulus(f1);
             store(0, w);
+            out.radius[0] = round_up<Real>(smith_radius<W, 1>(std::array<cplx<W>, 2>{F0, F1}, std::array<W, 2>{modulus(F0), modulus(F1)}, &w0, 0));
         } else {
             out.scale = modulus(f0);
         }
@@ -247,8 +282,14 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     // terms only, in Real.
     std::array<W, 5> c{};
     std::array<Real, 5> m{};
+    std::array<W, 5> mw{};  // the same sizes in W, for the radii
     for (int i = 0; i < Dim; ++i) {
         const W e1 = d1[i], e2 = d2[i], e3 = d3[i];
+        mw[4] += e3 * e3;
+        mw[3] += W(2) * abs(e3 * e2);
+        mw[2] += e2 * e2 + W(2) * abs(e3 * e1);
+        mw[1] += W(2) * abs(e2 * e1);
+        mw[0] += e1 * e1;
         c[4] += e3 * e3;
         c[3] += W(2) * e3 * e2;
         c[2] += e2 * e2 + W(2) * e3 * e1;
@@ -265,6 +306,15 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     std::array<W, 5> q{W(1)};
     std::array<Real, 5> qm{Real(1)};
     W lead = c[0];
+    // Smith's radius of each stored zero, among the approximations z_k, conj z_k (a real P's
+    // conjugate approximations have the same radius).
+    auto radii = [&]<int N>(const std::array<W, N + 1>& coefficients, const std::array<W, N + 1>& sizes) {
+        std::array<cplx<W>, N + 1> cc;
+        for (int j = 0; j <= N; ++j) cc[std::size_t(j)] = {coefficients[std::size_t(j)], W(0)};
+        cplx<W> zs[N];
+        for (int k = 0; k < N / 2; ++k) zs[2 * k] = {W(out.re[k]), W(out.im[k])}, zs[2 * k + 1] = {W(out.re[k]), -W(out.im[k])};
+        for (int k = 0; k < N / 2; ++k) out.radius[k] = round_up<Real>(smith_radius<W, N>(cc, sizes, zs, 2 * k));
+    };
     if (c[4] > W(0)) {
         std::array<Real, 5> cr;
         for (int j = 0; j < 5; ++j) cr[j] = Real(c[j]);
@@ -275,6 +325,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         const W a1 = W(-2) * W(out.re[0]), b1 = W(out.re[0]) * W(out.re[0]) + W(out.im[0]) * W(out.im[0]);
         const W a2 = W(-2) * W(out.re[1]), b2 = W(out.re[1]) * W(out.re[1]) + W(out.im[1]) * W(out.im[1]);
         q = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)};
+        radii.template operator()<4>(c, mw);
         const Real A1 = Real(abs(a1)), B1 = Real(b1), A2 = Real(abs(a2)), B2 = Real(b2);
         qm = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
         out.count = 2;
@@ -286,6 +337,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         store(0, z);
         const W a1 = W(-2) * W(z.x), b1 = W(z.x) * W(z.x) + W(z.y) * W(z.y);
         q = {b1, a1, W(1), W(0), W(0)};
+        radii.template operator()<2>(std::array<W, 3>{c[0], c[1], c[2]}, std::array<W, 3>{mw[0], mw[1], mw[2]});
         qm = {Real(b1), Real(abs(a1)), Real(1), Real(0), Real(0)};
         out.count = 1;
         lead = c[2];
@@ -438,6 +490,71 @@ Real double_pair_bound(const panel_geometry<Real>& g, const speed_zeros<Real>& z
     return Real(4) * g.h * (g.residual + z.scale * (dx * dx + dy * dy));
 }
 
+// The variation bound of the file comment for the speed itself (no factorization residual):
+// with the ellipse E_rho through the nearest certified disk and, per pair of disks k,
+// D_k >= sup |u - zeta| and J_k >= the integral of |u - zeta|^(-1/2) along E_rho for a zero zeta
+// in them, V = sum_k M J_k / sqrt(D_k) >= the integral of |f'| along E_rho, M = a prod_k D_k.
+// Sets rho and coef = h V / (pi (1 - rho^-2)), grown by 128 eps for this computation's own
+// rounding (a few dozen operations), so that a symmetric rule exact to degree d errs by at most
+// coef (2 + 2 / (k0^2 - 1)) rho^-k0 / k0, k0 the least even number above d.  False when no disk
+// separates from the panel (a zero on it, or a double zero, whose radius is infinite).
+template <class Real>
+bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef) {
+    using std::sqrt;
+    constexpr Real pi = Real(3.14159265358979323846264338327950288L);
+    const Real eps = std::numeric_limits<Real>::epsilon();
+    if (z.count == 0) return false;
+    Real A = cap_axis;
+    for (int k = 0; k < z.count; ++k) {
+        // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
+        // 8 eps covers the axis's own rounding.
+        const Real axis = g.axis[k] * (Real(1) - Real(8) * eps) - z.radius[k] / g.h;
+        if (axis != axis) return false;  // NaN: no disk known
+        A = axis < A ? axis : A;
+    }
+    if (!(A > Real(1))) return false;
+    const Real B = sqrt((A - Real(1)) * (A + Real(1)));
+    rho = A + B;
+    const Real hA = g.h * A;
+    const Real L = pi * g.h * sqrt(Real(2) * (A * A + B * B));  // >= the perimeter of E_rho
+    // Any zeta outside the open ellipse: by its length within each distance, and by its
+    // parametrization (the file comment).
+    Real J0 = sqrt(Real(8) * pi * L);
+    const Real Jp = Real(10.488230217162351) * A * sqrt(g.h / (Real(2) * B));
+    J0 = Jp < J0 ? Jp : J0;
+    Real D[2], J[2];
+    for (int k = 0; k < z.count; ++k) {
+        D[k] = g.dist[k] + z.radius[k] + hA;
+        const Real gap = g.dist[k] - z.radius[k] - hA;  // from the disk to the disk |u - c| <= hA
+        J[k] = gap > Real(0) && L / sqrt(gap) < J0 ? L / sqrt(gap) : J0;
+    }
+    if (z.count == 2) {
+        // Each pair of disks holds a pair of zeros when the pairs do not meet; else any zero may
+        // be in either.
+        const Real dx = z.re[0] - z.re[1], r = z.radius[0] + z.radius[1];
+        const Real near = dx * dx + (z.im[0] - z.im[1]) * (z.im[0] - z.im[1]), far = dx * dx + (z.im[0] + z.im[1]) * (z.im[0] + z.im[1]);
+        if (!(near > r * r && far > r * r)) {
+            D[0] = D[1] = D[0] > D[1] ? D[0] : D[1];
+            J[0] = J[1] = J[0] > J[1] ? J[0] : J[1];
+        }
+    }
+    Real M = z.scale, V(0);
+    for (int k = 0; k < z.count; ++k) M *= D[k];
+    for (int k = 0; k < z.count; ++k) V += M * J[k] / sqrt(D[k]);
+    coef = g.h * V / (pi * (Real(1) - Real(1) / (rho * rho))) * (Real(1) + Real(128) * eps);
+    return true;
+}
+
+// The variation bound for degree d from rho and coef (variation_term); infinite where rho^k0
+// would overflow.
+template <class Real>
+Real variation_bound(const Real& rho, const Real& coef, int degree) {
+    const int k0 = degree % 2 == 1 ? degree + 1 : degree + 2;
+    const Real power = power_of(rho, k0);
+    if (!(power < std::numeric_limits<Real>::infinity())) return std::numeric_limits<Real>::infinity();
+    return coef * (Real(2) + Real(2) / Real(k0 * k0 - 1)) / (Real(k0) * power);
+}
+
 }  // namespace detail
 
 // The bound of the file comment, for a rule with positive weights exact to degree `degree`, on
@@ -465,11 +582,12 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
     return bound;
 }
 
-// The same bound as a function of the degree, for choosing a rule a priori (bounded
-// Gauss-Legendre): bound(n) = min(flat, min_k fixed_k + coef_k rho_k^-n), with the candidates
-// of speed_error_bound (coef_k = 8 M_k h / (rho_k - 1)) and flat the degree-free ones (2 h sup f,
-// and the quadratic g, valid for rules exact to degree 2 or more; below that, 2 h sup f alone).  The ellipses are capped
-// at cap = rho_cap(largest degree asked for).
+// The same bound as a function of the degree, for choosing a symmetric rule a priori (bounded
+// and fixed Gauss-Legendre): bound(n) = min(flat, min_k fixed_k + coef_k rho_k^-n, variation),
+// with the candidates of speed_error_bound (coef_k = 8 M_k h / (rho_k - 1)), the variation bound
+// of the file comment, and flat the degree-free ones (2 h sup f, and the quadratic g, valid for
+// rules exact to degree 2 or more; below that, 2 h sup f alone).  The ellipses are capped at
+// cap = rho_cap(largest degree asked for).
 template <class Real>
 struct speed_bound_terms {
     Real flat;       // for rules exact to degree 2 or more
@@ -477,11 +595,17 @@ struct speed_bound_terms {
     Real fixed[4], coef[4], rho[4];
     int count;         // (no initializers: a plan keeps a stack of these uninitialized)
     Real irreducible;  // 4 h ||f - f0||
+    bool variation;    // the variation bound applies, with these:
+    Real variation_rho, variation_coef;
 
     Real bound(int degree) const {
         Real b = degree >= 2 ? flat : sup_bound;
         for (int k = 0; k < count; ++k) {
             const Real candidate = fixed[k] + coef[k] / power_of(rho[k], degree);
+            b = candidate < b ? candidate : b;
+        }
+        if (variation) {
+            const Real candidate = detail::variation_bound(variation_rho, variation_coef, degree);
             b = candidate < b ? candidate : b;
         }
         return b;
@@ -516,6 +640,7 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
         t.flat = candidate < t.flat ? candidate : t.flat;
     }
     t.irreducible = Real(4) * g.h * g.residual;
+    t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef);
     return t;
 }
 
