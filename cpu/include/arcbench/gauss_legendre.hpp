@@ -135,31 +135,71 @@ const std::array<gauss_legendre_rule<Real>, gauss_legendre_orders.size()>& gauss
     return ladder;
 }
 
-// A panel's bound terms and the best bound the largest order reaches: computed once per panel.
+// A panel's bound terms, the best bound the largest order reaches, and whether the terms are all
+// the candidates (full) or the variation bound alone, which a plan tries first: it needs only
+// the zeros, and it is the smallest on nearly every panel.
 template <class Real>
 struct planned_terms {
     speed_bound_terms<Real> t;
     Real best;  // t.bound(2N - 1)
+    bool full;
 };
 
 template <class Real, int Dim>
-planned_terms<Real> planned_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& cap) {
+planned_terms<Real> planned_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& cap, bool full) {
     planned_terms<Real> p;
-    p.t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
+    p.full = full;
+    if (!full) {
+        p.t = speed_variation_terms_of(f.zeros, a, b, cap);
+        p.full = !p.t.variation;
+    }
+    if (p.full) p.t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
     p.best = p.t.bound(2 * gauss_legendre_max_order - 1);
     return p;
 }
 
+namespace detail {
+
+// log(k0 / (2 + 2 / (k0^2 - 1))) for k0 = 2n, n on the ladder: the variation bound at order n is
+// coef rho^-k0 / exp(this).
+template <class Real>
+const std::array<Real, gauss_legendre_orders.size()>& variation_log_divisors() {
+    static const auto table = [] {
+        std::array<Real, gauss_legendre_orders.size()> t{};
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            const double k0 = 2.0 * gauss_legendre_orders[i];
+            t[i] = Real(std::log(k0 / (2 + 2 / (k0 * k0 - 1))));
+        }
+        return t;
+    }();
+    return table;
+}
+
+}  // namespace detail
+
 // The least order of the ladder (an index) whose proven bound t.bound(2n - 1) is at most
-// `allowance`, or -1 when none is: a binary search, since the bound falls with the order.
+// `allowance`, or -1 when none is.  For the variation bound alone, from logarithms (one per
+// panel and allowance), confirmed by the bound itself (the logarithms round); for all the
+// candidates, a binary search, since the bound falls with the order.
 template <class Real>
 int order_for(const planned_terms<Real>& p, const Real& allowance) {
+    using std::log;
     constexpr int last = int(gauss_legendre_orders.size()) - 1;
     if (!(p.best <= allowance)) return -1;
+    const auto order = [](int i) { return 2 * gauss_legendre_orders[std::size_t(i)] - 1; };
+    if (!p.full) {
+        const Real target = log(p.t.variation_coef / allowance), log_rho = log(p.t.variation_rho);
+        const auto& divisor = detail::variation_log_divisors<Real>();
+        int i = 0;
+        while (i < last && Real(2 * gauss_legendre_orders[std::size_t(i)]) * log_rho + divisor[std::size_t(i)] < target) ++i;
+        if (i > 0 && p.t.bound(order(i - 1)) <= allowance) return i - 1;
+        while (i < last && !(p.t.bound(order(i)) <= allowance)) ++i;
+        return i;
+    }
     int lo = 0, hi = last;  // bound(hi) <= allowance
     while (lo < hi) {
         const int mid = (lo + hi) / 2;
-        if (p.t.bound(2 * gauss_legendre_orders[std::size_t(mid)] - 1) <= allowance) hi = mid;
+        if (p.t.bound(order(mid)) <= allowance) hi = mid;
         else lo = mid + 1;
     }
     return hi;
@@ -197,14 +237,19 @@ plan_outcome plan_gauss_legendre(const speed_function<Real, Dim>& f, const Real&
         Real a, b;
         planned_terms<Real> t;
     };
-    auto terms = [&](const Real& lo, const Real& hi) { return planned_terms_of<Real, Dim>(f, lo, hi, cap); };
+    auto terms = [&](const Real& lo, const Real& hi, bool full) { return planned_terms_of<Real, Dim>(f, lo, hi, cap, full); };
     pending stack[gauss_legendre_max_depth + 2];  // depth first: at most one pending panel per level
     int top = 0;
-    stack[top++] = {a, b, terms(a, b)};
+    stack[top++] = {a, b, terms(a, b, false)};
     while (top > 0) {
-        const pending p = stack[--top];
+        pending p = stack[--top];
         const Real share = density * (p.b - p.a);
-        const int order = order_for(p.t, share);
+        int order = order_for(p.t, share);
+        if (order < 0 && !p.t.full) {
+            // The variation bound alone cannot meet the share: every candidate.
+            p.t = terms(p.a, p.b, true);
+            order = order_for(p.t, share);
+        }
         bool accept = order >= 0;
         planned_terms<Real> left, right;
         Real split(0);
@@ -229,7 +274,8 @@ plan_outcome plan_gauss_legendre(const speed_function<Real, Dim>& f, const Real&
                     else split = x <= c ? p.a + margin : p.b - margin;
                 }
                 if (!(split > p.a && split < p.b)) split = c;
-                left = terms(p.a, split), right = terms(split, p.b);
+                left = terms(p.a, split, false), right = terms(split, p.b, false);
+                if (!(left.best + right.best < Real(0.9) * p.t.best)) left = terms(p.a, split, true), right = terms(split, p.b, true);
                 if (!(left.best + right.best < Real(0.9) * p.t.best)) {
                     accept = true;
                     if (outcome == plan_outcome::met) outcome = plan_outcome::floor;

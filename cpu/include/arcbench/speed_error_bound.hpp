@@ -408,6 +408,20 @@ struct panel_geometry {
     Real residual;
 };
 
+// What the variation bound needs of it: c, h, and per zero dist and axis.
+template <class Real>
+void zero_geometry(const speed_zeros<Real>& z, const Real& a, const Real& b, panel_geometry<Real>& g) {
+    using std::sqrt;
+    const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
+    g.c = c, g.h = h;
+    for (int k = 0; k < z.count; ++k) {
+        const Real x = z.re[k], y = z.im[k];
+        g.dist[k] = sqrt((c - x) * (c - x) + y * y);
+        const Real wx = (x - c) / h, wy = y / h;
+        g.axis[k] = (sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy)) / Real(2);
+    }
+}
+
 template <class Real, int Dim>
 panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
                                  const Real& a, const Real& b) {
@@ -415,8 +429,8 @@ panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], c
     using std::sqrt;
     const Real eps = std::numeric_limits<Real>::epsilon();
     panel_geometry<Real> g;
-    const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
-    g.c = c, g.h = h;
+    zero_geometry(z, a, b, g);
+    const Real c = g.c, h = g.h;
     Real v0(0), v1(0), v2(0);
     for (int i = 0; i < Dim; ++i) {
         const Real q1 = d1[i] + c * (d2[i] + c * d3[i]);
@@ -430,10 +444,7 @@ panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], c
     Real sup_f0 = z.scale, min_f0 = z.scale;
     for (int k = 0; k < z.count; ++k) {
         const Real x = z.re[k], y = z.im[k];
-        g.dist[k] = sqrt((c - x) * (c - x) + y * y);
         g.sup[k] = g.dist[k] + h;
-        const Real wx = (x - c) / h, wy = y / h;
-        g.axis[k] = (sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy)) / Real(2);
         g.projectable[k] = !(x > a && x < b);
         const Real gap = x < a ? a - x : (x > b ? x - b : Real(0));
         low[k] = sqrt(gap * gap + y * y);
@@ -641,6 +652,20 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
     }
     t.irreducible = Real(4) * g.h * g.residual;
     t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef);
+    return t;
+}
+
+// The variation bound alone (the other candidates infinite), from the zeros alone: what a plan
+// tries first, since it is the cheapest and nearly always the smallest (gauss_legendre.hpp).
+template <class Real>
+speed_bound_terms<Real> speed_variation_terms_of(const speed_zeros<Real>& z, const Real& a, const Real& b, const Real& cap) {
+    detail::panel_geometry<Real> g;
+    detail::zero_geometry(z, a, b, g);
+    speed_bound_terms<Real> t;
+    t.count = 0;
+    t.flat = t.sup_bound = std::numeric_limits<Real>::infinity();
+    t.irreducible = Real(0);  // no residual in this bound
+    t.variation = detail::variation_term(g, z, (cap + Real(1) / cap) / Real(2), t.variation_rho, t.variation_coef);
     return t;
 }
 
