@@ -76,7 +76,8 @@ TEST(reference_test, speed_singularities_contain_the_zeros) {
 // cubics at scales 1e-9, 1 and 1e6: there are four disks, each holds a distinct 50-digit zero
 // (what the bounded Gauss-Legendre method's ellipses rely on), and they are tight: radius at most
 // 1e-12 of max(1, |z|) (the worst here is 3.8e-15).  The same holds for the factored speed's
-// zeros and radii (find_speed_zeros, whose variation bound relies on them; worst 4.4e-14).
+// zeros and radii (find_speed_zeros, whose variation bound relies on them), whose radii are
+// computed in double: at most 1e-10 of max(1, |z|) (the worst here is 7.7e-12).
 TEST(reference_test, speed_zeros_match_a_50_digit_solve) {
     using R = reference_real;
     using Z = boost::multiprecision::cpp_complex_50;
@@ -153,7 +154,9 @@ TEST(reference_test, speed_zeros_match_a_50_digit_solve) {
                         taken[std::size_t(best)] = true;
                         const double size = std::max(1.0, double(abs(centre)));
                         EXPECT_LE(distance, R(fz.radius[std::size_t(k)])) << "factored zero " << k << ", dimension " << dim << " scale " << scale;
-                        EXPECT_LE(fz.radius[std::size_t(k)], 1e-12 * size) << "dimension " << dim << " scale " << scale;
+                        // In double, not long double (speed_error_bound.hpp): Smith's term 64 eps
+                        // of the sizes over the zeros' separation.
+                        EXPECT_LE(fz.radius[std::size_t(k)], 1e-10 * size) << "dimension " << dim << " scale " << scale;
                         worst_factored = std::max(worst_factored, fz.radius[std::size_t(k)] / size);
                     }
                 ++checked;

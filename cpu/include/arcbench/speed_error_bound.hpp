@@ -259,10 +259,11 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
             out.scale = modulus(f2);
             store(0, w[0]);
             store(1, w[1]);
-            const std::array<cplx<W>, 3> cc{F0, F1, F2};
-            const std::array<W, 3> cm{modulus(F0), modulus(F1), modulus(F2)};
-            const cplx<W> ws[2] = {w0, w1};
-            for (int k = 0; k < 2; ++k) out.radius[k] = round_up<Real>(smith_radius<W, 2>(cc, cm, ws, k));
+            // The radii in Real: F's coefficients are exact, and Smith's rounding term covers the
+            // working precision's evaluation (long double would cost as much as the rest).
+            const std::array<cplx<Real>, 3> cc{f0, f1, f2};
+            const std::array<Real, 3> cm{modulus(f0), modulus(f1), modulus(f2)};
+            for (int k = 0; k < 2; ++k) out.radius[k] = smith_radius<Real, 2>(cc, cm, w, k);
         } else if (f1.x != Real(0) || f1.y != Real(0)) {
             const cplx<Real> w = cplx<Real>{-f0.x, -f0.y} / f1;
             const cplx<W> w0 = widen(w);
@@ -271,7 +272,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
             out.count = 1;
             out.scale = modulus(f1);
             store(0, w);
-            out.radius[0] = round_up<Real>(smith_radius<W, 1>(std::array<cplx<W>, 2>{F0, F1}, std::array<W, 2>{modulus(F0), modulus(F1)}, &w0, 0));
+            out.radius[0] = smith_radius<Real, 1>(std::array<cplx<Real>, 2>{f0, f1}, std::array<Real, 2>{modulus(f0), modulus(f1)}, &w, 0);
         } else {
             out.scale = modulus(f0);
         }
@@ -282,14 +283,8 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     // terms only, in Real.
     std::array<W, 5> c{};
     std::array<Real, 5> m{};
-    std::array<W, 5> mw{};  // the same sizes in W, for the radii
     for (int i = 0; i < Dim; ++i) {
         const W e1 = d1[i], e2 = d2[i], e3 = d3[i];
-        mw[4] += e3 * e3;
-        mw[3] += W(2) * abs(e3 * e2);
-        mw[2] += e2 * e2 + W(2) * abs(e3 * e1);
-        mw[1] += W(2) * abs(e2 * e1);
-        mw[0] += e1 * e1;
         c[4] += e3 * e3;
         c[3] += W(2) * e3 * e2;
         c[2] += e2 * e2 + W(2) * e3 * e1;
@@ -307,13 +302,15 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     std::array<Real, 5> qm{Real(1)};
     W lead = c[0];
     // Smith's radius of each stored zero, among the approximations z_k, conj z_k (a real P's
-    // conjugate approximations have the same radius).
-    auto radii = [&]<int N>(const std::array<W, N + 1>& coefficients, const std::array<W, N + 1>& sizes) {
-        std::array<cplx<W>, N + 1> cc;
-        for (int j = 0; j <= N; ++j) cc[std::size_t(j)] = {coefficients[std::size_t(j)], W(0)};
-        cplx<W> zs[N];
-        for (int k = 0; k < N / 2; ++k) zs[2 * k] = {W(out.re[k]), W(out.im[k])}, zs[2 * k + 1] = {W(out.re[k]), -W(out.im[k])};
-        for (int k = 0; k < N / 2; ++k) out.radius[k] = round_up<Real>(smith_radius<W, N>(cc, sizes, zs, 2 * k));
+    // conjugate approximations have the same radius), in Real: the coefficients rounded to Real
+    // are off by at most eps of their sizes m, which Smith's rounding term (16 N eps of the
+    // sizes) covers with the evaluation's own rounding.
+    auto radii = [&]<int N>(const std::array<W, N + 1>& coefficients, const std::array<Real, N + 1>& sizes) {
+        std::array<cplx<Real>, N + 1> cc;
+        for (int j = 0; j <= N; ++j) cc[std::size_t(j)] = {Real(coefficients[std::size_t(j)]), Real(0)};
+        cplx<Real> zs[N];
+        for (int k = 0; k < N / 2; ++k) zs[2 * k] = {out.re[k], out.im[k]}, zs[2 * k + 1] = {out.re[k], -out.im[k]};
+        for (int k = 0; k < N / 2; ++k) out.radius[k] = smith_radius<Real, N>(cc, sizes, zs, 2 * k);
     };
     if (c[4] > W(0)) {
         std::array<Real, 5> cr;
@@ -325,7 +322,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         const W a1 = W(-2) * W(out.re[0]), b1 = W(out.re[0]) * W(out.re[0]) + W(out.im[0]) * W(out.im[0]);
         const W a2 = W(-2) * W(out.re[1]), b2 = W(out.re[1]) * W(out.re[1]) + W(out.im[1]) * W(out.im[1]);
         q = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)};
-        radii.template operator()<4>(c, mw);
+        radii.template operator()<4>(c, m);
         const Real A1 = Real(abs(a1)), B1 = Real(b1), A2 = Real(abs(a2)), B2 = Real(b2);
         qm = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
         out.count = 2;
@@ -337,7 +334,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         store(0, z);
         const W a1 = W(-2) * W(z.x), b1 = W(z.x) * W(z.x) + W(z.y) * W(z.y);
         q = {b1, a1, W(1), W(0), W(0)};
-        radii.template operator()<2>(std::array<W, 3>{c[0], c[1], c[2]}, std::array<W, 3>{mw[0], mw[1], mw[2]});
+        radii.template operator()<2>(std::array<W, 3>{c[0], c[1], c[2]}, std::array<Real, 3>{m[0], m[1], m[2]});
         qm = {Real(b1), Real(abs(a1)), Real(1), Real(0), Real(0)};
         out.count = 1;
         lead = c[2];
@@ -513,13 +510,15 @@ template <class Real>
 bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef) {
     using std::sqrt;
     constexpr Real pi = Real(3.14159265358979323846264338327950288L);
+    constexpr Real period = Real(10.488230217162351L * 10.488230217162351L);  // (the integral of |sin(t / 2)|^(-1/2))^2
     const Real eps = std::numeric_limits<Real>::epsilon();
     if (z.count == 0) return false;
+    const Real inv_h = Real(1) / g.h;
     Real A = cap_axis;
     for (int k = 0; k < z.count; ++k) {
         // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
         // 8 eps covers the axis's own rounding.
-        const Real axis = g.axis[k] * (Real(1) - Real(8) * eps) - z.radius[k] / g.h;
+        const Real axis = g.axis[k] * (Real(1) - Real(8) * eps) - z.radius[k] * inv_h;
         if (axis != axis) return false;  // NaN: no disk known
         A = axis < A ? axis : A;
     }
@@ -528,16 +527,16 @@ bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
     rho = A + B;
     const Real hA = g.h * A;
     const Real L = pi * g.h * sqrt(Real(2) * (A * A + B * B));  // >= the perimeter of E_rho
-    // Any zeta outside the open ellipse: by its length within each distance, and by its
-    // parametrization (the file comment).
-    Real J0 = sqrt(Real(8) * pi * L);
-    const Real Jp = Real(10.488230217162351) * A * sqrt(g.h / (Real(2) * B));
+    // J^2 for any zeta outside the open ellipse: by its length within each distance, and by its
+    // parametrization (the file comment); squares, so that one square root per pair remains.
+    Real J0 = Real(8) * pi * L;
+    const Real Jp = period * A * A * g.h / (Real(2) * B);
     J0 = Jp < J0 ? Jp : J0;
     Real D[2], J[2];
     for (int k = 0; k < z.count; ++k) {
         D[k] = g.dist[k] + z.radius[k] + hA;
         const Real gap = g.dist[k] - z.radius[k] - hA;  // from the disk to the disk |u - c| <= hA
-        J[k] = gap > Real(0) && L / sqrt(gap) < J0 ? L / sqrt(gap) : J0;
+        J[k] = gap > Real(0) && L * L < J0 * gap ? L * L / gap : J0;
     }
     if (z.count == 2) {
         // Each pair of disks holds a pair of zeros when the pairs do not meet; else any zero may
@@ -549,10 +548,11 @@ bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
             J[0] = J[1] = J[0] > J[1] ? J[0] : J[1];
         }
     }
-    Real M = z.scale, V(0);
+    Real M = z.scale, S(0);
     for (int k = 0; k < z.count; ++k) M *= D[k];
-    for (int k = 0; k < z.count; ++k) V += M * J[k] / sqrt(D[k]);
-    coef = g.h * V / (pi * (Real(1) - Real(1) / (rho * rho))) * (Real(1) + Real(128) * eps);
+    for (int k = 0; k < z.count; ++k) S += sqrt(J[k] / D[k]);
+    // h V / (pi (1 - rho^-2)) with V = M S.
+    coef = g.h * M * S * (rho * rho) / (pi * (rho * rho - Real(1))) * (Real(1) + Real(128) * eps);
     return true;
 }
 
