@@ -388,10 +388,11 @@ private:
     //                           invert/method:newton/tol:1e-12/set:random/threads:1;
     //                           docs/performance.md);
     //   gauss_legendre_bounded  bounded_gauss_legendre planned on the piece itself (its Bernstein
-    //                           ellipses are those of [a, b] around the segment's speed zeros):
+    //                           ellipse through the nearest speed zero is that of [a, b], never
+    //                           smaller than the one of the segment's panel around it):
     //                           fewer evaluations, but each plan costs more than they save
-    //                           (Newton at 1e-12, 16 queries per curve: 50.8 against 83.3
-    //                           evaluations per query and 0.52x the queries/s on the random set,
+    //                           (Newton at 1e-12, 16 queries per curve: 26.5 against 83.3
+    //                           evaluations per query and 0.73x the queries/s on the random set,
     //                           invert_with_setup rows; docs/performance.md).
     quadrature_result<Real> integrate(std::size_t segment, const Real& a, const Real& b, const tolerance<Real>& t) const {
         const piece_setup& p = pieces_[segment];
