@@ -70,10 +70,6 @@ std::vector<spline<double, 3>> materialize(const curve_set_spec& cs) {
 
 namespace {
 
-double epsilon_of(precision_kind precision) {
-    return precision == precision_kind::float32 ? double(std::numeric_limits<float>::epsilon()) : std::numeric_limits<double>::epsilon();
-}
-
 struct measurement {
     explicit measurement(precision_kind p) : errors(epsilon_of(p)) {}
     error_tally errors;  // scoring.hpp

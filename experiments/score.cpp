@@ -123,9 +123,8 @@ double number(const csv_file& f, const csv_row& r, int column, sign s = sign::an
     return x;
 }
 
-double epsilon_of(const std::string& precision) {
-    return precision == "float" ? double(std::numeric_limits<float>::epsilon()) : std::numeric_limits<double>::epsilon();
-}
+// The --precision the scored program ran in (checked before: float or double).
+precision_kind precision_of(const std::string& precision) { return precision == "float" ? precision_kind::float32 : precision_kind::float64; }
 
 // The record's throughput from the ns per item the program reported (none: null).
 json throughput_of(std::vector<double> ns) {
@@ -223,7 +222,7 @@ struct scoring {
             if (shown < missing.size()) names += " and " + std::to_string(missing.size() - shown) + " more";
             throw input_error(o.lengths + ": no row for curve " + names + " of " + o.curves + " (one row per curve)");
         }
-        error_tally errors(epsilon_of(o.precision));
+        error_tally errors(epsilon_of(precision_of(o.precision)));
         for (std::size_t i = 0; i < curves.curves.size(); ++i) {
             const long double estimate = estimate_of[i];
             errors.add_length(static_cast<long double>(value[i]), static_cast<long double>(length_of(i)), c_est >= 0 ? &estimate : nullptr,
@@ -254,7 +253,7 @@ struct scoring {
             if (c_ev >= 0) evaluations.push_back(number(f, r, c_ev, sign::positive));
             queries.push_back({i, s, U, &r});
         }
-        error_tally errors(epsilon_of(o.precision));
+        error_tally errors(epsilon_of(precision_of(o.precision)));
         for (const auto& q : queries) {
             const auto& sp = curves.curves[q.curve].curve;
             const reference_real& L = length_of(q.curve);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace arcbench {
 
@@ -17,6 +18,10 @@ json error_statistics(std::vector<double> v) {
     return json{{"max", v.back()}, {"median", v[(v.size() - 1) / 2]}, {"rms", std::sqrt(ss / double(v.size()))}, {"p99", pct(0.99)}};
 }
 
+double epsilon_of(precision_kind precision) {
+    return precision == precision_kind::float32 ? double(std::numeric_limits<float>::epsilon()) : std::numeric_limits<double>::epsilon();
+}
+
 void error_tally::add_length(long double value, long double ref, const long double* estimate, bool keep_point) {
     const long double e = std::fabs(value - ref);
     abs_err_.push_back(double(e));
@@ -27,7 +32,6 @@ void error_tally::add_length(long double value, long double ref, const long doub
     estimate_below_ += *estimate < e;
     if (e > 0) estimate_ratio_.push_back(double(*estimate / e));
     if (keep_point) estimate_points_.emplace_back(double(e), double(*estimate));
-    points_ = points_ || keep_point;
 }
 
 void error_tally::add_inverse(const spline<double, 3>& curve, const reference_real& U_ref, double U, const reference_real& L) {
@@ -59,7 +63,7 @@ json error_tally::to_json(bool proven_bound) const {
                                  {"ratio", ratio},
                                  {"curves_with_error", (long long)v.size()},
                                  {"proven_bound", proven_bound}};
-        if (points_) {
+        if (!estimate_points_.empty()) {
             json points = json::array();
             for (const auto& [e, est] : estimate_points_) points.push_back({e, est});
             error["estimate"]["points"] = std::move(points);  // [true error, estimate] per curve

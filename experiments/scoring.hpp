@@ -17,11 +17,15 @@
 
 #include "arcbench/reference.hpp"
 #include "arcbench/spline.hpp"
+#include "experiment.hpp"
 
 namespace arcbench {
 
 // max, median, rms and 99th percentile of non-negative values.
 nlohmann::json error_statistics(std::vector<double> values);
+
+// The machine epsilon of a precision, the unit of the ulps statistics.
+double epsilon_of(precision_kind precision);
 
 class error_tally {
 public:
@@ -42,7 +46,7 @@ private:
     std::vector<double> abs_err_, rel_err_, ulps_, parameter_err_, estimate_ratio_;
     std::vector<std::pair<double, double>> estimate_points_;
     long long estimate_below_ = 0;
-    bool estimates_ = false, inverses_ = false, points_ = false;
+    bool estimates_ = false, inverses_ = false;
 };
 
 }  // namespace arcbench

@@ -331,7 +331,7 @@ py::dict invert_as(const curves& c, const py::array_t<double>& s, const inversio
             re(i, j) = r.residual;
             it(i, j) = r.iterations;
             ev(i, j) = r.evaluations;
-            row.append(r.clamped ? "clamped" : r.met_tolerance ? "ok" : "tolerance_not_met");
+            row.append(status_word(r));
         }
         status.append(row);
     }
@@ -354,14 +354,19 @@ py::dict invert(const curves& c, const py::array_t<double, py::array::forcecast>
     if (backend != "cpu" && !has_gpu_twin(im)) throw input_error("backend: " + method + " has no GPU twin (it runs on the cpu backend only)");
     if (quadrature != "gauss" && quadrature != "gauss-legendre-bounded")
         throw input_error("quadrature: expected gauss or gauss-legendre-bounded, got '" + quadrature + "'");
-    if (out_of_range != "clamp" && out_of_range != "error") throw input_error("out_of_range: expected clamp or error, got '" + out_of_range + "'");
+    out_of_range_policy policy;
+    try {
+        policy = parse_out_of_range(out_of_range);
+    } catch (const std::invalid_argument& e) {
+        throw input_error(std::string("out_of_range: ") + e.what());
+    }
     if (!(tol >= 0 && std::isfinite(tol)) || !(abs_tol >= 0 && std::isfinite(abs_tol)) || (tol == 0 && abs_tol == 0))
         throw input_error("tol: the tolerance must be a finite positive number");
     engine& e = engine_for(backend, device, threads);
     auto fill = [&](auto& o) {
         o.method = im;
         o.quadrature = parse_arclength_method(quadrature);
-        o.out_of_range = out_of_range == "clamp" ? out_of_range_policy::clamp : out_of_range_policy::error;
+        o.out_of_range = policy;
     };
     if (default_precision(c, precision) == "float") {
         inversion_options<float> o;
@@ -417,7 +422,7 @@ py::dict animate(const curves& c, const std::string& kinetic_text, const std::st
                 const auto q = quaternion_from_matrix(rot);
                 for (int i = 0; i < 4; ++i) Q(k, i) = q[i];
                 const auto a = spec.orientation->angles(ms.t);
-                for (int i = 0; i < 3; ++i) G(k, i) = a[i] * 180 / std::acos(-1.0);
+                for (int i = 0; i < 3; ++i) G(k, i) = radians_to_degrees(a[i]);
             }
         }
     }

@@ -71,7 +71,7 @@ void run_animate(const animate_options& o, bool by_dt) {
             for (const auto& row : R)
                 for (double x : row) std::cout << ',' << format_number(x);
             for (double x : quaternion_from_matrix(R)) std::cout << ',' << format_number(x);
-            for (double a : spec.orientation->angles(t)) std::cout << ',' << format_number(a * 180 / std::acos(-1.0));
+            for (double a : spec.orientation->angles(t)) std::cout << ',' << format_number(radians_to_degrees(a));
         }
         std::cout << '\n';
     }

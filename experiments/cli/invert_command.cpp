@@ -46,7 +46,7 @@ void print_inversions(const named_curve& c, const invert_options& o, const inver
                   << format_number(L > 0 ? double(r.s) / L : 0.0, digits) << ',' << format_number(double(r.s), digits) << ','
                   << format_number(double(r.U), digits) << ',' << format_number(double(r.residual), 3) << ','
                   << (r.iterations >= 0 ? std::to_string(r.iterations) : std::string()) << ',' << r.evaluations << ','
-                  << (r.clamped ? "clamped" : r.met_tolerance ? "ok" : "tolerance_not_met") << ',' << o.backend << '\n';
+                  << status_word(r) << ',' << o.backend << '\n';
     }
 }
 
@@ -71,10 +71,13 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
     if (!(o.abs_tol >= 0) || !std::isfinite(o.abs_tol)) throw input_error("option --abs-tol: must be a finite number >= 0");
     if (o.precision != "double" && o.precision != "float")
         throw input_error("option --precision: expected float or double, got '" + o.precision + "'");
-    if (o.out_of_range != "clamp" && o.out_of_range != "error")
-        throw input_error("option --out-of-range: expected clamp or error, got '" + o.out_of_range + "'");
     const bool reference = o.method == "reference";
     inversion_options<double> opt;
+    try {
+        opt.out_of_range = parse_out_of_range(o.out_of_range);
+    } catch (const std::invalid_argument& e) {
+        throw input_error(std::string("option --out-of-range: ") + e.what());
+    }
     try {
         if (!reference) opt.method = parse_option("--method", [&] { return parse_inversion_method(o.method); });
     } catch (const std::invalid_argument& e) {
@@ -89,7 +92,6 @@ void run_invert(const invert_options& o, bool tol_given, bool abs_given, bool by
         throw input_error("option --quadrature: the gpu backend integrates inversion pieces by gauss only");
     opt.tol = {abs_given && !tol_given ? 0.0 : o.tol, o.abs_tol};
     if (opt.tol.relative == 0 && opt.tol.absolute == 0) throw input_error("option --tol: the tolerance must be positive");
-    opt.out_of_range = o.out_of_range == "clamp" ? out_of_range_policy::clamp : out_of_range_policy::error;
     if (reference && o.backend != "cpu") throw input_error("option --backend: the reference runs on the CPU only");
     const auto backend = open_backend(o.backend, o.device);
     const auto queries = parse_number_list(by_fraction ? o.fractions : o.distances, by_fraction ? "--fractions" : "--s");

@@ -100,6 +100,13 @@ inline inversion_method parse_inversion_method(std::string_view s) {
 
 enum class out_of_range_policy { clamp, error };
 
+// "clamp" or "error"; throws std::invalid_argument for anything else.
+inline out_of_range_policy parse_out_of_range(std::string_view s) {
+    if (s == "clamp") return out_of_range_policy::clamp;
+    if (s == "error") return out_of_range_policy::error;
+    throw std::invalid_argument("expected clamp or error, got '" + std::string(s) + "'");
+}
+
 // Defaults: 1e-12 relative (the accuracy the benchmarks compare at); Newton's starting table of
 // 16 intervals per segment (enough for a guess within the quadratic basin of a smooth cubic,
 // where Newton then needs 2 to 4 steps: inversion_test measures the counts).
@@ -129,6 +136,13 @@ struct inversion_result {
     bool invalid_input = false;  // batch results only: a NaN s, or one outside [0, L] under the
                                  // error policy (U is then NaN)
 };
+
+// A result's status as the CLI and the Python module report it: ok, clamped or
+// tolerance_not_met.
+template <class Real>
+const char* status_word(const inversion_result<Real>& r) {
+    return r.clamped ? "clamped" : r.met_tolerance ? "ok" : "tolerance_not_met";
+}
 
 template <class Real, int Dim>
 class arclength_inverse {
@@ -387,9 +401,12 @@ private:
     //                           evaluations per query (arcbench_benchmarks,
     //                           invert/method:newton/tol:1e-12/set:random/threads:1;
     //                           docs/performance.md);
-    //   gauss_legendre_bounded  bounded_gauss_legendre planned on the piece itself (its Bernstein
-    //                           ellipse through the nearest speed zero is that of [a, b], never
-    //                           smaller than the one of the segment's panel around it):
+    //   gauss_legendre_bounded  bounded_gauss_legendre planned on the piece itself, whose
+    //                           Bernstein ellipse through the nearest speed zero is never
+    //                           smaller than the one a panel [a0, b0] around it would pass on:
+    //                           |z - a0| + |z - b0| <= |z - a| + |z - b| + (b0 - a0) - (b - a)
+    //                           puts the piece's ellipse of any axis A >= 1 inside the panel's
+    //                           ellipse of the same A, so no zero lies inside it either:
     //                           fewer evaluations, but each plan costs more than they save
     //                           (Newton at 1e-12, 16 queries per curve: 26.5 against 83.3
     //                           evaluations per query and 0.73x the queries/s on the random set,

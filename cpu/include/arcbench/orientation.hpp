@@ -151,6 +151,9 @@ inline std::array<double, 3> angles_from_quaternion(const std::string& axes, con
     return {wrap(t3), t2, wrap(t1)};
 }
 
+// Radians to degrees, as animate reports its angles.
+inline double radians_to_degrees(double radians) { return radians * 180 / std::acos(-1.0); }
+
 enum class orientation_interpolation { euler, slerp };
 
 class orientation_track {
@@ -170,11 +173,11 @@ public:
     }
 
     matrix3 rotation(double t) const {
-        const auto [k, x] = locate_time(t);
-        if (mode_ == orientation_interpolation::slerp)
+        if (mode_ == orientation_interpolation::slerp) {
+            const auto [k, x] = locate_time(t);
             return matrix_from_quaternion(slerp(quaternions_[k], quaternions_[k + 1], x));
-        const auto a = angle_spline_.evaluate(double(k) + x, 0).position;
-        return rotation_from_angles(axes_, {a[0], a[1], a[2]});
+        }
+        return rotation_from_angles(axes_, angles(t));
     }
 
     // The three angles at t, in radians: the interpolated angles (euler), or those of the

@@ -227,6 +227,20 @@ Real round_up(const W& x) {
     return Real(x) * (Real(1) + Real(2) * std::numeric_limits<Real>::epsilon()) + std::numeric_limits<Real>::denorm_min();
 }
 
+// Smith's radius of each stored zero of the real polynomial sum_j coefficients[j] z^j (degree
+// N = 2 out.count), among the approximations z_k, conj z_k (a real polynomial's conjugate
+// approximations have the same radius), in Real: the coefficients rounded to Real are off by at
+// most eps of their sizes, which Smith's rounding term (16 N eps of the sizes) covers with the
+// evaluation's own rounding.
+template <class Real, class W, int N>
+void pair_radii(const std::array<W, N + 1>& coefficients, const std::array<Real, N + 1>& sizes, speed_zeros<Real>& out) {
+    std::array<cplx<Real>, N + 1> cc;
+    for (int j = 0; j <= N; ++j) cc[std::size_t(j)] = {Real(coefficients[std::size_t(j)]), Real(0)};
+    cplx<Real> zs[N];
+    for (int k = 0; k < N / 2; ++k) zs[2 * k] = {out.re[k], out.im[k]}, zs[2 * k + 1] = {out.re[k], -out.im[k]};
+    for (int k = 0; k < N / 2; ++k) out.radius[std::size_t(k)] = smith_radius<Real, N>(cc, sizes, zs, 2 * k);
+}
+
 // The factored speed: zeros in Real, residuals in W (wider than Real where possible).
 template <class Real, class W, int Dim>
 speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim]) {
@@ -301,17 +315,6 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     std::array<W, 5> q{W(1)};
     std::array<Real, 5> qm{Real(1)};
     W lead = c[0];
-    // Smith's radius of each stored zero, among the approximations z_k, conj z_k (a real P's
-    // conjugate approximations have the same radius), in Real: the coefficients rounded to Real
-    // are off by at most eps of their sizes m, which Smith's rounding term (16 N eps of the
-    // sizes) covers with the evaluation's own rounding.
-    auto radii = [&]<int N>(const std::array<W, N + 1>& coefficients, const std::array<Real, N + 1>& sizes) {
-        std::array<cplx<Real>, N + 1> cc;
-        for (int j = 0; j <= N; ++j) cc[std::size_t(j)] = {Real(coefficients[std::size_t(j)]), Real(0)};
-        cplx<Real> zs[N];
-        for (int k = 0; k < N / 2; ++k) zs[2 * k] = {out.re[k], out.im[k]}, zs[2 * k + 1] = {out.re[k], -out.im[k]};
-        for (int k = 0; k < N / 2; ++k) out.radius[k] = smith_radius<Real, N>(cc, sizes, zs, 2 * k);
-    };
     if (c[4] > W(0)) {
         std::array<Real, 5> cr;
         for (int j = 0; j < 5; ++j) cr[j] = Real(c[j]);
@@ -322,7 +325,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         const W a1 = W(-2) * W(out.re[0]), b1 = W(out.re[0]) * W(out.re[0]) + W(out.im[0]) * W(out.im[0]);
         const W a2 = W(-2) * W(out.re[1]), b2 = W(out.re[1]) * W(out.re[1]) + W(out.im[1]) * W(out.im[1]);
         q = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)};
-        radii.template operator()<4>(c, m);
+        pair_radii<Real, W, 4>(c, m, out);
         const Real A1 = Real(abs(a1)), B1 = Real(b1), A2 = Real(abs(a2)), B2 = Real(b2);
         qm = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
         out.count = 2;
@@ -334,7 +337,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         store(0, z);
         const W a1 = W(-2) * W(z.x), b1 = W(z.x) * W(z.x) + W(z.y) * W(z.y);
         q = {b1, a1, W(1), W(0), W(0)};
-        radii.template operator()<2>(std::array<W, 3>{c[0], c[1], c[2]}, std::array<Real, 3>{m[0], m[1], m[2]});
+        pair_radii<Real, W, 2>(std::array<W, 3>{c[0], c[1], c[2]}, std::array<Real, 3>{m[0], m[1], m[2]}, out);
         qm = {Real(b1), Real(abs(a1)), Real(1), Real(0), Real(0)};
         out.count = 1;
         lead = c[2];
@@ -604,9 +607,8 @@ struct speed_bound_terms {
     Real flat;       // for rules exact to degree 2 or more
     Real sup_bound;  // 2 h sup f, for any positive-weight rule
     Real fixed[4], coef[4], rho[4];
-    int count;         // (no initializers: a plan keeps a stack of these uninitialized)
-    Real irreducible;  // 4 h ||f - f0||
-    bool variation;    // the variation bound applies, with these:
+    int count;       // (no initializers: a plan keeps a stack of these uninitialized)
+    bool variation;  // the variation bound applies, with these:
     Real variation_rho, variation_coef;
 
     Real bound(int degree) const {
@@ -650,7 +652,6 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
         const Real candidate = detail::double_pair_bound(g, z);
         t.flat = candidate < t.flat ? candidate : t.flat;
     }
-    t.irreducible = Real(4) * g.h * g.residual;
     t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef);
     return t;
 }
@@ -664,7 +665,6 @@ speed_bound_terms<Real> speed_variation_terms_of(const speed_zeros<Real>& z, con
     speed_bound_terms<Real> t;
     t.count = 0;
     t.flat = t.sup_bound = std::numeric_limits<Real>::infinity();
-    t.irreducible = Real(0);  // no residual in this bound
     t.variation = detail::variation_term(g, z, (cap + Real(1) / cap) / Real(2), t.variation_rho, t.variation_coef);
     return t;
 }
