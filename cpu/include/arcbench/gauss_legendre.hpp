@@ -244,12 +244,10 @@ plan_outcome plan_gauss_legendre(const speed_function<Real, Dim>& f, const Real&
     while (top > 0) {
         pending p = stack[--top];
         const Real share = density * (p.b - p.a);
+        // Where the variation bound alone cannot meet the share, the split is tried first on
+        // it; every candidate only where the split does not reduce it (planned_terms_of computes
+        // them at once where the variation bound does not apply).
         int order = order_for(p.t, share);
-        if (order < 0 && !p.t.full) {
-            // The variation bound alone cannot meet the share: every candidate.
-            p.t = terms(p.a, p.b, true);
-            order = order_for(p.t, share);
-        }
         bool accept = order >= 0;
         planned_terms<Real> left, right;
         Real split(0);
@@ -275,6 +273,16 @@ plan_outcome plan_gauss_legendre(const speed_function<Real, Dim>& f, const Real&
                 }
                 if (!(split > p.a && split < p.b)) split = c;
                 left = terms(p.a, split, false), right = terms(split, p.b, false);
+                if (!(left.best + right.best < Real(0.9) * p.t.best) && !p.t.full) {
+                    // The variation bound does not fall with the split: every candidate, here
+                    // first, for the halves if this panel's cannot meet its share.
+                    p.t = terms(p.a, p.b, true);
+                    order = order_for(p.t, share);
+                    if (order >= 0) {
+                        panels.push_back({p.a, p.b, order, p.t.t.bound(2 * gauss_legendre_orders[std::size_t(order)] - 1)});
+                        continue;
+                    }
+                }
                 if (!(left.best + right.best < Real(0.9) * p.t.best)) left = terms(p.a, split, true), right = terms(split, p.b, true);
                 if (!(left.best + right.best < Real(0.9) * p.t.best)) {
                     accept = true;
