@@ -253,24 +253,28 @@ void speed_factorization(benchmark::State& state, std::string set) {
     state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
 }
 
-// The plan of bounded Gauss-Legendre alone (plan_gauss_legendre over [0, 1] at 1e-12 of each
-// curve's chord, the factored speed built outside the loop): what the method costs before any
-// evaluation.  Items are curves; panels_per_curve counts the plan.
+// The plan of bounded Gauss-Legendre alone, as the batch makes it (gauss_legendre_planner, the
+// set's curves gauss_legendre_block at a time, over [0, 1] at 1e-12 absolute; the factored speed
+// built outside the loop): what the method costs before any evaluation.  Items are curves;
+// panels_per_curve counts the plan.
 void gauss_legendre_plan(benchmark::State& state, std::string set) {
     std::vector<speed_function<double, 3>> fs;
     for (const auto& c : curve_set(set)) fs.emplace_back(c);
+    std::vector<gauss_legendre_plan_request<double, 3>> requests;
+    for (const auto& f : fs) requests.push_back({&f, 0.0, 1.0, 1e-12});
+    std::vector<gauss_legendre_plan_span> spans(requests.size());
     std::vector<gauss_legendre_panel<double>> panels;
-    double count = 0;
+    gauss_legendre_planner<double, 3> planner;
     for (auto _ : state) {
-        count = 0;
-        for (const auto& f : fs) {
-            plan_gauss_legendre(f, 0.0, 1.0, 1e-12, panels);
-            count += double(panels.size());
-            benchmark::DoNotOptimize(panels.data());
+        panels.clear();
+        for (std::size_t i = 0; i < requests.size(); i += gauss_legendre_block) {
+            const std::size_t k = std::min(gauss_legendre_block, requests.size() - i);
+            planner.plan(std::span(requests).subspan(i, k), panels, std::span(spans).subspan(i, k));
         }
+        benchmark::DoNotOptimize(panels.data());
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(fs.size()));
-    state.counters["panels_per_curve"] = count / double(fs.size());
+    state.counters["panels_per_curve"] = double(panels.size()) / double(fs.size());
 }
 
 struct query_set {

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
                 truth += ref;
                 bounds += p.bound;
                 rounding += f.rounding_bound(p.a, p.b, s.resabs);
-                const auto terms = planned_terms_of<double, 3>(f, p.a, p.b, cap, true).t;
+                const auto terms = planned_terms_of<double, 3>(f, p.a, p.b, cap).t;
                 const int n = gauss_legendre_orders[std::size_t(p.rule)], degree = 2 * n - 1;
                 // The winning candidate of the bound at this degree.
                 int k_best = -1;

@@ -102,6 +102,38 @@ TEST(gauss_legendre_test, the_plan_tiles_the_interval) {
     }
 }
 
+// A plan of many segments (gauss_legendre_planner) gives each segment the plan it gets alone
+// (plan_gauss_legendre), bit for bit, whatever the other segments of the batch and their order:
+// the adversarial curves and 300 random ones, over [0, 1] and [0.25, 0.8], at 1e-3 to 1e-14.
+TEST(gauss_legendre_test, a_batch_plan_is_each_segments_own_plan) {
+    std::vector<speed_function<double, 3>> fs;
+    for (const auto& nc : test::adversarial_curves(202)) fs.emplace_back(nc.c);
+    for (const auto& c : random_beziers(9, 300)) fs.emplace_back(c);
+    for (double allowed : {1e-3, 1e-8, 1e-14}) {
+        std::vector<gauss_legendre_plan_request<double, 3>> requests;
+        for (const auto& f : fs) requests.push_back({&f, 0.0, 1.0, allowed}), requests.push_back({&f, 0.25, 0.8, allowed});
+        for (bool reversed : {false, true}) {
+            if (reversed) std::reverse(requests.begin(), requests.end());
+            gauss_legendre_planner<double, 3> planner;
+            std::vector<gauss_legendre_panel<double>> panels, alone;
+            std::vector<gauss_legendre_plan_span> spans(requests.size());
+            planner.plan(requests, panels, spans);
+            int differ = 0;
+            for (std::size_t i = 0; i < requests.size(); ++i) {
+                const auto& q = requests[i];
+                const plan_outcome outcome = plan_gauss_legendre(*q.f, q.a, q.b, q.allowed, alone);
+                bool same = spans[i].outcome == outcome && spans[i].count == alone.size();
+                for (std::size_t k = 0; same && k < alone.size(); ++k) {
+                    const auto& p = panels[spans[i].first + k];
+                    same = p.a == alone[k].a && p.b == alone[k].b && p.rule == alone[k].rule && p.bound == alone[k].bound;
+                }
+                if (!same && differ++ < 5) ADD_FAILURE() << "request " << i << " allowance " << allowed << (reversed ? " reversed" : "");
+            }
+            EXPECT_EQ(differ, 0);
+        }
+    }
+}
+
 // The batch form (gauss_legendre_batch.hpp) equals segment_arclength bit for bit, in double and
 // float, on the adversarial curves, random curves over several blocks, points and NaN curves; and
 // for 1, 2 and 3 threads and any order of the curves (which changes which panels share a vector).

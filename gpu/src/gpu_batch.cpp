@@ -198,8 +198,8 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
 }
 
 // Bounded Gauss-Legendre: each curve prepared as segment_arclength prepares it (rescaled by
-// 2^-e, p0 dropped) and planned on the CPU, every panel of every curve evaluated on the device
-// (gauss_legendre.comp), each curve finished on the CPU from its panels' sums in order
+// 2^-e, p0 dropped), all of them planned together on the CPU (gauss_legendre_planner), every
+// panel of every curve evaluated on the device (gauss_legendre.comp), each curve finished on the CPU from its panels' sums in order
 // (finish_gauss_legendre); a curve whose first plan assumed too much length is planned again and
 // its panels evaluated in a second round, as on the CPU.  The fixed rule (method gauss-legendre)
 // is the same with one panel, [0, 1], of opt.n points, finished as fixed_gauss_legendre.
@@ -257,17 +257,31 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
         std::memcpy(curve_buf.mapped, scaled.data(), n * sizeof(curve_record<Real>));
         std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
         const VkPipeline pipe = impl_->pipelines.pipeline(shader::gauss_legendre, std::is_same_v<Real, double>, {0});
+        gauss_legendre_planner<Real, 3> planner;
+        std::vector<gauss_legendre_plan_request<Real, 3>> requests;
+        std::vector<gauss_legendre_plan_span> spans;
+        std::vector<gauss_legendre_panel<Real>> planned;
         for (int pass = 0; pass < 2; ++pass) {
             std::vector<gauss_legendre_panel_record<Real>> records;
             std::vector<std::size_t> owner;
-            for (std::size_t i = 0; i < n; ++i) {
+            if (!fixed) {
+                // Every active curve planned together (gauss_legendre_planner).
+                requests.clear(), planned.clear();
+                for (const auto& c : st)
+                    if (c.active) requests.push_back({&*c.f, Real(0), Real(1), c.allowed});
+                spans.resize(requests.size());
+                planner.plan(requests, planned, spans);
+            }
+            for (std::size_t i = 0, r = 0; i < n; ++i) {
                 auto& c = st[i];
                 if (!c.active) continue;
                 if (fixed) {
                     const auto t = speed_bound_terms_of<Real, 3>(c.f->d1, c.f->d2, c.f->d3, c.f->zeros, Real(0), Real(1), fixed_cap);
                     c.panels = {{Real(0), Real(1), -1, t.bound(2 * opt.n - 1)}};
                 } else {
-                    c.outcome = plan_gauss_legendre(*c.f, Real(0), Real(1), c.allowed, c.panels);
+                    const auto& span = spans[r++];
+                    c.outcome = span.outcome;
+                    c.panels.assign(planned.begin() + span.first, planned.begin() + span.first + span.count);
                 }
                 for (const auto& p : c.panels) {
                     const int order = fixed ? opt.n : gauss_legendre_orders[std::size_t(p.rule)];

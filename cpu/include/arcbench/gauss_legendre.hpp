@@ -18,6 +18,9 @@
 // to that zero, so that panels grade geometrically toward cusps, near-cusps and hairpins
 // (hp-quadrature; e.g. Schwab, "p- and hp-Finite Element Methods", 1998, ch. 4) and stay few
 // where the zeros are far.  Only then is f evaluated: once per node of the chosen panels.
+// gauss_legendre_planner makes the plans of many segments at once, round by round, with the
+// variation bound and the order of every waiting panel computed one SIMD lane per panel; a
+// segment's plan is the same, bit for bit, in any batch (plan_gauss_legendre is a batch of one).
 //
 // The tolerance.  max(absolute, relative |I|) needs |I| before it is computed: the plan is made
 // for relative * L0 with L0 = max(|Q(b) - Q(a)|, 2 h |Q'(c)|), a lower bound of the length and
@@ -34,9 +37,11 @@
 // error in every case.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -136,70 +141,34 @@ const std::array<gauss_legendre_rule<Real>, gauss_legendre_orders.size()>& gauss
 }
 
 // A panel's bound terms, the best bound the largest order reaches, and whether the terms are all
-// the candidates (full) or the variation bound alone, which a plan tries first: it needs only
-// the zeros, and it is the smallest on nearly every panel.
+// the candidates: what a plan computes where the variation bound alone (computed first, one SIMD
+// lane per panel: it needs only the zeros, and it is the smallest on nearly every panel) does not
+// apply or does not fall with a split.
 template <class Real>
 struct planned_terms {
     speed_bound_terms<Real> t;
     Real best;  // t.bound(2N - 1)
-    bool full;
 };
 
+// Every candidate of the bound on [a, b].
 template <class Real, int Dim>
-planned_terms<Real> planned_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& cap, bool full) {
+planned_terms<Real> planned_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& cap) {
     planned_terms<Real> p;
-    p.full = full;
-    if (!full) {
-        p.t = speed_variation_terms_of(f.zeros, a, b, cap);
-        p.full = !p.t.variation;
-    }
-    if (p.full) p.t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
+    p.t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
     p.best = p.t.bound(2 * gauss_legendre_max_order - 1);
     return p;
 }
 
-namespace detail {
-
-// log(k0 / (2 + 2 / (k0^2 - 1))) for k0 = 2n, n on the ladder: the variation bound at order n is
-// coef rho^-k0 / exp(this).
-template <class Real>
-const std::array<Real, gauss_legendre_orders.size()>& variation_log_divisors() {
-    static const auto table = [] {
-        std::array<Real, gauss_legendre_orders.size()> t{};
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            const double k0 = 2.0 * gauss_legendre_orders[i];
-            t[i] = Real(std::log(k0 / (2 + 2 / (k0 * k0 - 1))));
-        }
-        return t;
-    }();
-    return table;
-}
-
-}  // namespace detail
-
 // The least order of the ladder (an index) whose proven bound t.bound(2n - 1) is at most
-// `allowance`, or -1 when none is.  For the variation bound alone, from logarithms (one per
-// panel and allowance), confirmed by the bound itself (the logarithms round); for all the
-// candidates, a binary search, since the bound falls with the order.
+// `allowance`, or -1 when none is: a binary search, since the bound falls with the order.
 template <class Real>
 int order_for(const planned_terms<Real>& p, const Real& allowance) {
-    using std::log;
     constexpr int last = int(gauss_legendre_orders.size()) - 1;
     if (!(p.best <= allowance)) return -1;
-    const auto order = [](int i) { return 2 * gauss_legendre_orders[std::size_t(i)] - 1; };
-    if (!p.full) {
-        const Real target = log(p.t.variation_coef / allowance), log_rho = log(p.t.variation_rho);
-        const auto& divisor = detail::variation_log_divisors<Real>();
-        int i = 0;
-        while (i < last && Real(2 * gauss_legendre_orders[std::size_t(i)]) * log_rho + divisor[std::size_t(i)] < target) ++i;
-        if (i > 0 && p.t.bound(order(i - 1)) <= allowance) return i - 1;
-        while (i < last && !(p.t.bound(order(i)) <= allowance)) ++i;
-        return i;
-    }
     int lo = 0, hi = last;  // bound(hi) <= allowance
     while (lo < hi) {
         const int mid = (lo + hi) / 2;
-        if (p.t.bound(order(mid)) <= allowance) hi = mid;
+        if (p.t.bound(2 * gauss_legendre_orders[std::size_t(mid)] - 1) <= allowance) hi = mid;
         else lo = mid + 1;
     }
     return hi;
@@ -218,87 +187,287 @@ struct gauss_legendre_panel {
 // smallest width stopped a split.  In the last two cases the panels still carry their proven bounds.
 enum class plan_outcome { met, floor, cap };
 
+// One segment to plan: its speed, [a, b] and the absolute allowance, shared among its panels
+// by width.
+template <class Real, int Dim>
+struct gauss_legendre_plan_request {
+    const speed_function<Real, Dim>* f;
+    Real a, b, allowed;
+};
+
+// A segment's part of a plan: its panels are panels[first, first + count), in increasing order.
+struct gauss_legendre_plan_span {
+    std::uint32_t first = 0, count = 0;
+    plan_outcome outcome = plan_outcome::met;
+};
+
+// The plan of many segments at once (file comment, "The plan"), round by round: every panel
+// waiting in a round gets its variation bound and its order one SIMD lane per panel
+// (variation_lane; the ladder's bounds compared lane by lane), and only then, panel by panel,
+// is it accepted or split; the halves of a split wait for the next round.  Every candidate of
+// the bound is computed only where the variation bound does not apply, or where a split does
+// not reduce it.  A segment's panels, its decisions and every bit of their bounds depend on that
+// segment alone (a lane's operations are the scalar ones in the same order, and its panels are
+// decided in an order of its own), so plan_gauss_legendre, one segment, gives the same plan as
+// any batch that holds it.  Not thread-safe; one per thread.
+template <class Real, int Dim>
+class gauss_legendre_planner {
+public:
+    void plan(std::span<const gauss_legendre_plan_request<Real, Dim>> requests, std::vector<gauss_legendre_panel<Real>>& panels,
+              std::span<gauss_legendre_plan_span> spans) {
+        using std::abs;
+        requests_ = requests;
+        const std::size_t m = requests.size();
+        segments_.assign(m, {});
+        nodes_.clear(), parents_.clear(), accepted_.clear(), full_.clear();
+        for (std::size_t i = 0; i < m; ++i) {
+            const auto& q = requests[i];
+            auto& s = segments_[i];
+            s.density = q.allowed / (q.b - q.a);
+            s.min_width = Real(64) * std::numeric_limits<Real>::epsilon() * (abs(q.a) > abs(q.b) ? abs(q.a) : abs(q.b));
+            s.live = 1;
+            nodes_.push_back({q.a, q.b, std::uint32_t(i), 0});
+        }
+        for (bool roots = true; !nodes_.empty(); roots = false) {
+            terms_of_round();
+            next_.clear(), next_parents_.clear();
+            if (roots) {
+                for (auto& n : nodes_) decide(n);
+            } else {
+                for (std::size_t j = 0; j < parents_.size(); ++j) resolve(parents_[j], nodes_[2 * j], nodes_[2 * j + 1]);
+            }
+            std::swap(nodes_, next_), std::swap(parents_, next_parents_);
+        }
+        // Each segment's panels, in increasing order (they tile [a, b]).
+        std::vector<std::uint32_t>& start = start_;
+        start.assign(m + 1, 0);
+        for (const auto& p : accepted_) ++start[p.curve + 1];
+        for (std::size_t i = 0; i < m; ++i) start[i + 1] += start[i];
+        const std::size_t base = panels.size();
+        panels.resize(base + accepted_.size());
+        for (std::size_t i = 0; i < m; ++i) spans[i] = {std::uint32_t(base + start[i]), start[i + 1] - start[i], segments_[i].outcome};
+        for (const auto& p : accepted_) panels[base + start[p.curve]++] = p.panel;
+        for (std::size_t i = 0; i < m; ++i) {
+            auto* first = panels.data() + spans[i].first;
+            std::sort(first, first + spans[i].count, [](const auto& x, const auto& y) { return x.a < y.a; });
+        }
+    }
+
+private:
+    static constexpr int last_rule = int(gauss_legendre_orders.size()) - 1;
+
+    struct segment {
+        Real density, min_width;
+        int live;  // panels accepted or waiting
+        plan_outcome outcome = plan_outcome::met;
+    };
+    // A panel waiting or decided: its variation bound (rho, coef), or every candidate
+    // (full_[full]); best, its bound at the largest order; order, the least order that meets its
+    // share (-1: none), and bound, its bound there.
+    struct node {
+        Real a, b;
+        std::uint32_t curve;
+        int depth;
+        int full = -1;
+        int order = -1;
+        Real rho{0}, coef{0}, best{0}, bound{0};
+        Real axis[2]{};
+    };
+    struct accepted {
+        std::uint32_t curve;
+        gauss_legendre_panel<Real> panel;
+    };
+
+    static const Real& cap() {
+        static const Real c = rho_cap<Real>(2 * gauss_legendre_max_order - 1);
+        return c;
+    }
+
+    Real share(const node& n) const { return segments_[n.curve].density * (n.b - n.a); }
+
+    // The variation terms and orders of this round's panels, one SIMD lane per panel; every
+    // candidate where the variation bound does not apply.
+    void terms_of_round() {
+        constexpr int lanes = int(64 / sizeof(Real));
+        constexpr int last_degree = 2 * gauss_legendre_max_order - 1;
+        static const Real cap_axis = (cap() + Real(1) / cap()) / Real(2);
+        for (std::size_t g = 0; g < nodes_.size(); g += lanes) {
+            const int used = int(std::min<std::size_t>(lanes, nodes_.size() - g));
+            alignas(64) Real c[lanes], h[lanes], allowance[lanes], scale[lanes], x0[lanes], y0[lanes], r0[lanes], x1[lanes], y1[lanes],
+                r1[lanes];
+            // Lane integers as wide as Real, so that every array of the loops below fills a vector
+            // the same way.
+            using lane_int = std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t>;
+            alignas(64) lane_int count[lanes];
+            for (int l = 0; l < lanes; ++l) {
+                // Unused lanes repeat the group's first panel; their results are dropped.
+                const node& n = nodes_[g + std::size_t(l < used ? l : 0)];
+                const auto& z = requests_[n.curve].f->zeros;
+                c[l] = (n.a + n.b) / Real(2), h[l] = (n.b - n.a) / Real(2), allowance[l] = share(n);
+                count[l] = z.count, scale[l] = z.scale;
+                x0[l] = z.re[0], y0[l] = z.im[0], r0[l] = z.radius[0], x1[l] = z.re[1], y1[l] = z.im[1], r1[l] = z.radius[1];
+            }
+            alignas(64) Real rho[lanes], coef[lanes], best[lanes], axis0[lanes], axis1[lanes], chosen_power[lanes], chosen_factor[lanes],
+                chosen_k[lanes];
+            alignas(64) lane_int ok[lanes], order[lanes];
+#pragma omp simd
+            for (int l = 0; l < lanes; ++l) {
+                ok[l] = detail::variation_lane(c[l], h[l], int(count[l]), scale[l], x0[l], y0[l], r0[l], x1[l], y1[l], r1[l], cap_axis,
+                                               axis0[l], axis1[l], rho[l], coef[l]);
+                order[l] = -1;
+                chosen_power[l] = chosen_factor[l] = chosen_k[l] = Real(1);
+            }
+            // rho^k0 by power_of's steps, lane by lane.
+            alignas(64) Real power[lanes], base[lanes];
+            const auto powers = [&](int k0) {
+#pragma omp simd
+                for (int l = 0; l < lanes; ++l) power[l] = Real(1), base[l] = rho[l];
+                for (int e = k0; e > 0; e >>= 1) {
+                    if (e & 1) {
+#pragma omp simd
+                        for (int l = 0; l < lanes; ++l) power[l] = power[l] * base[l];
+                    }
+#pragma omp simd
+                    for (int l = 0; l < lanes; ++l) base[l] = base[l] * base[l];
+                }
+            };
+            // The best bound, at the largest order, by variation_bound's operations.
+            {
+                constexpr int k0 = last_degree + 1;
+                const Real factor = Real(2) + Real(2) / Real(k0 * k0 - 1), k = Real(k0);
+                powers(k0);
+#pragma omp simd
+                for (int l = 0; l < lanes; ++l)
+                    best[l] = power[l] < std::numeric_limits<Real>::infinity() ? coef[l] * factor / (k * power[l])
+                                                                                : std::numeric_limits<Real>::infinity();
+            }
+            // The least order whose variation bound meets the allowance:
+            // coef (2 + 2 / (k0^2 - 1)) / (k0 rho^k0) <= allowance without its division, until
+            // every lane has its order or has none to find.
+            for (int i = 0; i <= last_rule; ++i) {
+                const int k0 = 2 * gauss_legendre_orders[std::size_t(i)];
+                const Real factor = Real(2) + Real(2) / Real(k0 * k0 - 1), k = Real(k0);
+                powers(k0);
+#pragma omp simd
+                for (int l = 0; l < lanes; ++l) {
+                    const bool finite = power[l] < std::numeric_limits<Real>::infinity();
+                    const bool meets = ok[l] != 0 && finite && coef[l] * factor <= allowance[l] * (k * power[l]);
+                    const bool first = (order[l] < 0) & meets;
+                    order[l] = first ? lane_int(i) : order[l];
+                    chosen_power[l] = first ? power[l] : chosen_power[l];
+                    chosen_factor[l] = first ? factor : chosen_factor[l];
+                    chosen_k[l] = first ? k : chosen_k[l];
+                }
+                bool searching = false;
+                for (int l = 0; l < used; ++l) searching = searching || (ok[l] != 0 && order[l] < 0 && best[l] <= allowance[l]);
+                if (!searching) break;
+            }
+            // The bound at the chosen order, by variation_bound's operations.
+            alignas(64) Real bound[lanes];
+#pragma omp simd
+            for (int l = 0; l < lanes; ++l) bound[l] = coef[l] * chosen_factor[l] / (chosen_k[l] * chosen_power[l]);
+            for (int l = 0; l < used; ++l) {
+                node& n = nodes_[g + std::size_t(l)];
+                n.axis[0] = axis0[l], n.axis[1] = axis1[l];
+                if (ok[l] != 0) {
+                    n.full = -1;
+                    n.rho = rho[l], n.coef = coef[l], n.best = best[l];
+                    n.order = int(order[l]), n.bound = bound[l];
+                } else {
+                    full_terms(n);
+                }
+            }
+        }
+    }
+
+    void full_terms(node& n) {
+        const planned_terms<Real> t = planned_terms_of<Real, Dim>(*requests_[n.curve].f, n.a, n.b, cap());
+        n.full = int(full_.size());
+        full_.push_back(t.t);
+        n.best = t.best;
+        n.order = order_for(t, share(n));
+        if (n.order >= 0) n.bound = t.t.bound(2 * gauss_legendre_orders[std::size_t(n.order)] - 1);
+    }
+
+    // A panel accepted at its order, or at the largest (a floor or the cap).
+    void accept(const node& n, int rule) {
+        const Real bound = rule == n.order ? n.bound
+                           : n.full >= 0   ? full_[std::size_t(n.full)].bound(2 * gauss_legendre_orders[std::size_t(rule)] - 1)
+                                           : n.best;
+        accepted_.push_back({n.curve, {n.a, n.b, rule, bound}});
+    }
+
+    // Accept a panel that meets its share, or split it (toward the zero nearest to it: the
+    // smallest ellipse through it), or accept it at the cap.
+    void decide(const node& n) {
+        if (n.order >= 0) return accept(n, n.order);
+        segment& s = segments_[n.curve];
+        if (s.live + 1 > gauss_legendre_max_panels || n.depth >= gauss_legendre_max_depth || !(n.b - n.a > s.min_width)) {
+            s.outcome = plan_outcome::cap;
+            return accept(n, last_rule);
+        }
+        const auto& z = requests_[n.curve].f->zeros;
+        const Real c = (n.a + n.b) / Real(2), margin = (n.b - n.a) / Real(5);
+        Real nearest = std::numeric_limits<Real>::infinity(), split = c;
+        for (int k = 0; k < z.count; ++k) {
+            if (!(n.axis[k] < nearest)) continue;
+            nearest = n.axis[k];
+            const Real x = z.re[k];
+            if (x > n.a + margin && x < n.b - margin) split = x;
+            else split = x <= c ? n.a + margin : n.b - margin;
+        }
+        if (!(split > n.a && split < n.b)) split = c;
+        ++s.live;
+        next_parents_.push_back(n);
+        next_.push_back({n.a, split, n.curve, n.depth + 1});
+        next_.push_back({split, n.b, n.curve, n.depth + 1});
+    }
+
+    // A split panel p and its halves, their terms known: the halves go on when together they bound
+    // better than p; else every candidate, first for p (which may then meet its share), then for
+    // the halves; p is at its floor when even they do not bound better.
+    void resolve(node& p, node& left, node& right) {
+        const auto better = [&] { return left.best + right.best < Real(0.9) * p.best; };
+        if (!better()) {
+            segment& s = segments_[p.curve];
+            if (p.full < 0) {
+                full_terms(p);
+                if (p.order >= 0) {
+                    --s.live;
+                    return accept(p, p.order);
+                }
+            }
+            if (left.full < 0) full_terms(left);
+            if (right.full < 0) full_terms(right);
+            if (!better()) {
+                --s.live;
+                if (s.outcome == plan_outcome::met) s.outcome = plan_outcome::floor;
+                return accept(p, last_rule);
+            }
+        }
+        decide(left);
+        decide(right);
+    }
+
+    std::span<const gauss_legendre_plan_request<Real, Dim>> requests_;
+    std::vector<segment> segments_;
+    std::vector<node> nodes_, next_, parents_, next_parents_;
+    std::vector<accepted> accepted_;
+    std::vector<speed_bound_terms<Real>> full_;
+    std::vector<std::uint32_t> start_;
+};
+
 // The plan of [a, b] for an absolute allowance `allowed` (shared among panels by width): the
 // panels in increasing order.
 template <class Real, int Dim>
 plan_outcome plan_gauss_legendre(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& allowed,
                                  std::vector<gauss_legendre_panel<Real>>& panels) {
-    using std::abs;
-    using std::sqrt;
-    constexpr int max_degree = 2 * gauss_legendre_max_order - 1;
-    static const Real cap = rho_cap<Real>(max_degree);
-    const Real density = allowed / (b - a);
-    const Real min_width = Real(64) * std::numeric_limits<Real>::epsilon() * (abs(a) > abs(b) ? abs(a) : abs(b));
+    thread_local gauss_legendre_planner<Real, Dim> planner;
+    const gauss_legendre_plan_request<Real, Dim> request{&f, a, b, allowed};
+    gauss_legendre_plan_span span;
     panels.clear();
-    plan_outcome outcome = plan_outcome::met;
-    // Depth-first, left panel first, so the panels come out in increasing order; a pending panel
-    // carries its bound terms once they are known.
-    struct pending {
-        Real a, b;
-        planned_terms<Real> t;
-    };
-    auto terms = [&](const Real& lo, const Real& hi, bool full) { return planned_terms_of<Real, Dim>(f, lo, hi, cap, full); };
-    pending stack[gauss_legendre_max_depth + 2];  // depth first: at most one pending panel per level
-    int top = 0;
-    stack[top++] = {a, b, terms(a, b, false)};
-    while (top > 0) {
-        pending p = stack[--top];
-        const Real share = density * (p.b - p.a);
-        // Where the variation bound alone cannot meet the share, the split is tried first on
-        // it; every candidate only where the split does not reduce it (planned_terms_of computes
-        // them at once where the variation bound does not apply).
-        int order = order_for(p.t, share);
-        bool accept = order >= 0;
-        planned_terms<Real> left, right;
-        Real split(0);
-        if (!accept) {
-            if (int(panels.size()) + top + 2 > gauss_legendre_max_panels || top >= gauss_legendre_max_depth || !(p.b - p.a > min_width)) {
-                accept = true;
-                outcome = plan_outcome::cap;
-            } else {
-                // Split toward the zero nearest to the panel (the smallest ellipse through it), or
-                // in half; when the halves together bound no better than the whole (what is left
-                // is the factorization's residual), the panel is at its floor.
-                const Real c = (p.a + p.b) / Real(2), h = (p.b - p.a) / Real(2), margin = (p.b - p.a) / Real(5);
-                Real nearest = std::numeric_limits<Real>::infinity();
-                split = c;
-                for (int k = 0; k < f.zeros.count; ++k) {
-                    const Real wx = (f.zeros.re[k] - c) / h, wy = f.zeros.im[k] / h;
-                    const Real axis = sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy);
-                    if (!(axis < nearest)) continue;
-                    nearest = axis;
-                    const Real x = f.zeros.re[k];
-                    if (x > p.a + margin && x < p.b - margin) split = x;
-                    else split = x <= c ? p.a + margin : p.b - margin;
-                }
-                if (!(split > p.a && split < p.b)) split = c;
-                left = terms(p.a, split, false), right = terms(split, p.b, false);
-                if (!(left.best + right.best < Real(0.9) * p.t.best) && !p.t.full) {
-                    // The variation bound does not fall with the split: every candidate, here
-                    // first, for the halves if this panel's cannot meet its share.
-                    p.t = terms(p.a, p.b, true);
-                    order = order_for(p.t, share);
-                    if (order >= 0) {
-                        panels.push_back({p.a, p.b, order, p.t.t.bound(2 * gauss_legendre_orders[std::size_t(order)] - 1)});
-                        continue;
-                    }
-                }
-                if (!(left.best + right.best < Real(0.9) * p.t.best)) left = terms(p.a, split, true), right = terms(split, p.b, true);
-                if (!(left.best + right.best < Real(0.9) * p.t.best)) {
-                    accept = true;
-                    if (outcome == plan_outcome::met) outcome = plan_outcome::floor;
-                }
-            }
-        }
-        if (accept) {
-            const int rule = order >= 0 ? order : int(gauss_legendre_orders.size()) - 1;
-            panels.push_back({p.a, p.b, rule, p.t.t.bound(2 * gauss_legendre_orders[std::size_t(rule)] - 1)});
-            continue;
-        }
-        stack[top++] = {split, p.b, right};
-        stack[top++] = {p.a, split, left};
-    }
-    return outcome;
+    planner.plan({&request, 1}, panels, {&span, 1});
+    return span.outcome;
 }
 
 // The plan's first allowance (file comment, "The tolerance"): relative * L0, L0 = max(chord,

@@ -3,7 +3,8 @@
 // batch_gauss_legendre_bounded.
 //
 // The work is cut into blocks of gauss_legendre_block curves.  Within a block:
-//   plan     every curve is prepared as segment_arclength prepares it (scaled_segment) and planned (plan_gauss_legendre); the
+//   plan     every curve is prepared as segment_arclength prepares it (scaled_segment), and all
+//            of them are planned together (gauss_legendre_planner, one SIMD lane per panel); the
 //            panels of all of them go into one flat list of (curve, a, b, rule);
 //   evaluate the flat list is grouped by rule, and each group is evaluated lane_width panels at
 //            a time: at node k, lane l computes panel l's f(c_l + h_l x_k) and adds w_k f and
@@ -117,15 +118,18 @@ void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arcle
 #pragma omp parallel num_threads(threads)
     {
         std::vector<detail::planned_curve<Real>> curves;
-        std::vector<gauss_legendre_panel<Real>> panels, plan;
-        std::vector<std::uint32_t> owner;
+        std::vector<gauss_legendre_panel<Real>> panels;
+        std::vector<std::uint32_t> owner, planned;
         std::vector<gauss_legendre_sum<Real>> sums;
         std::array<std::vector<std::uint32_t>, gauss_legendre_orders.size()> by_rule;
+        std::vector<gauss_legendre_plan_request<Real, 3>> requests;
+        std::vector<gauss_legendre_plan_span> spans;
+        gauss_legendre_planner<Real, 3> planner;
         curves.reserve(gauss_legendre_block);
 #pragma omp for schedule(dynamic, 1)
         for (std::ptrdiff_t block = 0; block < blocks; ++block) {
             const std::size_t begin = std::size_t(block) * gauss_legendre_block, end = std::min(n, begin + gauss_legendre_block);
-            curves.clear(), panels.clear(), owner.clear();
+            curves.clear(), panels.clear(), owner.clear(), planned.clear(), requests.clear();
             for (auto& v : by_rule) v.clear();
             for (std::size_t i = begin; i < end; ++i) {
                 const cubic<Real, 3> c = cubic_of(i);
@@ -142,12 +146,18 @@ void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arcle
                 pc.empty = invalid || c.is_point();
                 if (pc.empty) continue;
                 pc.allowed = gauss_legendre_allowance(pc.f, Real(0), Real(1), pc.tol);
-                pc.outcome = plan_gauss_legendre(pc.f, Real(0), Real(1), pc.allowed, plan);
-                pc.first = std::uint32_t(panels.size()), pc.count = std::uint32_t(plan.size());
-                for (const auto& p : plan) {
-                    by_rule[std::size_t(p.rule)].push_back(std::uint32_t(panels.size()));
-                    owner.push_back(std::uint32_t(curves.size() - 1));
-                    panels.push_back(p);
+                planned.push_back(std::uint32_t(curves.size() - 1));
+            }
+            // (curves holds every curve of the block before the plan points into it.)
+            for (std::uint32_t j : planned) requests.push_back({&curves[j].f, Real(0), Real(1), curves[j].allowed});
+            spans.resize(requests.size());
+            planner.plan(requests, panels, spans);
+            for (std::size_t r = 0; r < planned.size(); ++r) {
+                auto& pc = curves[planned[r]];
+                pc.outcome = spans[r].outcome, pc.first = spans[r].first, pc.count = spans[r].count;
+                for (std::uint32_t p = pc.first; p < pc.first + pc.count; ++p) {
+                    by_rule[std::size_t(panels[p].rule)].push_back(p);
+                    owner.push_back(planned[r]);
                 }
             }
             sums.resize(panels.size());

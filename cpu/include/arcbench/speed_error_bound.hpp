@@ -408,7 +408,8 @@ struct panel_geometry {
     Real residual;
 };
 
-// What the variation bound needs of it: c, h, and per zero dist and axis.
+// What every bound needs of the zeros: c, h, and per zero dist and axis (variation_lane computes
+// the same, branch-free).
 template <class Real>
 void zero_geometry(const speed_zeros<Real>& z, const Real& a, const Real& b, panel_geometry<Real>& g) {
     using std::sqrt;
@@ -509,54 +510,66 @@ Real double_pair_bound(const panel_geometry<Real>& g, const speed_zeros<Real>& z
 // rounding (a few dozen operations), so that a symmetric rule exact to degree d errs by at most
 // coef (2 + 2 / (k0^2 - 1)) rho^-k0 / k0, k0 the least even number above d.  False when no disk
 // separates from the panel (a zero on it, or a double zero, whose radius is infinite).
+//
+// Branch-free on the panel [c - h, c + h] and the zeros (x_k, y_k), radius r_k, k < count, so
+// that a plan evaluates it one SIMD lane per panel (gauss_legendre.hpp); it also returns each
+// zero's semi-major axis (zero_geometry's), which a plan's split needs.
 template <class Real>
-bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef) {
+[[gnu::always_inline]] inline bool variation_lane(const Real& c, const Real& h, int count, const Real& scale, const Real& x0, const Real& y0, const Real& r0,
+                           const Real& x1, const Real& y1, const Real& r1, const Real& cap_axis, Real& axis0, Real& axis1, Real& rho,
+                           Real& coef) {
     using std::sqrt;
     constexpr Real pi = Real(3.14159265358979323846264338327950288L);
     constexpr Real period = Real(10.488230217162351L * 10.488230217162351L);  // (the integral of |sin(t / 2)|^(-1/2))^2
     const Real eps = std::numeric_limits<Real>::epsilon();
-    if (z.count == 0) return false;
-    const Real inv_h = Real(1) / g.h;
-    Real A = cap_axis;
-    for (int k = 0; k < z.count; ++k) {
-        // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
-        // 8 eps covers the axis's own rounding.
-        const Real axis = g.axis[k] * (Real(1) - Real(8) * eps) - z.radius[k] * inv_h;
-        if (axis != axis) return false;  // NaN: no disk known
-        A = axis < A ? axis : A;
-    }
-    if (!(A > Real(1))) return false;
+    const bool two = count == 2;
+    // zero_geometry, for both zeros.
+    const Real dist0 = sqrt((c - x0) * (c - x0) + y0 * y0), dist1 = sqrt((c - x1) * (c - x1) + y1 * y1);
+    const Real wx0 = (x0 - c) / h, wy0 = y0 / h, wx1 = (x1 - c) / h, wy1 = y1 / h;
+    axis0 = (sqrt((wx0 - Real(1)) * (wx0 - Real(1)) + wy0 * wy0) + sqrt((wx0 + Real(1)) * (wx0 + Real(1)) + wy0 * wy0)) / Real(2);
+    axis1 = (sqrt((wx1 - Real(1)) * (wx1 - Real(1)) + wy1 * wy1) + sqrt((wx1 + Real(1)) * (wx1 + Real(1)) + wy1 * wy1)) / Real(2);
+    // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
+    // 8 eps covers the axis's own rounding.  NaN: no disk known.
+    const Real inv_h = Real(1) / h;
+    const Real a0 = axis0 * (Real(1) - Real(8) * eps) - r0 * inv_h, a1 = axis1 * (Real(1) - Real(8) * eps) - r1 * inv_h;
+    // (Non-short-circuit & and |, and every operand computed unconditionally: the compiler may
+    // then turn each choice into a select, which a SIMD loop needs.)
+    Real A = a0 < cap_axis ? a0 : cap_axis;
+    A = two & (a1 < A) ? a1 : A;
+    const bool ok = (count > 0) & (a0 == a0) & (!two | (a1 == a1)) & (A > Real(1));
     const Real B = sqrt((A - Real(1)) * (A + Real(1)));
     rho = A + B;
-    const Real hA = g.h * A;
-    const Real L = pi * g.h * sqrt(Real(2) * (A * A + B * B));  // >= the perimeter of E_rho
+    const Real hA = h * A;
+    const Real L = pi * h * sqrt(Real(2) * (A * A + B * B));  // >= the perimeter of E_rho
     // J^2 for any zeta outside the open ellipse: by its length within each distance, and by its
     // parametrization (the file comment); squares, so that one square root per pair remains.
-    Real J0 = Real(8) * pi * L;
-    const Real Jp = period * A * A * g.h / (Real(2) * B);
-    J0 = Jp < J0 ? Jp : J0;
-    Real D[2], J[2];
-    for (int k = 0; k < z.count; ++k) {
-        D[k] = g.dist[k] + z.radius[k] + hA;
-        const Real gap = g.dist[k] - z.radius[k] - hA;  // from the disk to the disk |u - c| <= hA
-        J[k] = gap > Real(0) && L * L < J0 * gap ? L * L / gap : J0;
-    }
-    if (z.count == 2) {
-        // Each pair of disks holds a pair of zeros when the pairs do not meet; else any zero may
-        // be in either.
-        const Real dx = z.re[0] - z.re[1], r = z.radius[0] + z.radius[1];
-        const Real near = dx * dx + (z.im[0] - z.im[1]) * (z.im[0] - z.im[1]), far = dx * dx + (z.im[0] + z.im[1]) * (z.im[0] + z.im[1]);
-        if (!(near > r * r && far > r * r)) {
-            D[0] = D[1] = D[0] > D[1] ? D[0] : D[1];
-            J[0] = J[1] = J[0] > J[1] ? J[0] : J[1];
-        }
-    }
-    Real M = z.scale, S(0);
-    for (int k = 0; k < z.count; ++k) M *= D[k];
-    for (int k = 0; k < z.count; ++k) S += sqrt(J[k] / D[k]);
+    const Real Jl = Real(8) * pi * L, Jp = period * A * A * h / (Real(2) * B);
+    const Real J = Jp < Jl ? Jp : Jl;
+    // gap: from the disk to the disk |u - c| <= hA.
+    Real D0 = dist0 + r0 + hA, D1 = dist1 + r1 + hA;
+    const Real gap0 = dist0 - r0 - hA, gap1 = dist1 - r1 - hA;
+    const Real L2 = L * L, by_gap0 = L2 / gap0, by_gap1 = L2 / gap1;
+    Real J0 = (gap0 > Real(0)) & (L2 < J * gap0) ? by_gap0 : J, J1 = (gap1 > Real(0)) & (L2 < J * gap1) ? by_gap1 : J;
+    // Each pair of disks holds a pair of zeros when the pairs do not meet; else any zero may be
+    // in either.
+    const Real dx = x0 - x1, r = r0 + r1;
+    const Real near = dx * dx + (y0 - y1) * (y0 - y1), far = dx * dx + (y0 + y1) * (y0 + y1);
+    const bool meet = two & !((near > r * r) & (far > r * r));
+    const Real Dm = D0 > D1 ? D0 : D1, Jm = J0 > J1 ? J0 : J1;
+    D0 = meet ? Dm : D0, D1 = meet ? Dm : D1, J0 = meet ? Jm : J0, J1 = meet ? Jm : J1;
+    const Real M0 = scale * D0, S0 = sqrt(J0 / D0);
+    const Real M1 = M0 * D1, S1 = S0 + sqrt(J1 / D1);
+    const Real M = two ? M1 : M0, S = two ? S1 : S0;
     // h V / (pi (1 - rho^-2)) with V = M S.
-    coef = g.h * M * S * (rho * rho) / (pi * (rho * rho - Real(1))) * (Real(1) + Real(128) * eps);
-    return true;
+    coef = h * M * S * (rho * rho) / (pi * (rho * rho - Real(1))) * (Real(1) + Real(128) * eps);
+    return ok;
+}
+
+template <class Real>
+bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef) {
+    Real axis0, axis1;
+    return variation_lane(g.c, g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.re[1], z.im[1], z.radius[1], cap_axis, axis0, axis1,
+                          rho, coef);
 }
 
 // The variation bound for degree d from rho and coef (variation_term); infinite where rho^k0
@@ -653,19 +666,6 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
         t.flat = candidate < t.flat ? candidate : t.flat;
     }
     t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef);
-    return t;
-}
-
-// The variation bound alone (the other candidates infinite), from the zeros alone: what a plan
-// tries first, since it is the cheapest and nearly always the smallest (gauss_legendre.hpp).
-template <class Real>
-speed_bound_terms<Real> speed_variation_terms_of(const speed_zeros<Real>& z, const Real& a, const Real& b, const Real& cap) {
-    detail::panel_geometry<Real> g;
-    detail::zero_geometry(z, a, b, g);
-    speed_bound_terms<Real> t;
-    t.count = 0;
-    t.flat = t.sup_bound = std::numeric_limits<Real>::infinity();
-    t.variation = detail::variation_term(g, z, (cap + Real(1) / cap) / Real(2), t.variation_rho, t.variation_coef);
     return t;
 }
 
