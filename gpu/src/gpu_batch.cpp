@@ -1,6 +1,7 @@
 // gpu_batch.cpp: see gpu_batch.hpp.
 #include "arcbench/gpu/gpu_batch.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstring>
@@ -198,7 +199,7 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
 }
 
 // Bounded Gauss-Legendre: each curve prepared as segment_arclength prepares it (rescaled by
-// 2^-e, p0 dropped), all of them planned together on the CPU (gauss_legendre_planner), every
+// 2^-e, p0 dropped), planned together on the CPU (gauss_legendre_planner), every
 // panel of every curve evaluated on the device (gauss_legendre.comp), each curve finished on the CPU from its panels' sums in order
 // (finish_gauss_legendre); a curve whose first plan assumed too much length is planned again and
 // its panels evaluated in a second round, as on the CPU.  The fixed rule (method gauss-legendre)
@@ -217,11 +218,28 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
             tolerance<Real> tol{};
             Real allowed{0};
             plan_outcome outcome = plan_outcome::met;
-            std::vector<gauss_legendre_panel<Real>> panels;
+            std::uint32_t first = 0, count = 0;  // its panels in this pass's flat list
             quadrature_result<Real> r;
         };
-        std::vector<curve_state> st(n);
-        std::vector<curve_record<Real>> scaled(n);
+        // The working memory, kept from call to call on each thread: a large batch would
+        // otherwise fault its pages in afresh on every call (glibc returns large blocks to the
+        // system), which measured as much as the plan itself.
+        struct working_memory {
+            std::vector<curve_state> st;
+            std::vector<curve_record<Real>> scaled;
+            gauss_legendre_planner<Real, 3> planner;
+            std::vector<gauss_legendre_plan_request<Real, 3>> requests;
+            std::vector<gauss_legendre_plan_span> spans;
+            std::vector<gauss_legendre_panel<Real>> panels;  // every active curve's, curve by curve
+            std::vector<gauss_legendre_panel_record<Real>> records;
+            std::vector<gauss_legendre_sum<Real>> panel_sums;
+            std::vector<point_record<Real>> sums;
+        };
+        thread_local working_memory memory;
+        auto& st = memory.st;
+        st.assign(n, curve_state{});
+        auto& scaled = memory.scaled;
+        scaled.assign(n, curve_record<Real>{});
         for (std::size_t i = 0; i < n; ++i) {
             auto& c = st[i];
             c.r.status = fixed ? quadrature_status::not_adaptive : quadrature_status::converged;
@@ -257,43 +275,48 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
         std::memcpy(curve_buf.mapped, scaled.data(), n * sizeof(curve_record<Real>));
         std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
         const VkPipeline pipe = impl_->pipelines.pipeline(shader::gauss_legendre, std::is_same_v<Real, double>, {0});
-        gauss_legendre_planner<Real, 3> planner;
-        std::vector<gauss_legendre_plan_request<Real, 3>> requests;
-        std::vector<gauss_legendre_plan_span> spans;
-        std::vector<gauss_legendre_panel<Real>> planned;
+        auto& planner = memory.planner;
+        auto& requests = memory.requests;
+        auto& spans = memory.spans;
+        auto& panels = memory.panels;
+        auto& records = memory.records;
+        auto& panel_sums = memory.panel_sums;
+        auto& sums = memory.sums;
         for (int pass = 0; pass < 2; ++pass) {
-            std::vector<gauss_legendre_panel_record<Real>> records;
-            std::vector<std::size_t> owner;
+            requests.clear(), panels.clear(), records.clear();
             if (!fixed) {
-                // Every active curve planned together (gauss_legendre_planner).
-                requests.clear(), planned.clear();
+                // The active curves planned together, gauss_legendre_block at a time, as on the
+                // CPU (gauss_legendre_planner; its working set stays in cache).
                 for (const auto& c : st)
                     if (c.active) requests.push_back({&*c.f, Real(0), Real(1), c.allowed});
                 spans.resize(requests.size());
-                planner.plan(requests, planned, spans);
+                for (std::size_t b = 0; b < requests.size(); b += gauss_legendre_block) {
+                    const std::size_t k = std::min(gauss_legendre_block, requests.size() - b);
+                    planner.plan(std::span(requests).subspan(b, k), panels, std::span(spans).subspan(b, k));
+                }
             }
             for (std::size_t i = 0, r = 0; i < n; ++i) {
                 auto& c = st[i];
                 if (!c.active) continue;
                 if (fixed) {
                     const auto t = speed_bound_terms_of<Real, 3>(c.f->d1, c.f->d2, c.f->d3, c.f->zeros, Real(0), Real(1), fixed_cap);
-                    c.panels = {{Real(0), Real(1), -1, t.bound(2 * opt.n - 1)}};
+                    c.first = std::uint32_t(panels.size()), c.count = 1;
+                    panels.push_back({Real(0), Real(1), -1, t.bound(2 * opt.n - 1)});
                 } else {
                     const auto& span = spans[r++];
-                    c.outcome = span.outcome;
-                    c.panels.assign(planned.begin() + span.first, planned.begin() + span.first + span.count);
+                    c.outcome = span.outcome, c.first = span.first, c.count = span.count;
                 }
-                for (const auto& p : c.panels) {
+                for (std::uint32_t j = c.first; j < c.first + c.count; ++j) {
+                    const auto& p = panels[j];
                     const int order = fixed ? opt.n : gauss_legendre_orders[std::size_t(p.rule)];
                     records.push_back({{{p.a, p.b, Real(0), Real(0)}},
                                        {{std::int32_t(i), fixed ? fixed_offset : offsets[std::size_t(p.rule)], order, 0}}});
-                    owner.push_back(i);
                     c.r.evaluations += std::size_t(order);
                 }
             }
             if (records.empty()) break;
             const std::size_t np = records.size();
-            std::vector<point_record<Real>> sums(np);
+            sums.assign(np, point_record<Real>{});
             const std::size_t chunk = chunk_items(np, sizeof(gauss_legendre_panel_record<Real>));
             buffer &panel_buf = impl_->slot(ARCBENCH_BINDING_PIECES, chunk * sizeof(gauss_legendre_panel_record<Real>)),
                    &out_buf = impl_->slot(ARCBENCH_BINDING_OUT, chunk * sizeof(point_record<Real>));
@@ -304,18 +327,19 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
                            std::memcpy(panel_buf.mapped, records.data() + first, k * sizeof(gauss_legendre_panel_record<Real>));
                        },
                        chunk_only<Real>, out_buf, std::span<point_record<Real>>(sums), timing);
-            std::size_t k = 0;
-            for (std::size_t i = 0; i < n; ++i) {
-                auto& c = st[i];
+            // The records, and so the sums, are in the panels' order.
+            panel_sums.resize(np);
+            for (std::size_t j = 0; j < np; ++j) panel_sums[j] = {sums[j].x, sums[j].y};
+            for (auto& c : st) {
                 if (!c.active) continue;
-                std::vector<gauss_legendre_sum<Real>> panel_sums;
-                for (std::size_t j = 0; j < c.panels.size(); ++j, ++k) panel_sums.push_back({sums[k].x, sums[k].y});
+                const std::span<const gauss_legendre_panel<Real>> mine(panels.data() + c.first, c.count);
+                const std::span<const gauss_legendre_sum<Real>> their(panel_sums.data() + c.first, c.count);
                 if (fixed) {
                     // As fixed_gauss_legendre: the panel's value, its bound plus its rounding bound.
-                    c.r.value = panel_sums[0].value;
-                    c.r.error_estimate = c.panels[0].bound + c.f->rounding_bound(Real(0), Real(1), panel_sums[0].resabs);
+                    c.r.value = their[0].value;
+                    c.r.error_estimate = mine[0].bound + c.f->rounding_bound(Real(0), Real(1), their[0].resabs);
                     c.active = false;
-                } else if (finish_gauss_legendre(*c.f, c.panels, panel_sums, c.outcome, c.tol, pass, c.allowed, c.r)) {
+                } else if (finish_gauss_legendre(*c.f, mine, their, c.outcome, c.tol, pass, c.allowed, c.r)) {
                     c.active = false;
                 }
             }
