@@ -66,8 +66,13 @@
 //     on the ellipse, |du / d theta| <= h A, the nearest point of the ellipse to zeta is at most
 //     as far as any other, and the integral of |sin(t / 2)|^(-1/2) over a period is 10.4882;
 //   L / sqrt(gap) where zeta is gap or more from the disk |u - c| <= h A.
-// So V <= sum_k a S_k sqrt(D_k) J_k, S_k the product of the other pair's D.  Where the two
-// pairs' disks meet, any zero may be in either, and every D and J is their largest.  This bound
+// So V <= sum_k a S_k sqrt(D_k) J_k, S_k the product of the other pair's D.  A zero's own
+// conjugate is closer than that near it: |u - conj zeta| <= |u - zeta| + 2 eta, eta >= |Im zeta|
+// (Im z_k + radius_k), so |u - conj zeta|^(1/2) |u - zeta|^(-1/2) <= 1 + (2 eta)^(1/2)
+// |u - zeta|^(-1/2), whose integral is at most L + (2 eta)^(1/2) J_k; each pair takes the smaller
+// of the two in place of sqrt(D_k) J_k (the smaller where the zero lies near the real axis, past
+// the panel's end, as beside a cusp).  Where the two pairs' disks meet, any zero may be in
+// either, and every D, J and eta is their largest.  This bound
 // carries the 1 / k0 that the sup-norm bound above lacks and needs no residual, so it is the
 // sharper one wherever the disks are small; the others remain for double zeros (whose radii are
 // infinite) and projections.
@@ -557,8 +562,14 @@ template <class Real>
     const bool meet = two & !((near > r * r) & (far > r * r));
     const Real Dm = D0 > D1 ? D0 : D1, Jm = J0 > J1 ? J0 : J1;
     D0 = meet ? Dm : D0, D1 = meet ? Dm : D1, J0 = meet ? Jm : J0, J1 = meet ? Jm : J1;
-    const Real M0 = scale * D0, S0 = sqrt(J0 / D0);
-    const Real M1 = M0 * D1, S1 = S0 + sqrt(J1 / D1);
+    // A pair's own conjugate factor (the file comment): per pair, the smaller of
+    // D^(1/2) J and L + (2 eta J^2)^(1/2), over D, eta >= the zeros' |Im|.
+    const Real e0 = y0 + r0, e1 = y1 + r1, em = e0 > e1 ? e0 : e1;
+    const Real eta0 = meet ? em : e0, eta1 = meet ? em : e1;
+    const Real q0 = sqrt(J0 / D0), p0 = (L + sqrt(Real(2) * eta0 * J0)) / D0;
+    const Real q1 = sqrt(J1 / D1), p1 = (L + sqrt(Real(2) * eta1 * J1)) / D1;
+    const Real M0 = scale * D0, S0 = q0 < p0 ? q0 : p0;
+    const Real M1 = M0 * D1, S1 = S0 + (q1 < p1 ? q1 : p1);
     const Real M = two ? M1 : M0, S = two ? S1 : S0;
     // h V / (pi (1 - rho^-2)) with V = M S.
     coef = h * M * S * (rho * rho) / (pi * (rho * rho - Real(1))) * (Real(1) + Real(128) * eps);
