@@ -285,14 +285,45 @@ private:
 
     Real share(const node& n) const { return segments_[n.curve].density * (n.b - n.a); }
 
-    // The variation terms and orders of this round's panels, one SIMD lane per panel; every
-    // candidate where the variation bound does not apply.
+    // Per order of the ladder: k0 = 2n, k0 as Real, and the variation bound's factor
+    // 2 + 2 / (k0^2 - 1), as variation_bound computes them.
+    struct ladder_table {
+        std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t> k0[16];
+        Real k[16], factor[16];
+    };
+    static const ladder_table& ladder_factors() {
+        static const ladder_table t = [] {
+            ladder_table r{};
+            for (std::size_t i = 0; i < gauss_legendre_orders.size(); ++i) {
+                const int k0 = 2 * gauss_legendre_orders[i];
+                r.k0[i] = k0, r.k[i] = Real(k0), r.factor[i] = Real(2) + Real(2) / Real(k0 * k0 - 1);
+            }
+            return r;
+        }();
+        return t;
+    }
+
+    // The variation terms and orders of this round's panels, one SIMD lane per panel, `widest`
+    // at a time, or on narrower vectors where a group has few panels (a plan of one segment, a
+    // piece of an inversion), each lane's operations the same; every candidate where the
+    // variation bound does not apply.
     void terms_of_round() {
-        constexpr int lanes = int(64 / sizeof(Real));
+        constexpr int widest = int(64 / sizeof(Real));
+        for (std::size_t g = 0; g < nodes_.size(); g += widest) {
+            const int used = int(std::min<std::size_t>(widest, nodes_.size() - g));
+            if (used == 1) terms_of_group<1>(g, used);
+            else if (used <= 2) terms_of_group<2>(g, used);
+            else if (used <= 4) terms_of_group<4>(g, used);
+            else if (used <= 8 || widest == 8) terms_of_group<8>(g, used);
+            else terms_of_group<widest>(g, used);
+        }
+    }
+
+    template <int lanes>
+    void terms_of_group(std::size_t g, int used) {
         constexpr int last_degree = 2 * gauss_legendre_max_order - 1;
         static const Real cap_axis = (cap() + Real(1) / cap()) / Real(2);
-        for (std::size_t g = 0; g < nodes_.size(); g += lanes) {
-            const int used = int(std::min<std::size_t>(lanes, nodes_.size() - g));
+        {
             alignas(64) Real c[lanes], h[lanes], allowance[lanes], scale[lanes], x0[lanes], y0[lanes], r0[lanes], x1[lanes], y1[lanes],
                 r1[lanes];
             // Lane integers as wide as Real, so that every array of the loops below fills a vector
@@ -332,35 +363,51 @@ private:
                 }
             };
             // The best bound, at the largest order, by variation_bound's operations.
+            const auto& ladder = ladder_factors();
             {
                 constexpr int k0 = last_degree + 1;
-                const Real factor = Real(2) + Real(2) / Real(k0 * k0 - 1), k = Real(k0);
-                powers(k0);
-#pragma omp simd
-                for (int l = 0; l < lanes; ++l)
-                    best[l] = power[l] < std::numeric_limits<Real>::infinity() ? coef[l] * factor / (k * power[l])
-                                                                                : std::numeric_limits<Real>::infinity();
-            }
-            // The least order whose variation bound meets the allowance:
-            // coef (2 + 2 / (k0^2 - 1)) / (k0 rho^k0) <= allowance without its division, until
-            // every lane has its order or has none to find.
-            for (int i = 0; i <= last_rule; ++i) {
-                const int k0 = 2 * gauss_legendre_orders[std::size_t(i)];
-                const Real factor = Real(2) + Real(2) / Real(k0 * k0 - 1), k = Real(k0);
+                const Real factor = ladder.factor[last_rule], k = Real(k0);
                 powers(k0);
 #pragma omp simd
                 for (int l = 0; l < lanes; ++l) {
-                    const bool finite = power[l] < std::numeric_limits<Real>::infinity();
-                    const bool meets = ok[l] != 0 && finite && coef[l] * factor <= allowance[l] * (k * power[l]);
-                    const bool first = (order[l] < 0) & meets;
-                    order[l] = first ? lane_int(i) : order[l];
-                    chosen_power[l] = first ? power[l] : chosen_power[l];
-                    chosen_factor[l] = first ? factor : chosen_factor[l];
-                    chosen_k[l] = first ? k : chosen_k[l];
+                    best[l] = power[l] < std::numeric_limits<Real>::infinity() ? coef[l] * factor / (k * power[l])
+                                                                                : std::numeric_limits<Real>::infinity();
+                    const bool meets = (ok[l] != 0) & (power[l] < std::numeric_limits<Real>::infinity()) &
+                                       (coef[l] * factor <= allowance[l] * (k * power[l]));
+                    order[l] = meets ? lane_int(last_rule) : lane_int(-1);
+                    chosen_power[l] = power[l], chosen_factor[l] = factor, chosen_k[l] = k;
                 }
-                bool searching = false;
-                for (int l = 0; l < used; ++l) searching = searching || (ok[l] != 0 && order[l] < 0 && best[l] <= allowance[l]);
-                if (!searching) break;
+            }
+            // The least order whose variation bound meets the allowance, where the largest does:
+            // coef (2 + 2 / (k0^2 - 1)) <= allowance k0 rho^k0 (the bound's inequality without its
+            // division), which holds from some order on, found by binary search over the ladder,
+            // lane by lane (rho^k0 by power_of's steps for k0 < 64, each a select).
+            alignas(64) lane_int lo[lanes];
+#pragma omp simd
+            for (int l = 0; l < lanes; ++l) lo[l] = 0;
+            static_assert(gauss_legendre_orders.size() <= 16 && 2 * gauss_legendre_max_order < 64);
+            for (int step = 0; step < 4; ++step) {
+#pragma omp simd
+                for (int l = 0; l < lanes; ++l) {
+                    const bool active = (order[l] >= 0) & (lo[l] < order[l]);
+                    const lane_int mid = (lo[l] + (order[l] < 0 ? lo[l] : order[l])) / 2;
+                    const lane_int k0 = ladder.k0[mid];
+                    const Real factor = ladder.factor[mid], k = ladder.k[mid];
+                    Real p = Real(1), q = rho[l];
+#pragma GCC unroll 6
+                    for (int bit = 0; bit < 6; ++bit) {
+                        const Real times = p * q;
+                        p = ((k0 >> bit) & 1) != 0 ? times : p;
+                        q = q * q;
+                    }
+                    const bool meets = (p < std::numeric_limits<Real>::infinity()) & (coef[l] * factor <= allowance[l] * (k * p));
+                    const bool lower = active & meets;
+                    order[l] = lower ? mid : order[l];
+                    chosen_power[l] = lower ? p : chosen_power[l];
+                    chosen_factor[l] = lower ? factor : chosen_factor[l];
+                    chosen_k[l] = lower ? k : chosen_k[l];
+                    lo[l] = active & !meets ? mid + 1 : lo[l];
+                }
             }
             // The bound at the chosen order, by variation_bound's operations.
             alignas(64) Real bound[lanes];
