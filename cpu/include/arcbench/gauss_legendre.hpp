@@ -201,15 +201,15 @@ struct gauss_legendre_plan_span {
     plan_outcome outcome = plan_outcome::met;
 };
 
-// The plan of many segments at once (file comment, "The plan"), round by round: every panel
-// waiting in a round gets its variation bound and its order one SIMD lane per panel
-// (variation_lane; the ladder's bounds compared lane by lane), and only then, panel by panel,
-// is it accepted or split; the halves of a split wait for the next round.  Every candidate of
-// the bound is computed only where the variation bound does not apply, or where a split does
-// not reduce it.  A segment's panels, its decisions and every bit of their bounds depend on that
-// segment alone (a lane's operations are the scalar ones in the same order, and its panels are
-// decided in an order of its own), so plan_gauss_legendre, one segment, gives the same plan as
-// any batch that holds it.  Not thread-safe; one per thread.
+// The plan of many segments at once (file comment, "The plan"), round by round: every panel waiting
+// in a round gets its variation bound and its order one SIMD lane per panel (variation_lane; the
+// order by binary search over the ladder, lane by lane), and only then, panel by panel, is it
+// accepted or split; the halves of a split wait for the next round.  Every candidate of the bound
+// is computed only where the variation bound does not apply, or where a split does not reduce it.
+// A segment's panels, its decisions and every bit of their bounds depend on that segment alone (a
+// lane's operations are the scalar ones in the same order, and its panels are decided in an order
+// of its own), so plan_gauss_legendre, one segment, gives the same plan as any batch that holds it.
+// Not thread-safe; one per thread.
 template <class Real, int Dim>
 class gauss_legendre_planner {
 public:
