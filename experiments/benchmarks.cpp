@@ -254,10 +254,10 @@ void speed_factorization(benchmark::State& state, std::string set) {
 }
 
 // The plan of bounded Gauss-Legendre alone, as the batch makes it (gauss_legendre_planner, the
-// set's curves `block` at a time: gauss_legendre_block, or 1 as plan_gauss_legendre plans a
+// set's curves gauss_legendre_block at a time, or one at a time as plan_gauss_legendre plans a
 // segment alone; over [0, 1] at 1e-12 absolute; the factored speed built outside the loop): what
 // the method costs before any evaluation.  Items are curves; panels_per_curve counts the plan.
-void gauss_legendre_plan(benchmark::State& state, std::string set, std::size_t block) {
+void gauss_legendre_plan(benchmark::State& state, std::string set, bool alone) {
     std::vector<speed_function<double, 3>> fs;
     for (const auto& c : curve_set(set)) fs.emplace_back(c);
     std::vector<gauss_legendre_plan_request<double, 3>> requests;
@@ -267,9 +267,10 @@ void gauss_legendre_plan(benchmark::State& state, std::string set, std::size_t b
     gauss_legendre_planner<double, 3> planner;
     for (auto _ : state) {
         panels.clear();
-        for (std::size_t i = 0; i < requests.size(); i += block) {
-            const std::size_t k = std::min(block, requests.size() - i);
-            planner.plan(std::span(requests).subspan(i, k), panels, std::span(spans).subspan(i, k));
+        if (alone) {
+            for (std::size_t i = 0; i < requests.size(); ++i) planner.plan(std::span(requests).subspan(i, 1), panels, std::span(spans).subspan(i, 1));
+        } else {
+            planner.plan(requests, panels, spans);  // gauss_legendre_block at a time
         }
         benchmark::DoNotOptimize(panels.data());
     }
@@ -624,8 +625,8 @@ void register_all() {
                               inversion_method::newton, 1e-12, set, q, arclength_method::gauss_legendre_bounded);
         }
         RegisterBenchmark(("baseline/speed_factorization/set:" + set).c_str(), speed_factorization, set);
-        RegisterBenchmark(("baseline/gauss_legendre_plan/set:" + set).c_str(), gauss_legendre_plan, set, gauss_legendre_block);
-        RegisterBenchmark(("baseline/gauss_legendre_plan/block:1/set:" + set).c_str(), gauss_legendre_plan, set, std::size_t(1));
+        RegisterBenchmark(("baseline/gauss_legendre_plan/set:" + set).c_str(), gauss_legendre_plan, set, false);
+        RegisterBenchmark(("baseline/gauss_legendre_plan/block:1/set:" + set).c_str(), gauss_legendre_plan, set, true);
         RegisterBenchmark(("invert_setup/method:newton/tol:1e-12/set:" + set).c_str(), invert_setup, inversion_method::newton, 1e-12, set);
         RegisterBenchmark(("invert_setup/method:table/tol:1e-08/set:" + set).c_str(), invert_setup, inversion_method::table, 1e-8, set);
     }
@@ -640,8 +641,8 @@ void register_all() {
         RegisterBenchmark("baseline/boost_gauss_kronrod61/tol:1e-12/set:random2d", boost_gauss_kronrod<61>, 1e-12, set);
         RegisterBenchmark("baseline/boost_tanh_sinh/tol:1e-12/set:random2d", boost_tanh_sinh, 1e-12, set);
         RegisterBenchmark("baseline/speed_factorization/set:random2d", speed_factorization, set);
-        RegisterBenchmark("baseline/gauss_legendre_plan/set:random2d", gauss_legendre_plan, set, gauss_legendre_block);
-        RegisterBenchmark("baseline/gauss_legendre_plan/block:1/set:random2d", gauss_legendre_plan, set, std::size_t(1));
+        RegisterBenchmark("baseline/gauss_legendre_plan/set:random2d", gauss_legendre_plan, set, false);
+        RegisterBenchmark("baseline/gauss_legendre_plan/block:1/set:random2d", gauss_legendre_plan, set, true);
     }
     RegisterBenchmark("gpu/stream_write/precision:double/time:kernel", gpu_stream_write<double>)->UseManualTime();
     RegisterBenchmark("gpu/stream_write/precision:float/time:kernel", gpu_stream_write<float>)->UseManualTime();

@@ -285,15 +285,11 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
         for (int pass = 0; pass < 2; ++pass) {
             requests.clear(), panels.clear(), records.clear();
             if (!fixed) {
-                // The active curves planned together, gauss_legendre_block at a time, as on the
-                // CPU (gauss_legendre_planner; its working set stays in cache).
+                // The active curves planned together (gauss_legendre_planner).
                 for (const auto& c : st)
                     if (c.active) requests.push_back({&*c.f, Real(0), Real(1), c.allowed});
                 spans.resize(requests.size());
-                for (std::size_t b = 0; b < requests.size(); b += gauss_legendre_block) {
-                    const std::size_t k = std::min(gauss_legendre_block, requests.size() - b);
-                    planner.plan(std::span(requests).subspan(b, k), panels, std::span(spans).subspan(b, k));
-                }
+                planner.plan(requests, panels, spans);
             }
             for (std::size_t i = 0, r = 0; i < n; ++i) {
                 auto& c = st[i];

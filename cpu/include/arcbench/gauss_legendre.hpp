@@ -201,6 +201,15 @@ struct gauss_legendre_plan_span {
     plan_outcome outcome = plan_outcome::met;
 };
 
+// Curves per block of the batch (gauss_legendre_batch.hpp), and segments planned together by
+// gauss_legendre_planner (its working set then stays in cache).  Measured in one run each (`arcbench_benchmarks
+// --benchmark_filter='arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|hard)/threads:(1|2)'
+// --benchmark_min_time=0.3 --benchmark_repetitions=3`, medians, curves/s): random, 1 and 2
+// threads: 858 k and 1.84 M with 32, 867 k and 1.71 M with 128, 864 k and 1.73 M with 512; hard:
+// 2.05 M and 4.00 M, 1.80 M and 3.75 M, 1.94 M and 3.88 M.  Within the runs' noise on one thread;
+// 32 the fastest on two (smaller blocks balance better).
+inline constexpr std::size_t gauss_legendre_block = 32;
+
 // The plan of many segments at once (file comment, "The plan"), round by round: every panel waiting
 // in a round gets its variation bound and its order one SIMD lane per panel (variation_lane; the
 // order by binary search over the ladder, lane by lane), and only then, panel by panel, is it
@@ -213,8 +222,18 @@ struct gauss_legendre_plan_span {
 template <class Real, int Dim>
 class gauss_legendre_planner {
 public:
+    // Appends every request's panels to `panels`; spans[i] says where request i's lie.
     void plan(std::span<const gauss_legendre_plan_request<Real, Dim>> requests, std::vector<gauss_legendre_panel<Real>>& panels,
               std::span<gauss_legendre_plan_span> spans) {
+        for (std::size_t i = 0; i < requests.size(); i += gauss_legendre_block) {
+            const std::size_t k = std::min(gauss_legendre_block, requests.size() - i);
+            plan_block(requests.subspan(i, k), panels, spans.subspan(i, k));
+        }
+    }
+
+private:
+    void plan_block(std::span<const gauss_legendre_plan_request<Real, Dim>> requests, std::vector<gauss_legendre_panel<Real>>& panels,
+                    std::span<gauss_legendre_plan_span> spans) {
         using std::abs;
         requests_ = requests;
         const std::size_t m = requests.size();
@@ -253,7 +272,6 @@ public:
         }
     }
 
-private:
     static constexpr int last_rule = int(gauss_legendre_orders.size()) - 1;
 
     struct segment {

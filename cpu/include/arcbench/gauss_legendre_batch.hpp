@@ -40,13 +40,7 @@
 
 namespace arcbench {
 
-// Curves per block.  Measured in one run each (`arcbench_benchmarks
-// --benchmark_filter='arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|hard)/threads:(1|2)'
-// --benchmark_min_time=0.3 --benchmark_repetitions=3`, medians, curves/s): random, 1 and 2
-// threads: 858 k and 1.84 M with 32, 867 k and 1.71 M with 128, 864 k and 1.73 M with 512; hard:
-// 2.05 M and 4.00 M, 1.80 M and 3.75 M, 1.94 M and 3.88 M.  Within the runs' noise on one thread;
-// 32 the fastest on two (smaller blocks balance better).
-inline constexpr std::size_t gauss_legendre_block = 32;
+// Curves per block: gauss_legendre_block (gauss_legendre.hpp).
 
 namespace detail {
 

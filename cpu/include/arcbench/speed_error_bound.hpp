@@ -413,19 +413,23 @@ struct panel_geometry {
     Real residual;
 };
 
-// What every bound needs of the zeros: c, h, and per zero dist and axis (variation_lane computes
-// the same, branch-free).
+// A zero (x, y)'s distance from c, and the semi-major axis (in units of h) of the Bernstein
+// ellipse of [c - h, c + h] through it; branch-free (variation_lane runs it in SIMD lanes).
+template <class Real>
+[[gnu::always_inline]] inline void zero_distance_and_axis(const Real& c, const Real& h, const Real& x, const Real& y, Real& dist,
+                                                          Real& axis) {
+    using std::sqrt;
+    dist = sqrt((c - x) * (c - x) + y * y);
+    const Real wx = (x - c) / h, wy = y / h;
+    axis = (sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy)) / Real(2);
+}
+
+// What every bound needs of the zeros: c, h, and per zero dist and axis.
 template <class Real>
 void zero_geometry(const speed_zeros<Real>& z, const Real& a, const Real& b, panel_geometry<Real>& g) {
-    using std::sqrt;
     const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
     g.c = c, g.h = h;
-    for (int k = 0; k < z.count; ++k) {
-        const Real x = z.re[k], y = z.im[k];
-        g.dist[k] = sqrt((c - x) * (c - x) + y * y);
-        const Real wx = (x - c) / h, wy = y / h;
-        g.axis[k] = (sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy)) / Real(2);
-    }
+    for (int k = 0; k < z.count; ++k) zero_distance_and_axis(c, h, z.re[k], z.im[k], g.dist[k], g.axis[k]);
 }
 
 template <class Real, int Dim>
@@ -528,11 +532,9 @@ template <class Real>
     constexpr Real period = Real(10.488230217162351L * 10.488230217162351L);  // (the integral of |sin(t / 2)|^(-1/2))^2
     const Real eps = std::numeric_limits<Real>::epsilon();
     const bool two = count == 2;
-    // zero_geometry, for both zeros.
-    const Real dist0 = sqrt((c - x0) * (c - x0) + y0 * y0), dist1 = sqrt((c - x1) * (c - x1) + y1 * y1);
-    const Real wx0 = (x0 - c) / h, wy0 = y0 / h, wx1 = (x1 - c) / h, wy1 = y1 / h;
-    axis0 = (sqrt((wx0 - Real(1)) * (wx0 - Real(1)) + wy0 * wy0) + sqrt((wx0 + Real(1)) * (wx0 + Real(1)) + wy0 * wy0)) / Real(2);
-    axis1 = (sqrt((wx1 - Real(1)) * (wx1 - Real(1)) + wy1 * wy1) + sqrt((wx1 + Real(1)) * (wx1 + Real(1)) + wy1 * wy1)) / Real(2);
+    Real dist0, dist1;
+    zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
+    zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
     // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
     // 8 eps covers the axis's own rounding.  NaN: no disk known.
     const Real inv_h = Real(1) / h;
@@ -583,6 +585,13 @@ bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
                           rho, coef);
 }
 
+// The variation bound coef factor / (k0 rho^k0) from factor = 2 + 2 / (k0^2 - 1), k = k0 and
+// power = rho^k0 (a plan computes them lane by lane, gauss_legendre.hpp).
+template <class Real>
+[[gnu::always_inline]] inline Real variation_at(const Real& coef, const Real& factor, const Real& k, const Real& power) {
+    return coef * factor / (k * power);
+}
+
 // The variation bound for degree d from rho and coef (variation_term); infinite where rho^k0
 // would overflow.
 template <class Real>
@@ -590,7 +599,7 @@ Real variation_bound(const Real& rho, const Real& coef, int degree) {
     const int k0 = degree % 2 == 1 ? degree + 1 : degree + 2;
     const Real power = power_of(rho, k0);
     if (!(power < std::numeric_limits<Real>::infinity())) return std::numeric_limits<Real>::infinity();
-    return coef * (Real(2) + Real(2) / Real(k0 * k0 - 1)) / (Real(k0) * power);
+    return variation_at(coef, Real(2) + Real(2) / Real(k0 * k0 - 1), Real(k0), power);
 }
 
 }  // namespace detail
