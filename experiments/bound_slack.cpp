@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
                 total += s.value;
                 truth += ref;
                 bounds += p.bound;
-                rounding += f.rounding_bound(p.a, p.b, s.resabs);
+                rounding += f.rounding_bound(p.a, p.b, s.value);
                 const auto terms = planned_terms_of<double, 3>(f, p.a, p.b, cap).t;
                 const int n = gauss_legendre_orders[std::size_t(p.rule)], degree = 2 * n - 1;
                 // The winning candidate of the bound at this degree.

@@ -7,7 +7,7 @@
 //   CURVES  the rescaled curve of each curve (curve_record; p0 is not read)
 //   RULE    the ladder of Gauss-Legendre rules: at offset o, n nodes then n weights
 //   PIECES  per panel: (a, b, 0, 0), (curve, rule offset o, n, 0)
-//   OUT     per panel: (h sum w f, h sum w |f|, 0, 0)
+//   OUT     per panel: (h sum w f, 0, 0, 0) (also the rounding bound's resabs: gauss_legendre_sum)
 //
 // GLSL function  CPU twin
 //   main         gauss_legendre.hpp gauss_legendre_panel_sum (speed_function's speed)
@@ -31,16 +31,15 @@ void main() {
         const cubic c = to_cubic(curves[p.index.x]);
         const int o = p.index.y, n = p.index.z;
         precise REAL centre = (p.range.x + p.range.y) / REAL(2), half_width = (p.range.y - p.range.x) / REAL(2);
-        compensated s = compensated(REAL(0), REAL(0)), s_abs = compensated(REAL(0), REAL(0));
+        compensated s = compensated(REAL(0), REAL(0));
         for (int k = 0; k < n; ++k) {
             precise REAL x = centre + half_width * rule[o + k];
             const REAL f = speed(c, x);
             const REAL w = rule[o + n + k];
-            precise REAL wf = w * f, waf = w * abs(f);
+            precise REAL wf = w * f;
             add(s, wf);
-            add(s_abs, waf);
         }
-        precise REAL value = value_of(s) * half_width, resabs = value_of(s_abs) * half_width;
-        results[i] = VEC4(value, resabs, REAL(0), REAL(0));
+        precise REAL value = value_of(s) * half_width;
+        results[i] = VEC4(value, REAL(0), REAL(0), REAL(0));
     }
 }

@@ -323,7 +323,7 @@ TEST(gauss_legendre_test, variation_bound_alone_bounds_the_error) {
                 const auto s = gauss_legendre_panel_sum(f, p);
                 const double err = std::fabs(s.value - ref);
                 const double bound = detail::variation_bound(t.variation_rho, t.variation_coef, 2 * gauss_legendre_orders[i] - 1);
-                const double rounding = f.rounding_bound(a, b, s.resabs);
+                const double rounding = f.rounding_bound(a, b, s.value);
                 if (!(bound + rounding >= err) && below++ < 10)
                     ADD_FAILURE() << nc.name << " [" << a << ", " << b << "] n " << gauss_legendre_orders[i] << ": error " << err
                                   << " above the bound " << bound << " + " << rounding;

@@ -325,7 +325,7 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
                        chunk_only<Real>, out_buf, std::span<point_record<Real>>(sums), timing);
             // The records, and so the sums, are in the panels' order.
             panel_sums.resize(np);
-            for (std::size_t j = 0; j < np; ++j) panel_sums[j] = {sums[j].x, sums[j].y};
+            for (std::size_t j = 0; j < np; ++j) panel_sums[j] = {sums[j].x};
             for (auto& c : st) {
                 if (!c.active) continue;
                 const std::span<const gauss_legendre_panel<Real>> mine(panels.data() + c.first, c.count);
@@ -333,7 +333,7 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
                 if (fixed) {
                     // As fixed_gauss_legendre: the panel's value, its bound plus its rounding bound.
                     c.r.value = their[0].value;
-                    c.r.error_estimate = mine[0].bound + c.f->rounding_bound(Real(0), Real(1), their[0].resabs);
+                    c.r.error_estimate = mine[0].bound + c.f->rounding_bound(Real(0), Real(1), their[0].value);
                     c.active = false;
                 } else if (finish_gauss_legendre(*c.f, mine, their, c.outcome, c.tol, pass, c.allowed, c.r)) {
                     c.active = false;

@@ -552,11 +552,13 @@ Real gauss_legendre_allowance(const speed_function<Real, Dim>& f, const Real& a,
     return tol.absolute > allowed ? tol.absolute : allowed;
 }
 
-// One panel's rule applied: h sum w_k f(x_k) and h sum w_k |f(x_k)|, each summed with
-// compensation (the GLSL twin is shaders/gauss_legendre.comp's main).
+// One panel's rule applied: h sum w_k f(x_k), summed with compensation (the GLSL twin is
+// shaders/gauss_legendre.comp's main).  It is also the rounding bound's resabs = h sum w_k
+// |f(x_k)|, bit for bit: the weights are positive and the computed speed, a square root of a sum
+// of squares, is +0 or more.
 template <class Real>
 struct gauss_legendre_sum {
-    Real value, resabs;
+    Real value;
 };
 
 template <class Real, int Dim>
@@ -568,9 +570,9 @@ gauss_legendre_sum<Real> gauss_legendre_panel_sum(const speed_function<Real, Dim
     Real x[gauss_legendre_max_fixed_order], fv[gauss_legendre_max_fixed_order];
     for (int i = 0; i < rule.n; ++i) x[i] = pc + ph * rule.x[i];
     f(x, fv, rule.n);
-    compensated_sum<Real> s, s_abs;
-    for (int i = 0; i < rule.n; ++i) s.add(rule.w[i] * fv[i]), s_abs.add(rule.w[i] * abs(fv[i]));
-    return {s.value() * ph, s_abs.value() * ph};
+    compensated_sum<Real> s;
+    for (int i = 0; i < rule.n; ++i) s.add(rule.w[i] * fv[i]);
+    return {s.value() * ph};
 }
 
 // The result of one pass from its plan and its panels' sums (in the plan's order): the value,
@@ -586,7 +588,7 @@ bool finish_gauss_legendre(const speed_function<Real, Dim>& f, std::type_identit
     for (std::size_t i = 0; i < panels.size(); ++i) {
         total.add(sums[i].value);
         truncation.add(panels[i].bound);
-        rounding.add(f.rounding_bound(panels[i].a, panels[i].b, sums[i].resabs));
+        rounding.add(f.rounding_bound(panels[i].a, panels[i].b, sums[i].value));
     }
     r.value = total.value();
     r.subdivisions = panels.size() - 1;
@@ -623,7 +625,7 @@ quadrature_result<Real> fixed_gauss_legendre(const speed_function<Real, Dim>& f,
     const gauss_legendre_panel<Real> panel{a, b, -1, t.bound(2 * n - 1)};
     const auto s = gauss_legendre_panel_sum(f, panel, &rule);
     r.value = s.value;
-    r.error_estimate = panel.bound + f.rounding_bound(a, b, s.resabs);
+    r.error_estimate = panel.bound + f.rounding_bound(a, b, s.value);
     r.evaluations = std::size_t(n);
     return r;
 }

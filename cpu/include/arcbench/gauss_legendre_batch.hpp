@@ -7,13 +7,12 @@
 //            of them are planned together (gauss_legendre_planner, one SIMD lane per panel); the
 //            panels of all of them go into one flat list of (curve, a, b, rule);
 //   evaluate the flat list is grouped by rule, and each group is evaluated lane_width panels at
-//            a time: at node k, lane l computes panel l's f(c_l + h_l x_k) and adds w_k f and
-//            w_k |f| to its own compensated sums.  One vector register holds a node of
-//            lane_width panels (8 doubles or 16 floats on AVX-512: `objdump -d` of
-//            arcbench_benchmarks shows vsqrtpd and vsqrtps on zmm registers in
-//            evaluate_panel_group), so the square roots, the Horner forms and the sums run full
-//            width whatever the panels' orders, where the scalar form (gauss_legendre_panel_sum)
-//            vectorizes over the nodes of one panel only;
+//            a time: at node k, lane l computes panel l's f(c_l + h_l x_k) and adds w_k f to its
+//            own compensated sum.  One vector register holds a node of lane_width panels (8
+//            doubles or 16 floats on AVX-512: `objdump -d` of arcbench_benchmarks shows vsqrtpd
+//            and vsqrtps on zmm registers in evaluate_panel_group), so the square roots, the
+//            Horner forms and the sums run full width whatever the panels' orders, where the
+//            scalar form (gauss_legendre_panel_sum) vectorizes over the nodes of one panel only;
 //   finish   every curve's result from its panels (finish_gauss_legendre); the rare curve that
 //            must be planned again (gauss_legendre.hpp, "The tolerance") is finished by the
 //            scalar form.
@@ -57,7 +56,9 @@ struct planned_curve {
     bool invalid = false, empty = false;
 };
 
-// The panels panels[index[g]] (all of rule `rule`), lane_width at a time (file comment).
+// The panels panels[index[g]] (all of rule `rule`), lane_width at a time (file comment).  A vector
+// whose curves are all planar skips the third coordinate: its terms are +0, and adding +0 to a
+// sum of squares leaves its bits as they are.
 template <class Real>
 void evaluate_panel_group(const std::vector<planned_curve<Real>>& curves, const std::vector<std::uint32_t>& owner,
                           const std::vector<gauss_legendre_panel<Real>>& panels, const std::vector<std::uint32_t>& index,
@@ -67,37 +68,42 @@ void evaluate_panel_group(const std::vector<planned_curve<Real>>& curves, const 
     for (std::size_t g = 0; g < index.size(); g += lanes) {
         const int used = int(std::min<std::size_t>(lanes, index.size() - g));
         alignas(64) Real pc[lanes], ph[lanes], c1[3][lanes], c2[3][lanes], c3[3][lanes];
+        bool planar = true;
         for (int l = 0; l < lanes; ++l) {
             // Unused lanes repeat the group's first panel; their results are dropped.
             const std::uint32_t p = index[g + std::size_t(l < used ? l : 0)];
             const auto& f = curves[owner[p]].f;
             pc[l] = (panels[p].a + panels[p].b) / Real(2), ph[l] = (panels[p].b - panels[p].a) / Real(2);
             for (int i = 0; i < 3; ++i) c1[i][l] = f.d1[i], c2[i][l] = f.d2[i], c3[i][l] = f.d3[i];
+            planar = planar && f.d1[2] == Real(0) && f.d2[2] == Real(0) && f.d3[2] == Real(0);
         }
-        alignas(64) Real sum[lanes] = {}, comp[lanes] = {}, sum_abs[lanes] = {}, comp_abs[lanes] = {};
-        for (int k = 0; k < rule.n; ++k) {
-            const Real xk = rule.x[k], wk = rule.w[k];
+        alignas(64) Real sum[lanes] = {}, comp[lanes] = {};
+        const auto nodes = [&]<int dims>() {
+            for (int k = 0; k < rule.n; ++k) {
+                const Real xk = rule.x[k], wk = rule.w[k];
 #pragma omp simd
-            for (int l = 0; l < lanes; ++l) {
-                // speed_function::operator(), lane by lane.
-                const Real u = pc[l] + ph[l] * xk;
-                Real v = c1[0][l] + u * (c2[0][l] + u * c3[0][l]);
-                Real s = v * v;
-                v = c1[1][l] + u * (c2[1][l] + u * c3[1][l]);
-                s += v * v;
-                v = c1[2][l] + u * (c2[2][l] + u * c3[2][l]);
-                s += v * v;
-                const Real fv = std::sqrt(s);
-                // compensated_sum::add, twice.
-                const Real x = wk * fv, t = sum[l] + x;
-                comp[l] += std::abs(sum[l]) >= std::abs(x) ? (sum[l] - t) + x : (x - t) + sum[l];
-                sum[l] = t;
-                const Real xa = wk * std::abs(fv), ta = sum_abs[l] + xa;
-                comp_abs[l] += std::abs(sum_abs[l]) >= std::abs(xa) ? (sum_abs[l] - ta) + xa : (xa - ta) + sum_abs[l];
-                sum_abs[l] = ta;
+                for (int l = 0; l < lanes; ++l) {
+                    // speed_function::operator(), lane by lane.
+                    const Real u = pc[l] + ph[l] * xk;
+                    Real v = c1[0][l] + u * (c2[0][l] + u * c3[0][l]);
+                    Real s = v * v;
+                    v = c1[1][l] + u * (c2[1][l] + u * c3[1][l]);
+                    s += v * v;
+                    if constexpr (dims == 3) {
+                        v = c1[2][l] + u * (c2[2][l] + u * c3[2][l]);
+                        s += v * v;
+                    }
+                    const Real fv = std::sqrt(s);
+                    // compensated_sum::add.
+                    const Real x = wk * fv, t = sum[l] + x;
+                    comp[l] += std::abs(sum[l]) >= std::abs(x) ? (sum[l] - t) + x : (x - t) + sum[l];
+                    sum[l] = t;
+                }
             }
-        }
-        for (int l = 0; l < used; ++l) sums[index[g + std::size_t(l)]] = {(sum[l] + comp[l]) * ph[l], (sum_abs[l] + comp_abs[l]) * ph[l]};
+        };
+        if (planar) nodes.template operator()<2>();
+        else nodes.template operator()<3>();
+        for (int l = 0; l < used; ++l) sums[index[g + std::size_t(l)]] = {(sum[l] + comp[l]) * ph[l]};
     }
 }
 
