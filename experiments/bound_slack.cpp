@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
                 for (int k = 0; k < terms.count; ++k)
                     if (terms.fixed[k] + terms.coef[k] / std::pow(terms.rho[k], degree) <= p.bound * (1 + 1e-12))
                         k_best = k, fixed = terms.fixed[k], rho_best = terms.rho[k];
-                if (terms.variation && detail::variation_bound(terms.variation_rho, terms.variation_coef, degree) <= p.bound * (1 + 1e-12))
+                if (terms.variation && detail::variation_bound(terms.variation_rho, terms.variation_coef, terms.variation_lead, degree) <= p.bound * (1 + 1e-12))
                     k_best = terms.count, fixed = 0, rho_best = terms.variation_rho;
                 const double share = allowed * (p.b - p.a);
                 rung.push_back(share / p.bound);

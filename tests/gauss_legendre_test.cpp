@@ -7,9 +7,12 @@
 // needs fewer evaluations than adaptive Gauss-Kronrod on random curves (the point of planning).
 #include <gtest/gtest.h>
 
+#include <boost/math/special_functions/legendre.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -240,6 +243,46 @@ TEST(gauss_legendre_test, fixed_rules_integrate_their_degree) {
     EXPECT_THROW(gauss_legendre_rule_of<double>(65), std::invalid_argument);
 }
 
+// The rules' errors on the Chebyshev polynomials (gauss_legendre_rule.hpp), recomputed from
+// 50-digit nodes and weights: each entry of gauss_legendre_chebyshev_errors bounds |E_n(T_j)| / j
+// on its range of j (the tail's general bound checked up to 4n + 40), and is that computed value
+// plus the stated 1e-10 margin, no more (to 1e-12), so that the bound is as sharp as it says.
+TEST(gauss_legendre_test, chebyshev_errors_bound_each_rules_errors) {
+    using R = reference_real;
+    for (int n = 1; n <= gauss_legendre_max_fixed_order; ++n) {
+        const std::vector<R> zeros = boost::math::legendre_p_zeros<R>(n);  // >= 0
+        // I(T_j) - Q_n(T_j) for even j (T_j is even, the rule symmetric), j <= 4n + 40.
+        const int top = 4 * n + 40;
+        std::vector<R> q(std::size_t(top + 1), R(0));
+        for (const R& x : zeros) {
+            const R d = boost::math::legendre_p_prime(n, x);
+            const R w = R(2) / ((R(1) - x * x) * d * d) * (x == 0 ? R(1) : R(2));
+            R t0 = 1, t1 = x;
+            q[0] += w;
+            for (int j = 1; j <= top; ++j) {
+                if (j % 2 == 0) q[std::size_t(j)] += w * t1;  // t0 = T_(j - 1), t1 = T_j
+                const R t2 = R(2) * x * t1 - t0;
+                t0 = t1, t1 = t2;
+            }
+        }
+        const auto error = [&](int j) { return double(abs(R(2) / (R(1) - R(j) * R(j)) - q[std::size_t(j)])); };
+        for (const bool single : {false, true}) {
+            const auto check = [&](const auto& e) {
+                const double first = double(e.first), second = double(e.second), middle = double(e.middle), tail = double(e.tail);
+                EXPECT_LE(error(2 * n) / (2 * n), first) << "n " << n;
+                EXPECT_LE(first, (error(2 * n) + 1e-10 + 1e-12) / (2 * n) * (1 + 2 * std::numeric_limits<decltype(e.first)>::epsilon())) << "n " << n;
+                if (n >= 2) {
+                    EXPECT_LE(error(2 * n + 2) / (2 * n + 2), second) << "n " << n;
+                }
+                for (int j = 2 * n + 4; j <= 4 * n - 2; j += 2) EXPECT_LE(error(j) / (2 * n + 4), middle) << "n " << n << " j " << j;
+                for (int j = std::max(4 * n, 2 * n + 2 * (n >= 2)); j <= top; j += 2) EXPECT_LE(error(j) / (4 * n), tail) << "n " << n << " j " << j;
+            };
+            if (single) check(gauss_legendre_chebyshev_errors<float>()[std::size_t(n)]);
+            else check(gauss_legendre_chebyshev_errors<double>()[std::size_t(n)]);
+        }
+    }
+}
+
 // The fixed n-point rule on the whole segment (no error control): its estimate, the proven bound
 // for degree 2n - 1 plus rounding, bounds the true error on every adversarial curve for every n;
 // on smooth random curves the error falls geometrically with n (the rate of an analytic speed),
@@ -322,7 +365,7 @@ TEST(gauss_legendre_test, variation_bound_alone_bounds_the_error) {
                 const gauss_legendre_panel<double> p{a, b, int(i), 0.0};
                 const auto s = gauss_legendre_panel_sum(f, p);
                 const double err = std::fabs(s.value - ref);
-                const double bound = detail::variation_bound(t.variation_rho, t.variation_coef, 2 * gauss_legendre_orders[i] - 1);
+                const double bound = detail::variation_bound(t.variation_rho, t.variation_coef, t.variation_lead, 2 * gauss_legendre_orders[i] - 1);
                 const double rounding = f.rounding_bound(a, b, s.value);
                 if (!(bound + rounding >= err) && below++ < 10)
                     ADD_FAILURE() << nc.name << " [" << a << ", " << b << "] n " << gauss_legendre_orders[i] << ": error " << err

@@ -54,6 +54,7 @@
 #include <boost/math/special_functions/legendre.hpp>
 
 #include "arcbench/cubic.hpp"
+#include "arcbench/gauss_legendre_rule.hpp"
 #include "arcbench/quadrature_result.hpp"
 #include "arcbench/speed_error_bound.hpp"
 
@@ -62,21 +63,11 @@ namespace arcbench {
 // The orders tried, from the cheapest; degree 2n - 1.
 inline constexpr std::array<int, 14> gauss_legendre_orders = {2, 3, 4, 5, 6, 7, 8, 10, 12, 14, 16, 20, 24, 30};
 inline constexpr int gauss_legendre_max_order = 30;
-// The fixed rule (method gauss-legendre, --n) takes any order up to this.
-inline constexpr int gauss_legendre_max_fixed_order = 64;
 // At most this many panels per segment (a mesh graded toward two cusps to double precision takes
 // about 2 x 40).
 inline constexpr int gauss_legendre_max_panels = 256;
 // ... and at most this many nested splits (each leaves at most 4/5 of the panel).
 inline constexpr int gauss_legendre_max_depth = 64;
-
-// The n-point rule on [-1, 1]: nodes and weights, computed in long double (Boost.Math's gauss,
-// its tables or its Legendre zeros) and rounded once to Real.
-template <class Real>
-struct gauss_legendre_rule {
-    int n = 0;
-    Real x[gauss_legendre_max_fixed_order], w[gauss_legendre_max_fixed_order];
-};
 
 namespace detail {
 
@@ -103,35 +94,6 @@ std::array<gauss_legendre_rule<Real>, sizeof...(I)> make_gauss_legendre_ladder(s
 }
 
 }  // namespace detail
-
-// The n-point rule for any 1 <= n <= gauss_legendre_max_fixed_order: the zeros of the Legendre
-// polynomial P_n and the weights 2 / ((1 - x^2) P_n'(x)^2) (Abramowitz and Stegun 25.4.29), in
-// long double by Boost.Math, rounded once; built once per order.  Throws std::invalid_argument
-// for other n.
-template <class Real>
-const gauss_legendre_rule<Real>& gauss_legendre_rule_of(int n) {
-    if (n < 1 || n > gauss_legendre_max_fixed_order)
-        throw std::invalid_argument("gauss-legendre needs 1 <= n <= " + std::to_string(gauss_legendre_max_fixed_order) + " points, got " +
-                                    std::to_string(n));
-    static const auto rules = [] {
-        std::array<gauss_legendre_rule<Real>, gauss_legendre_max_fixed_order + 1> r{};
-        for (int m = 1; m <= gauss_legendre_max_fixed_order; ++m) {
-            const std::vector<long double> zeros = boost::math::legendre_p_zeros<long double>(m);  // >= 0, ascending
-            auto& rule = r[std::size_t(m)];
-            rule.n = m;
-            int k = 0;
-            auto weight = [m](long double x) {
-                const long double d = boost::math::legendre_p_prime(m, x);
-                return 2 / ((1 - x * x) * d * d);
-            };
-            for (int i = int(zeros.size()) - 1; i >= 0; --i)
-                if (zeros[std::size_t(i)] != 0) rule.x[k] = Real(-zeros[std::size_t(i)]), rule.w[k] = Real(weight(zeros[std::size_t(i)])), ++k;
-            for (long double z : zeros) rule.x[k] = Real(z), rule.w[k] = Real(weight(z)), ++k;
-        }
-        return r;
-    }();
-    return rules[std::size_t(n)];
-}
 
 // The rules of gauss_legendre_orders, built once.
 template <class Real>
@@ -279,16 +241,16 @@ private:
         int live;  // panels accepted or waiting
         plan_outcome outcome = plan_outcome::met;
     };
-    // A panel waiting or decided: its variation bound (rho, coef), or every candidate
-    // (full_[full]); best, its bound at the largest order; order, the least order that meets its
-    // share (-1: none), and bound, its bound there.
+    // A panel waiting or decided: its variation bound, or every candidate (full_[full]); best, its
+    // bound at the largest order; order, the least order that meets its share (-1: none), and
+    // bound, its bound there.
     struct node {
         Real a, b;
         std::uint32_t curve;
         int depth;
         int full = -1;
         int order = -1;
-        Real rho{0}, coef{0}, best{0}, bound{0};
+        Real best{0}, bound{0};
         Real axis[2]{};
     };
     struct accepted {
@@ -303,18 +265,20 @@ private:
 
     Real share(const node& n) const { return segments_[n.curve].density * (n.b - n.a); }
 
-    // Per order of the ladder: k0 = 2n, k0 as Real, and the variation bound's factor
-    // 2 + 2 / (k0^2 - 1), as variation_bound computes them.
+    // Per order of the ladder: k0 = 2n, n, and the variation bound's coefficients
+    // (gauss_legendre_chebyshev_errors), as variation_bound takes them.
     struct ladder_table {
-        std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t> k0[16];
-        Real k[16], factor[16];
+        std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t> k0[16], n[16];
+        Real first[16], second[16], middle[16], tail[16];
     };
     static const ladder_table& ladder_factors() {
         static const ladder_table t = [] {
             ladder_table r{};
             for (std::size_t i = 0; i < gauss_legendre_orders.size(); ++i) {
-                const int k0 = 2 * gauss_legendre_orders[i];
-                r.k0[i] = k0, r.k[i] = Real(k0), r.factor[i] = Real(2) + Real(2) / Real(k0 * k0 - 1);
+                const int n = gauss_legendre_orders[i];
+                const auto& e = gauss_legendre_chebyshev_errors<Real>()[std::size_t(n)];
+                r.k0[i] = 2 * n, r.n[i] = n;
+                r.first[i] = e.first, r.second[i] = e.second, r.middle[i] = e.middle, r.tail[i] = e.tail;
             }
             return r;
         }();
@@ -339,7 +303,6 @@ private:
 
     template <int lanes>
     void terms_of_group(std::size_t g, int used) {
-        constexpr int last_degree = 2 * gauss_legendre_max_order - 1;
         static const Real cap_axis = (cap() + Real(1) / cap()) / Real(2);
         {
             alignas(64) Real c[lanes], h[lanes], allowance[lanes], scale[lanes], x0[lanes], y0[lanes], r0[lanes], x1[lanes], y1[lanes],
@@ -356,22 +319,22 @@ private:
                 count[l] = z.count, scale[l] = z.scale;
                 x0[l] = z.re[0], y0[l] = z.im[0], r0[l] = z.radius[0], x1[l] = z.re[1], y1[l] = z.im[1], r1[l] = z.radius[1];
             }
-            alignas(64) Real rho[lanes], coef[lanes], best[lanes], axis0[lanes], axis1[lanes], chosen_power[lanes], chosen_factor[lanes],
-                chosen_k[lanes];
+            alignas(64) Real rho[lanes], coef[lanes], lead[lanes], r[lanes], best[lanes], axis0[lanes], axis1[lanes], chosen_power[lanes],
+                chosen_sum[lanes];
             alignas(64) lane_int ok[lanes], order[lanes];
 #pragma omp simd
             for (int l = 0; l < lanes; ++l) {
                 ok[l] = detail::variation_lane(c[l], h[l], int(count[l]), scale[l], x0[l], y0[l], r0[l], x1[l], y1[l], r1[l], cap_axis,
-                                               axis0[l], axis1[l], rho[l], coef[l]);
-                order[l] = -1;
-                chosen_power[l] = chosen_factor[l] = chosen_k[l] = Real(1);
+                                               axis0[l], axis1[l], rho[l], coef[l], lead[l]);
+                r[l] = Real(1) / (rho[l] * rho[l]);
             }
-            // rho^k0 by power_of's steps, lane by lane.
-            alignas(64) Real power[lanes], base[lanes];
-            const auto powers = [&](int k0) {
+            // rho^k0 and r^n by power_of's steps, lane by lane, for a uniform n (k0 = 2n).
+            alignas(64) Real power[lanes], rn[lanes];
+            const auto powers = [&](int n) {
+                alignas(64) Real base[lanes], base_r[lanes];
 #pragma omp simd
-                for (int l = 0; l < lanes; ++l) power[l] = Real(1), base[l] = rho[l];
-                for (int e = k0; e > 0; e >>= 1) {
+                for (int l = 0; l < lanes; ++l) power[l] = rn[l] = Real(1), base[l] = rho[l], base_r[l] = r[l];
+                for (int e = 2 * n; e > 0; e >>= 1) {
                     if (e & 1) {
 #pragma omp simd
                         for (int l = 0; l < lanes; ++l) power[l] = power[l] * base[l];
@@ -379,27 +342,34 @@ private:
 #pragma omp simd
                     for (int l = 0; l < lanes; ++l) base[l] = base[l] * base[l];
                 }
+                for (int e = n; e > 0; e >>= 1) {
+                    if (e & 1) {
+#pragma omp simd
+                        for (int l = 0; l < lanes; ++l) rn[l] = rn[l] * base_r[l];
+                    }
+#pragma omp simd
+                    for (int l = 0; l < lanes; ++l) base_r[l] = base_r[l] * base_r[l];
+                }
             };
             // The best bound, at the largest order, by variation_bound's operations.
             const auto& ladder = ladder_factors();
             {
-                constexpr int k0 = last_degree + 1;
-                const Real factor = ladder.factor[last_rule], k = Real(k0);
-                powers(k0);
+                constexpr int i = last_rule;
+                powers(gauss_legendre_max_order);
 #pragma omp simd
                 for (int l = 0; l < lanes; ++l) {
-                    best[l] = power[l] < std::numeric_limits<Real>::infinity() ? coef[l] * factor / (k * power[l])
-                                                                                : std::numeric_limits<Real>::infinity();
-                    const bool meets = (ok[l] != 0) & (power[l] < std::numeric_limits<Real>::infinity()) &
-                                       (coef[l] * factor <= allowance[l] * (k * power[l]));
+                    const Real sum = detail::variation_sum(lead[l], coef[l], r[l], rn[l], ladder.first[i], ladder.second[i], ladder.middle[i],
+                                                           ladder.tail[i]);
+                    best[l] = power[l] < std::numeric_limits<Real>::infinity() ? sum / power[l] : std::numeric_limits<Real>::infinity();
+                    const bool meets = (ok[l] != 0) & (power[l] < std::numeric_limits<Real>::infinity()) & (sum <= allowance[l] * power[l]);
                     order[l] = meets ? lane_int(last_rule) : lane_int(-1);
-                    chosen_power[l] = power[l], chosen_factor[l] = factor, chosen_k[l] = k;
+                    chosen_power[l] = power[l], chosen_sum[l] = sum;
                 }
             }
             // The least order whose variation bound meets the allowance, where the largest does:
-            // coef (2 + 2 / (k0^2 - 1)) <= allowance k0 rho^k0 (the bound's inequality without its
-            // division), which holds from some order on, found by binary search over the ladder,
-            // lane by lane (rho^k0 by power_of's steps for k0 < 64, each a select).
+            // variation_sum <= allowance rho^k0 (the bound's inequality without its division),
+            // which holds from some order on, found by binary search over the ladder, lane by lane
+            // (rho^k0 and r^n by power_of's steps for k0 < 64, each a select).
             alignas(64) lane_int lo[lanes];
 #pragma omp simd
             for (int l = 0; l < lanes; ++l) lo[l] = 0;
@@ -409,34 +379,35 @@ private:
                 for (int l = 0; l < lanes; ++l) {
                     const bool active = (order[l] >= 0) & (lo[l] < order[l]);
                     const lane_int mid = (lo[l] + (order[l] < 0 ? lo[l] : order[l])) / 2;
-                    const lane_int k0 = ladder.k0[mid];
-                    const Real factor = ladder.factor[mid], k = ladder.k[mid];
-                    Real p = Real(1), q = rho[l];
+                    const lane_int k0 = ladder.k0[mid], nm = ladder.n[mid];
+                    Real p = Real(1), q = rho[l], pr = Real(1), qr = r[l];
 #pragma GCC unroll 6
                     for (int bit = 0; bit < 6; ++bit) {
-                        const Real times = p * q;
+                        const Real times = p * q, times_r = pr * qr;
                         p = ((k0 >> bit) & 1) != 0 ? times : p;
-                        q = q * q;
+                        pr = ((nm >> bit) & 1) != 0 ? times_r : pr;
+                        q = q * q, qr = qr * qr;
                     }
-                    const bool meets = (p < std::numeric_limits<Real>::infinity()) & (coef[l] * factor <= allowance[l] * (k * p));
+                    const Real sum = detail::variation_sum(lead[l], coef[l], r[l], pr, ladder.first[mid], ladder.second[mid],
+                                                           ladder.middle[mid], ladder.tail[mid]);
+                    const bool meets = (p < std::numeric_limits<Real>::infinity()) & (sum <= allowance[l] * p);
                     const bool lower = active & meets;
                     order[l] = lower ? mid : order[l];
                     chosen_power[l] = lower ? p : chosen_power[l];
-                    chosen_factor[l] = lower ? factor : chosen_factor[l];
-                    chosen_k[l] = lower ? k : chosen_k[l];
+                    chosen_sum[l] = lower ? sum : chosen_sum[l];
                     lo[l] = active & !meets ? mid + 1 : lo[l];
                 }
             }
             // The bound at the chosen order, by variation_bound's operations.
             alignas(64) Real bound[lanes];
 #pragma omp simd
-            for (int l = 0; l < lanes; ++l) bound[l] = coef[l] * chosen_factor[l] / (chosen_k[l] * chosen_power[l]);
+            for (int l = 0; l < lanes; ++l) bound[l] = chosen_sum[l] / chosen_power[l];
             for (int l = 0; l < used; ++l) {
                 node& n = nodes_[g + std::size_t(l)];
                 n.axis[0] = axis0[l], n.axis[1] = axis1[l];
                 if (ok[l] != 0) {
                     n.full = -1;
-                    n.rho = rho[l], n.coef = coef[l], n.best = best[l];
+                    n.best = best[l];
                     n.order = int(order[l]), n.bound = bound[l];
                 } else {
                     full_terms(n);

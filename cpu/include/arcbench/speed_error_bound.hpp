@@ -47,15 +47,21 @@
 //     |I - Q| <= 2 h sup f,  sup f <= |Q'(c)| + h |Q''(c)| + h^2 |d3|.
 //
 // The variation bound (variation_term; speed_bound_terms, so bounded and fixed Gauss-Legendre).
-// For a rule that is also symmetric (Gauss-Legendre), on the speed f itself, no residual: f is
-// analytic in the open Bernstein ellipse E_rho through the nearest certified disk (every zero of
-// P lies in the disks of radius `radius` about z_k, conj z_k: B. T. Smith's theorem, as in
-// speed_singularities.hpp), and continuous up to it.  With G(theta) = f on E_rho, the Chebyshev
+// For the Gauss-Legendre rules, on the speed f itself, no residual: f is analytic in the open
+// Bernstein ellipse E_rho through the nearest certified disk (every zero of P lies in the disks
+// of radius `radius` about z_k, conj z_k: B. T. Smith's theorem, as in speed_singularities.hpp),
+// and continuous up to it.  With G(theta) = f on E_rho, the Chebyshev
 // coefficient a_j = (1/pi) rho^-j int G(theta) e^(-i j theta) d theta is, after one integration
-// by parts, at most V rho^-j / (pi j) with V the integral of |f'| along E_rho; |I(T_j) - Q(T_j)|
-// is 0 for odd j (symmetry) and at most 2 + 2 / (j^2 - 1) for even j, so for a rule exact to
-// degree d, k0 the least even number above d,
-//   |I - Q| <= h V (2 + 2 / (k0^2 - 1)) rho^-k0 / (pi k0 (1 - rho^-2)).
+// by parts, at most V rho^-j / (pi j) with V the integral of |f'| along E_rho.  For the n-point
+// Gauss-Legendre rule, E_n(T_j) = I(T_j) - Q_n(T_j) is 0 below j = 2n and for odd j, and
+// gauss_legendre_chebyshev_errors (gauss_legendre_rule.hpp) bounds S_n(r) = sum over even
+// j >= 2n of |E_n(T_j)| r^((j - 2n) / 2) / j by first + second r + (middle r^2 + tail r^n) /
+// (1 - r), so with r = rho^-2
+//   |I - Q| <= (h V / pi) rho^-2n S_n(r)
+//           <= (lead (first + second r) + coef (middle r^2 + tail r^n)) rho^-2n,
+// lead = h V / pi, coef = lead / (1 - r).  (With |E_n(T_j)| <= 2 + 2 / (j^2 - 1) for every even
+// j, as in Trefethen's Theorem 4.5, it would be h V (2 + 2 / (4n^2 - 1)) rho^-2n / (2 pi n (1 - r)):
+// 1.3 to 2.4 times larger for rho from 3 down to 1.2 and n from 4 to 30.)
 // V: f' / f = (1/2) sum_j 1 / (u - zeta_j) over the four zeros, so |f'| <= (a/2) sum_j
 // prod_(i != j) |u - zeta_i|^(1/2) |u - zeta_j|^(-1/2); on E_rho, |u - zeta_i| <= D_k =
 // |c - z_k| + radius_k + h A for a zeta_i in pair k's disks, and the integral of
@@ -105,6 +111,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "arcbench/gauss_legendre_rule.hpp"
 #include "arcbench/speed_singularities.hpp"
 
 namespace arcbench {
@@ -515,9 +522,9 @@ Real double_pair_bound(const panel_geometry<Real>& g, const speed_zeros<Real>& z
 // with the ellipse E_rho through the nearest certified disk and, per pair of disks k,
 // D_k >= sup |u - zeta| and J_k >= the integral of |u - zeta|^(-1/2) along E_rho for a zero zeta
 // in them, V = sum_k M J_k / sqrt(D_k) >= the integral of |f'| along E_rho, M = a prod_k D_k.
-// Sets rho and coef = h V / (pi (1 - rho^-2)), grown by 128 eps for this computation's own
-// rounding (a few dozen operations), so that a symmetric rule exact to degree d errs by at most
-// coef (2 + 2 / (k0^2 - 1)) rho^-k0 / k0, k0 the least even number above d.  False when no disk
+// Sets rho, lead = h V / pi and coef = lead / (1 - rho^-2), both grown by 128 eps for this
+// computation's own rounding (a few dozen operations), so that the n-point Gauss-Legendre rule
+// errs by at most variation_sum / rho^2n (variation_bound).  False when no disk
 // separates from the panel (a zero on it, or a double zero, whose radius is infinite).
 //
 // Branch-free on the panel [c - h, c + h] and the zeros (x_k, y_k), radius r_k, k < count, so
@@ -526,7 +533,7 @@ Real double_pair_bound(const panel_geometry<Real>& g, const speed_zeros<Real>& z
 template <class Real>
 [[gnu::always_inline]] inline bool variation_lane(const Real& c, const Real& h, int count, const Real& scale, const Real& x0, const Real& y0, const Real& r0,
                            const Real& x1, const Real& y1, const Real& r1, const Real& cap_axis, Real& axis0, Real& axis1, Real& rho,
-                           Real& coef) {
+                           Real& coef, Real& lead) {
     using std::sqrt;
     constexpr Real pi = Real(3.14159265358979323846264338327950288L);
     constexpr Real period = Real(10.488230217162351L * 10.488230217162351L);  // (the integral of |sin(t / 2)|^(-1/2))^2
@@ -573,33 +580,38 @@ template <class Real>
     const Real M0 = scale * D0, S0 = q0 < p0 ? q0 : p0;
     const Real M1 = M0 * D1, S1 = S0 + (q1 < p1 ? q1 : p1);
     const Real M = two ? M1 : M0, S = two ? S1 : S0;
-    // h V / (pi (1 - rho^-2)) with V = M S.
+    // h V / (pi (1 - rho^-2)) and h V / pi with V = M S.
     coef = h * M * S * (rho * rho) / (pi * (rho * rho - Real(1))) * (Real(1) + Real(128) * eps);
+    lead = h * M * S / pi * (Real(1) + Real(128) * eps);
     return ok;
 }
 
 template <class Real>
-bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef) {
+bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
     Real axis0, axis1;
     return variation_lane(g.c, g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.re[1], z.im[1], z.radius[1], cap_axis, axis0, axis1,
-                          rho, coef);
+                          rho, coef, lead);
 }
 
-// The variation bound coef factor / (k0 rho^k0) from factor = 2 + 2 / (k0^2 - 1), k = k0 and
-// power = rho^k0 (a plan computes them lane by lane, gauss_legendre.hpp).
+// The n-point rule's variation bound times rho^2n, lead (first + second r) + coef (middle r^2 +
+// tail r^n) with r = rho^-2 and rn = r^n (the file comment; e: gauss_legendre_chebyshev_errors).
+// A plan computes it lane by lane (gauss_legendre.hpp).
 template <class Real>
-[[gnu::always_inline]] inline Real variation_at(const Real& coef, const Real& factor, const Real& k, const Real& power) {
-    return coef * factor / (k * power);
+[[gnu::always_inline]] inline Real variation_sum(const Real& lead, const Real& coef, const Real& r, const Real& rn, const Real& first,
+                                                 const Real& second, const Real& middle, const Real& tail) {
+    return lead * (first + second * r) + coef * (middle * (r * r) + tail * rn);
 }
 
-// The variation bound for degree d from rho and coef (variation_term); infinite where rho^k0
-// would overflow.
+// The variation bound of the n-point Gauss-Legendre rule, degree = 2n - 1, from rho, coef and lead
+// (variation_term); infinite where rho^2n would overflow.
 template <class Real>
-Real variation_bound(const Real& rho, const Real& coef, int degree) {
-    const int k0 = degree % 2 == 1 ? degree + 1 : degree + 2;
-    const Real power = power_of(rho, k0);
+Real variation_bound(const Real& rho, const Real& coef, const Real& lead, int degree) {
+    const int n = (degree + 1) / 2;
+    const Real power = power_of(rho, 2 * n);
     if (!(power < std::numeric_limits<Real>::infinity())) return std::numeric_limits<Real>::infinity();
-    return variation_at(coef, Real(2) + Real(2) / Real(k0 * k0 - 1), Real(k0), power);
+    const Real r = Real(1) / (rho * rho);
+    const auto& e = gauss_legendre_chebyshev_errors<Real>()[std::size_t(n)];
+    return variation_sum(lead, coef, r, power_of(r, n), e.first, e.second, e.middle, e.tail) / power;
 }
 
 }  // namespace detail
@@ -642,7 +654,7 @@ struct speed_bound_terms {
     Real fixed[4], coef[4], rho[4];
     int count;       // (no initializers: a plan keeps a stack of these uninitialized)
     bool variation;  // the variation bound applies, with these:
-    Real variation_rho, variation_coef;
+    Real variation_rho, variation_coef, variation_lead;
 
     Real bound(int degree) const {
         Real b = degree >= 2 ? flat : sup_bound;
@@ -651,7 +663,7 @@ struct speed_bound_terms {
             b = candidate < b ? candidate : b;
         }
         if (variation) {
-            const Real candidate = detail::variation_bound(variation_rho, variation_coef, degree);
+            const Real candidate = detail::variation_bound(variation_rho, variation_coef, variation_lead, degree);
             b = candidate < b ? candidate : b;
         }
         return b;
@@ -685,7 +697,7 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
         const Real candidate = detail::double_pair_bound(g, z);
         t.flat = candidate < t.flat ? candidate : t.flat;
     }
-    t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef);
+    t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef, t.variation_lead);
     return t;
 }
 
