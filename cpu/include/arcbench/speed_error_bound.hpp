@@ -572,17 +572,17 @@ template <class Real>
     const Real Dm = D0 > D1 ? D0 : D1, Jm = J0 > J1 ? J0 : J1;
     D0 = meet ? Dm : D0, D1 = meet ? Dm : D1, J0 = meet ? Jm : J0, J1 = meet ? Jm : J1;
     // A pair's own conjugate factor (the file comment): per pair, the smaller of
-    // D^(1/2) J and L + (2 eta J^2)^(1/2), over D, eta >= the zeros' |Im|.
+    // D^(1/2) J and L + (2 eta J^2)^(1/2), over D, eta >= the zeros' |Im|.  Times D, without a
+    // division: V = scale (D1 T0 + D0 T1) for two pairs, scale T0 for one, T_k = D_k S_k.
     const Real e0 = y0 + r0, e1 = y1 + r1, em = e0 > e1 ? e0 : e1;
     const Real eta0 = meet ? em : e0, eta1 = meet ? em : e1;
-    const Real q0 = sqrt(J0 / D0), p0 = (L + sqrt(Real(2) * eta0 * J0)) / D0;
-    const Real q1 = sqrt(J1 / D1), p1 = (L + sqrt(Real(2) * eta1 * J1)) / D1;
-    const Real M0 = scale * D0, S0 = q0 < p0 ? q0 : p0;
-    const Real M1 = M0 * D1, S1 = S0 + (q1 < p1 ? q1 : p1);
-    const Real M = two ? M1 : M0, S = two ? S1 : S0;
-    // h V / (pi (1 - rho^-2)) and h V / pi with V = M S.
-    coef = h * M * S * (rho * rho) / (pi * (rho * rho - Real(1))) * (Real(1) + Real(128) * eps);
-    lead = h * M * S / pi * (Real(1) + Real(128) * eps);
+    const Real q0 = sqrt(J0 * D0), p0 = L + sqrt(Real(2) * eta0 * J0);
+    const Real q1 = sqrt(J1 * D1), p1 = L + sqrt(Real(2) * eta1 * J1);
+    const Real T0 = q0 < p0 ? q0 : p0, T1 = q1 < p1 ? q1 : p1;
+    const Real V = scale * (two ? D1 * T0 + D0 * T1 : T0);
+    // h V / (pi (1 - rho^-2)) and h V / pi.
+    coef = h * V * (rho * rho) / (pi * (rho * rho - Real(1))) * (Real(1) + Real(128) * eps);
+    lead = h * V / pi * (Real(1) + Real(128) * eps);
     return ok;
 }
 
