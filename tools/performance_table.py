@@ -140,7 +140,8 @@ def main(path):
             row(f"newton vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
                 f"invert_with_setup/method:newton{tail}", f"baseline/boost_toms748_gk61{tail}")
     gpu = ["gpu/evaluate/precision:double/time:kernel/manual_time", "gpu/stream_write/precision:double/time:kernel/manual_time"]
-    device = next((med[g].get("label") for g in gpu if g in med), None)
+    device = next((med[g].get("label") for g in gpu if g in med), None) or \
+        next((v.get("label") for k, v in sorted(med.items()) if k.startswith("gpu/") and v.get("label")), None)
     for p in ("double", "float"):
         row(f"GPU evaluate, {p}, vs the CPU engine on 2 threads", f"gpu/evaluate/precision:{p}/time:kernel/manual_time",
             f"evaluate/precision:{p}/threads:2{rt}")
