@@ -1,6 +1,8 @@
 // gpu_batch.cpp: see gpu_batch.hpp.
 #include "arcbench/gpu/gpu_batch.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -203,7 +205,10 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
 // panel of every curve evaluated on the device (gauss_legendre.comp), each curve finished on the CPU from its panels' sums in order
 // (finish_gauss_legendre); a curve whose first plan assumed too much length is planned again and
 // its panels evaluated in a second round, as on the CPU.  The fixed rule (method gauss-legendre)
-// is the same with one panel, [0, 1], of opt.n points, finished as fixed_gauss_legendre.
+// is the same with one panel, [0, 1], of opt.n points, finished as fixed_gauss_legendre.  The
+// CPU's share (preparing, planning gauss_legendre_block curves at a time, finishing) runs on
+// OpenMP's threads while the device waits; a segment's plan and its finish depend on that
+// segment alone, so the results are the same bits on any number of threads.
 template <class Real>
 gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
                                              std::span<scalar_result<Real>> out) {
@@ -227,9 +232,10 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
         struct working_memory {
             std::vector<curve_state> st;
             std::vector<curve_record<Real>> scaled;
-            gauss_legendre_planner<Real, 3> planner;
+            std::vector<gauss_legendre_planner<Real, 3>> planners;  // one per thread
             std::vector<gauss_legendre_plan_request<Real, 3>> requests;
             std::vector<gauss_legendre_plan_span> spans;
+            std::vector<std::vector<gauss_legendre_panel<Real>>> block_panels;  // each block's plan
             std::vector<gauss_legendre_panel<Real>> panels;  // every active curve's, curve by curve
             std::vector<gauss_legendre_panel_record<Real>> records;
             std::vector<gauss_legendre_sum<Real>> panel_sums;
@@ -240,6 +246,7 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
         st.assign(n, curve_state{});
         auto& scaled = memory.scaled;
         scaled.assign(n, curve_record<Real>{});
+#pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             auto& c = st[i];
             c.r.status = fixed ? quadrature_status::not_adaptive : quadrature_status::converged;
@@ -275,7 +282,9 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
         std::memcpy(curve_buf.mapped, scaled.data(), n * sizeof(curve_record<Real>));
         std::memcpy(rule_buf.mapped, rule.data(), rule.size() * sizeof(Real));
         const VkPipeline pipe = impl_->pipelines.pipeline(shader::gauss_legendre, std::is_same_v<Real, double>, {0});
-        auto& planner = memory.planner;
+        auto& planners = memory.planners;
+        planners.resize(std::size_t(omp_get_max_threads()));
+        auto& block_panels = memory.block_panels;
         auto& requests = memory.requests;
         auto& spans = memory.spans;
         auto& panels = memory.panels;
@@ -289,7 +298,23 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
                 for (const auto& c : st)
                     if (c.active) requests.push_back({&*c.f, Real(0), Real(1), c.allowed});
                 spans.resize(requests.size());
-                planner.plan(requests, panels, spans);
+                // Each block into its own list, then the lists in order, their spans moved by the
+                // panels before them.
+                const std::size_t blocks = (requests.size() + gauss_legendre_block - 1) / gauss_legendre_block;
+                if (block_panels.size() < blocks) block_panels.resize(blocks);
+#pragma omp parallel for schedule(dynamic, 1)
+                for (std::size_t b = 0; b < blocks; ++b) {
+                    const std::size_t first = b * gauss_legendre_block, k = std::min(gauss_legendre_block, requests.size() - first);
+                    block_panels[b].clear();
+                    planners[std::size_t(omp_get_thread_num())].plan(std::span(requests).subspan(first, k), block_panels[b],
+                                                                     std::span(spans).subspan(first, k));
+                }
+                for (std::size_t b = 0; b < blocks; ++b) {
+                    const auto base = std::uint32_t(panels.size());
+                    for (std::size_t r = b * gauss_legendre_block; r < std::min(requests.size(), (b + 1) * gauss_legendre_block); ++r)
+                        spans[r].first += base;
+                    panels.insert(panels.end(), block_panels[b].begin(), block_panels[b].end());
+                }
             }
             for (std::size_t i = 0, r = 0; i < n; ++i) {
                 auto& c = st[i];
@@ -326,7 +351,9 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
             // The records, and so the sums, are in the panels' order.
             panel_sums.resize(np);
             for (std::size_t j = 0; j < np; ++j) panel_sums[j] = {sums[j].x};
-            for (auto& c : st) {
+#pragma omp parallel for schedule(static)
+            for (std::size_t i = 0; i < n; ++i) {
+                auto& c = st[i];
                 if (!c.active) continue;
                 const std::span<const gauss_legendre_panel<Real>> mine(panels.data() + c.first, c.count);
                 const std::span<const gauss_legendre_sum<Real>> their(panel_sums.data() + c.first, c.count);
@@ -340,6 +367,7 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
                 }
             }
         }
+#pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             out[i] = to_record(st[i].form ? st[i].form->unscaled(st[i].r) : st[i].r);
         }
