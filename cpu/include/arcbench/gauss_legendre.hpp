@@ -4,10 +4,11 @@
 //
 // The plan.  The speed f(u) = |Q'(u)| is factored once (speed_function: f = a |u - z_1| |u - z_2|
 // up to a rigorous residual, speed_error_bound.hpp).  For a panel [a, b], speed_bound_terms
-// gives the proven bound of a symmetric positive-weight rule exact to degree d as a function of
-// d: the variation bound h V rho^-(d + 1) / (pi (d + 1) (1 - rho^-2)) (times 2 + 2 / ((d + 1)^2
-// - 1)) on the Bernstein ellipse through the nearest certified zero, which is what wins on
-// nearly every panel; the Chebyshev-truncation bound 8 M h rho^-d / (rho - 1) on the ellipses
+// gives the proven bound of the n-point Gauss-Legendre rule, of degree d = 2n - 1, as a function
+// of d: the variation bound (h V / pi) rho^-2n S_n(rho^-2) on the Bernstein ellipse through the
+// nearest certified zero, S_n summing the rule's own errors on the Chebyshev polynomials past its
+// degree (gauss_legendre_rule.hpp), which is what wins on nearly every panel; the
+// Chebyshev-truncation bound 8 M h rho^-d / (rho - 1) on the ellipses
 // that avoid the kept zeros (Trefethen, "Approximation Theory and Approximation Practice", SIAM
 // 2013, Theorem 8.2), with the zeros projected onto the real axis or the double-pair quadratic
 // where that is smaller; and 2 h sup f.  The n-point Gauss-Legendre rule is symmetric with
@@ -60,7 +61,12 @@
 
 namespace arcbench {
 
-// The orders tried, from the cheapest; degree 2n - 1.
+// The orders tried, from the cheapest; degree 2n - 1.  A ladder to 56 points (30, 40, 56 at the
+// top) plans fewer, larger panels: in two pairs of runs of the 1e-12 arclength rows on one
+// thread it was 6% and 17% faster on the random set and 20% and 46% on random2d, but its
+// estimate rose from a median 197 to 527 times the true error on the random curves at 1e-12
+// (gauss_legendre_test), the larger orders overshooting their panels' shares.  The estimate's
+// calibration is kept.
 inline constexpr std::array<int, 14> gauss_legendre_orders = {2, 3, 4, 5, 6, 7, 8, 10, 12, 14, 16, 20, 24, 30};
 inline constexpr int gauss_legendre_max_order = 30;
 // At most this many panels per segment (a mesh graded toward two cusps to double precision takes

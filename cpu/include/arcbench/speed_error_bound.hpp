@@ -79,7 +79,7 @@
 // of the two in place of sqrt(D_k) J_k (the smaller where the zero lies near the real axis, past
 // the panel's end, as beside a cusp).  Where the two pairs' disks meet, any zero may be in
 // either, and every D, J and eta is their largest.  This bound
-// carries the 1 / k0 that the sup-norm bound above lacks and needs no residual, so it is the
+// carries the 1 / j that the sup-norm bound above lacks and needs no residual, so it is the
 // sharper one wherever the disks are small; the others remain for double zeros (whose radii are
 // infinite) and projections.
 //
