@@ -66,8 +66,12 @@
 // prod_(i != j) |u - zeta_i|^(1/2) |u - zeta_j|^(-1/2); on E_rho, |u - zeta_i| <= D_k =
 // |c - z_k| + radius_k + h A for a zeta_i in pair k's disks, and the integral of
 // |u - zeta|^(-1/2) along E_rho, for any zeta outside the open ellipse, is at most
-//   sqrt(8 pi L), L = pi h sqrt(2 (A^2 + B^2)) >= the perimeter (B = sqrt(A^2 - 1)), since a
-//     convex curve has length at most 2 pi r within distance r of any point;
+//   sqrt(4 (pi + 2) L), L = pi h sqrt(2 (A^2 + B^2)) >= the perimeter (B = sqrt(A^2 - 1)):
+//     the integral is that of (1/2) r^(-3/2) times the length l(r) of the ellipse within
+//     distance r of zeta, and l(r) <= min((pi + 2) r, L), since the ellipse's region K lies on
+//     one side of a line through zeta (zeta is not inside it), so the convex set K n D(zeta, r)
+//     lies in a half-disk and its perimeter, which contains that part of the ellipse, is at
+//     most the half-disk's, (pi + 2) r;
 //   10.4882 A sqrt(h / (2 B)), since |u(theta) - u(theta0)| >= 2 h B |sin((theta - theta0) / 2)|
 //     on the ellipse, |du / d theta| <= h A, the nearest point of the ellipse to zeta is at most
 //     as far as any other, and the integral of |sin(t / 2)|^(-1/2) over a period is 10.4882;
@@ -557,7 +561,7 @@ template <class Real>
     const Real L = pi * h * sqrt(Real(2) * (A * A + B * B));  // >= the perimeter of E_rho
     // J^2 for any zeta outside the open ellipse: by its length within each distance, and by its
     // parametrization (the file comment); squares, so that one square root per pair remains.
-    const Real Jl = Real(8) * pi * L, Jp = period * A * A * h / (Real(2) * B);
+    const Real Jl = Real(4) * (pi + Real(2)) * L, Jp = period * A * A * h / (Real(2) * B);
     const Real J = Jp < Jl ? Jp : Jl;
     // gap: from the disk to the disk |u - c| <= hA.
     Real D0 = dist0 + r0 + hA, D1 = dist1 + r1 + hA;
