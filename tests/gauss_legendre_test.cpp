@@ -246,9 +246,11 @@ TEST(gauss_legendre_test, fixed_rules_integrate_their_degree) {
 // The rules' errors on the Chebyshev polynomials (gauss_legendre_rule.hpp), recomputed from
 // 50-digit nodes and weights: each entry of gauss_legendre_chebyshev_errors bounds |E_n(T_j)| / j
 // on its range of j (the tail's general bound checked up to 4n + 40), and is that computed value
-// plus the stated 1e-10 margin, no more (to 1e-12), so that the bound is as sharp as it says.
+// plus the stated 1e-10 margin, no more (to 1e-12), so that the bound is as sharp as it says;
+// and the bound it gives is nowhere above the general one it replaces.
 TEST(gauss_legendre_test, chebyshev_errors_bound_each_rules_errors) {
     using R = reference_real;
+    double e0[2] = {INFINITY, 0}, e1[2] = {INFINITY, 0}, mid = 0;  // for the record
     for (int n = 1; n <= gauss_legendre_max_fixed_order; ++n) {
         const std::vector<R> zeros = boost::math::legendre_p_zeros<R>(n);  // >= 0
         // I(T_j) - Q_n(T_j) for even j (T_j is even, the rule symmetric), j <= 4n + 40.
@@ -275,12 +277,30 @@ TEST(gauss_legendre_test, chebyshev_errors_bound_each_rules_errors) {
                     EXPECT_LE(error(2 * n + 2) / (2 * n + 2), second) << "n " << n;
                 }
                 for (int j = 2 * n + 4; j <= 4 * n - 2; j += 2) EXPECT_LE(error(j) / (2 * n + 4), middle) << "n " << n << " j " << j;
-                for (int j = std::max(4 * n, 2 * n + 2 * (n >= 2)); j <= top; j += 2) EXPECT_LE(error(j) / (4 * n), tail) << "n " << n << " j " << j;
+                for (int j = 4 * n; j <= top; j += 2) EXPECT_LE(error(j) / (4 * n), tail) << "n " << n << " j " << j;
             };
             if (single) check(gauss_legendre_chebyshev_errors<float>()[std::size_t(n)]);
             else check(gauss_legendre_chebyshev_errors<double>()[std::size_t(n)]);
         }
+        e0[0] = std::min(e0[0], error(2 * n)), e0[1] = std::max(e0[1], error(2 * n));
+        if (n >= 2) e1[0] = std::min(e1[0], error(2 * n + 2)), e1[1] = std::max(e1[1], error(2 * n + 2));
+        for (int j = 2 * n + 4; j <= 4 * n - 2; j += 2) mid = std::max(mid, error(j));
     }
+    // The table's S_n against the general bound (2 + 2 / (4n^2 - 1)) / (2n (1 - r)) of
+    // |E_n(T_j)| <= 2 + 2 / (j^2 - 1): never larger, for every n and rho (speed_error_bound.hpp).
+    double least = INFINITY, most = 0;
+    for (int n = 1; n <= gauss_legendre_max_fixed_order; ++n)
+        for (double rho = 1.01; rho < 8; rho *= 1.01) {
+            const auto& e = gauss_legendre_chebyshev_errors<double>()[std::size_t(n)];
+            const double r = 1 / (rho * rho);
+            const double table = e.first + e.second * r + (e.middle * r * r + e.tail * std::pow(r, n)) / (1 - r);
+            const double general = (2 + 2.0 / (4.0 * n * n - 1)) / (2 * n * (1 - r));
+            EXPECT_LE(table, general) << "n " << n << " rho " << rho;
+            if (n >= 4 && n <= 30 && rho >= 1.2 && rho <= 3) least = std::min(least, general / table), most = std::max(most, general / table);
+        }
+    std::printf("|E_n(T_2n)| %.3g to %.3g, |E_n(T_2n+2)| (n >= 2) %.3g to %.3g, |E_n(T_j)| for 2n + 4 <= j <= 4n - 2 at most %.3g; "
+                "the general bound over the table's for n 4 to 30, rho 1.2 to 3: %.2f to %.2f\n",
+                e0[0], e0[1], e1[0], e1[1], mid, least, most);
 }
 
 // The fixed n-point rule on the whole segment (no error control): its estimate, the proven bound

@@ -62,8 +62,10 @@
 namespace arcbench {
 
 // The orders tried, from the cheapest; degree 2n - 1.  A ladder to 56 points (30, 40, 56 at the
-// top) plans fewer, larger panels: in two pairs of runs of the 1e-12 arclength rows on one
-// thread it was 6% and 17% faster on the random set and 20% and 46% on random2d, but its
+// top) plans fewer, larger panels: in two pairs of runs of a build of each ladder, alternated
+// (`arcbench_benchmarks --benchmark_filter='^arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|random2d|hard)/threads:1'
+// --benchmark_min_time=0.3 --benchmark_repetitions=3`, medians), it was 6% and 17% faster on
+// the random set, 20% and 46% on random2d and -0.5% and 9% on the hard set, but its
 // estimate rose from a median 197 to 527 times the true error on the random curves at 1e-12
 // (gauss_legendre_test), the larger orders overshooting their panels' shares.  The estimate's
 // calibration is kept.
@@ -271,10 +273,10 @@ private:
 
     Real share(const node& n) const { return segments_[n.curve].density * (n.b - n.a); }
 
-    // Per order of the ladder: k0 = 2n, n, and the variation bound's coefficients
+    // Per order of the ladder: k0 = 2n and the variation bound's coefficients
     // (gauss_legendre_chebyshev_errors), as variation_bound takes them.
     struct ladder_table {
-        std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t> k0[16], n[16];
+        std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t> k0[16];
         Real first[16], second[16], middle[16], tail[16];
     };
     static const ladder_table& ladder_factors() {
@@ -283,7 +285,7 @@ private:
             for (std::size_t i = 0; i < gauss_legendre_orders.size(); ++i) {
                 const int n = gauss_legendre_orders[i];
                 const auto& e = gauss_legendre_chebyshev_errors<Real>()[std::size_t(n)];
-                r.k0[i] = 2 * n, r.n[i] = n;
+                r.k0[i] = 2 * n;
                 r.first[i] = e.first, r.second[i] = e.second, r.middle[i] = e.middle, r.tail[i] = e.tail;
             }
             return r;
@@ -334,7 +336,7 @@ private:
                                                axis0[l], axis1[l], rho[l], coef[l], lead[l]);
                 r[l] = Real(1) / (rho[l] * rho[l]);
             }
-            // rho^k0 and r^n by power_of's steps, lane by lane, for a uniform n (k0 = 2n).
+            // rho^2n and r^n by power_of's steps, lane by lane, for a uniform n.
             alignas(64) Real power[lanes], rn[lanes];
             const auto powers = [&](int n) {
                 alignas(64) Real base[lanes], base_r[lanes];
@@ -364,8 +366,8 @@ private:
                 powers(gauss_legendre_max_order);
 #pragma omp simd
                 for (int l = 0; l < lanes; ++l) {
-                    const Real sum = detail::variation_sum(lead[l], coef[l], r[l], rn[l], ladder.first[i], ladder.second[i], ladder.middle[i],
-                                                           ladder.tail[i]);
+                    const Real sum = detail::variation_sum(lead[l], coef[l], r[l], rn[l], ladder.first[i], ladder.second[i],
+                                                           ladder.middle[i], ladder.tail[i]);
                     best[l] = power[l] < std::numeric_limits<Real>::infinity() ? sum / power[l] : std::numeric_limits<Real>::infinity();
                     const bool meets = (ok[l] != 0) & (power[l] < std::numeric_limits<Real>::infinity()) & (sum <= allowance[l] * power[l]);
                     order[l] = meets ? lane_int(last_rule) : lane_int(-1);
@@ -375,7 +377,7 @@ private:
             // The least order whose variation bound meets the allowance, where the largest does:
             // variation_sum <= allowance rho^k0 (the bound's inequality without its division),
             // which holds from some order on, found by binary search over the ladder, lane by lane
-            // (rho^k0 and r^n by power_of's steps for k0 < 64, each a select).
+            // (rho^k0 and r^n, n = k0 / 2, by power_of's steps for k0 < 64, each a select).
             alignas(64) lane_int lo[lanes];
 #pragma omp simd
             for (int l = 0; l < lanes; ++l) lo[l] = 0;
@@ -385,7 +387,7 @@ private:
                 for (int l = 0; l < lanes; ++l) {
                     const bool active = (order[l] >= 0) & (lo[l] < order[l]);
                     const lane_int mid = (lo[l] + (order[l] < 0 ? lo[l] : order[l])) / 2;
-                    const lane_int k0 = ladder.k0[mid], nm = ladder.n[mid];
+                    const lane_int k0 = ladder.k0[mid], nm = k0 >> 1;
                     Real p = Real(1), q = rho[l], pr = Real(1), qr = r[l];
 #pragma GCC unroll 6
                     for (int bit = 0; bit < 6; ++bit) {
@@ -541,7 +543,6 @@ struct gauss_legendre_sum {
 template <class Real, int Dim>
 gauss_legendre_sum<Real> gauss_legendre_panel_sum(const speed_function<Real, Dim>& f, const gauss_legendre_panel<Real>& p,
                                                   const gauss_legendre_rule<Real>* fixed = nullptr) {
-    using std::abs;
     const auto& rule = fixed ? *fixed : gauss_legendre_ladder<Real>()[std::size_t(p.rule)];
     const Real pc = (p.a + p.b) / Real(2), ph = (p.b - p.a) / Real(2);
     Real x[gauss_legendre_max_fixed_order], fv[gauss_legendre_max_fixed_order];

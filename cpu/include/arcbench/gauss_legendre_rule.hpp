@@ -7,9 +7,10 @@
 // j >= 2n, |I(T_j)| = 2 / (j^2 - 1) and |Q_n(T_j)| <= sum w = 2 bound it by 2 + 2 / (j^2 - 1)
 // (the bound used by L. N. Trefethen, "Is Gauss quadrature better than Clenshaw-Curtis?", SIAM
 // Review 50 (2008), Theorem 4.5), but between 2n + 4 and 4n - 2 it is much smaller.  Computed
-// here for each n (in long double from Boost.Math's nodes, as the rules are): |E_n(T_2n)| is
-// 1.33 (n = 1) to 1.57 (n = 64), |E_n(T_(2n + 2))| 1.57 to 1.77 (n >= 2), and every |E_n(T_j)|
-// with 2n + 4 <= j <= 4n - 2 at most 0.13; from j = 4n on the general bound is used.  So for
+// here for each n (in long double from Boost.Math's nodes, as the rules are): over n = 1 to 64,
+// |E_n(T_2n)| is 1.33 to 1.56, |E_n(T_(2n + 2))| 1.58 to 1.76 (n >= 2), and every |E_n(T_j)|
+// with 2n + 4 <= j <= 4n - 2 at most 0.129 (gauss_legendre_test prints them, from 50-digit
+// nodes); from j = 4n on the general bound is used.  So for
 // 0 <= r < 1
 //   S_n(r) = sum_(i >= 0) |E_n(T_(2n + 2i))| r^i / (2n + 2i)
 //          <= first + second r + (middle r^2 + tail r^n) / (1 - r)

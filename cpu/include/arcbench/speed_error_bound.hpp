@@ -61,7 +61,8 @@
 //           <= (lead (first + second r) + coef (middle r^2 + tail r^n)) rho^-2n,
 // lead = h V / pi, coef = lead / (1 - r).  (With |E_n(T_j)| <= 2 + 2 / (j^2 - 1) for every even
 // j, as in Trefethen's Theorem 4.5, it would be h V (2 + 2 / (4n^2 - 1)) rho^-2n / (2 pi n (1 - r)):
-// 1.3 to 2.4 times larger for rho from 3 down to 1.2 and n from 4 to 30.)
+// 1.30 to 2.33 times larger for rho from 3 down to 1.2 and n from 4 to 30, and never smaller:
+// gauss_legendre_test.chebyshev_errors_bound_each_rules_errors.)
 // V: f' / f = (1/2) sum_j 1 / (u - zeta_j) over the four zeros, so |f'| <= (a/2) sum_j
 // prod_(i != j) |u - zeta_i|^(1/2) |u - zeta_j|^(-1/2); on E_rho, |u - zeta_i| <= D_k =
 // |c - z_k| + radius_k + h A for a zeta_i in pair k's disks, and the integral of
@@ -584,9 +585,9 @@ template <class Real>
     const Real q1 = sqrt(J1 * D1), p1 = L + sqrt(Real(2) * eta1 * J1);
     const Real T0 = q0 < p0 ? q0 : p0, T1 = q1 < p1 ? q1 : p1;
     const Real V = scale * (two ? D1 * T0 + D0 * T1 : T0);
-    // h V / (pi (1 - rho^-2)) and h V / pi.
-    coef = h * V * (rho * rho) / (pi * (rho * rho - Real(1))) * (Real(1) + Real(128) * eps);
+    // h V / pi and h V / (pi (1 - rho^-2)).
     lead = h * V / pi * (Real(1) + Real(128) * eps);
+    coef = lead * (rho * rho) / (rho * rho - Real(1));
     return ok;
 }
 
@@ -598,8 +599,9 @@ bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
 }
 
 // The n-point rule's variation bound times rho^2n, lead (first + second r) + coef (middle r^2 +
-// tail r^n) with r = rho^-2 and rn = r^n (the file comment; e: gauss_legendre_chebyshev_errors).
-// A plan computes it lane by lane (gauss_legendre.hpp).
+// tail r^n) with r = rho^-2 and rn = r^n (the file comment; first .. tail:
+// gauss_legendre_chebyshev_errors).  A plan computes it lane by lane (gauss_legendre.hpp), r^n by
+// power_of's multiplications: a division in its place made the plan 8-10% slower.
 template <class Real>
 [[gnu::always_inline]] inline Real variation_sum(const Real& lead, const Real& coef, const Real& r, const Real& rn, const Real& first,
                                                  const Real& second, const Real& middle, const Real& tail) {
