@@ -241,15 +241,18 @@ void boost_tanh_sinh(benchmark::State& state, double tol, std::string set) {
     boost_baseline(state, tol, set, [&rule](const auto& f, double t, double* err) { return rule.integrate(f, 0.0, 1.0, t, err); });
 }
 
-// The per-curve set-up of adaptive Gauss's error bound alone: speed_function, whose
-// constructor factors |Q'|^2 (speed_error_bound.hpp).  Items are curves.
+// The per-curve set-up of the error bound alone: the factorization of |Q'|^2 of the whole set,
+// as the batches make it (find_speed_zeros_of, speed_factorization.hpp: eight curves per SIMD
+// loop).  Items are curves.
 void speed_factorization(benchmark::State& state, std::string set) {
     const auto& curves = curve_set(set);
-    for (auto _ : state)
-        for (const auto& c : curves) {
-            const speed_function<double, 3> f(c);
-            benchmark::DoNotOptimize(f.zeros);
-        }
+    std::vector<speed_function<double, 3>> fs;
+    for (const auto& c : curves) fs.emplace_back(c, speed_function<double, 3>::unfactored);
+    for (auto _ : state) {
+        find_speed_zeros_of<double, 3>(fs.size(), [&](std::size_t i) -> speed_function<double, 3>& { return fs[i]; });
+        benchmark::DoNotOptimize(fs.data());
+        benchmark::ClobberMemory();
+    }
     state.SetItemsProcessed(state.iterations() * std::int64_t(curves.size()));
 }
 

@@ -13,7 +13,7 @@
 #include <boost/multiprecision/cpp_complex.hpp>
 
 #include "arcbench/curve_sets.hpp"
-#include "arcbench/speed_error_bound.hpp"
+#include "arcbench/speed_factorization.hpp"
 #include "arcbench/speed_singularities.hpp"
 #include "test_support.hpp"
 

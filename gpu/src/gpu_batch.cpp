@@ -260,13 +260,23 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
             }
             if (q.is_point()) continue;
             scaled[i] = curve_record<Real>::from(c.form->s);
-            c.f.emplace(c.form->s);
+            c.f.emplace(c.form->s, speed_function<Real, 3>::unfactored);
             c.tol = c.form->scaled(opt.tol);
             if (!fixed) {
                 c.allowed = gauss_legendre_allowance(*c.f, Real(0), Real(1), c.tol);
                 c.r.evaluations = 1;
             }
             c.active = true;
+        }
+        // The zeros, gauss_legendre_block curves per task (find_speed_zeros_of: SIMD lanes across
+        // curves; the same bits on any thread count).
+        const auto chunks = std::ptrdiff_t((n + gauss_legendre_block - 1) / gauss_legendre_block);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
+            std::size_t active[gauss_legendre_block], count = 0;
+            for (std::size_t i = std::size_t(chunk) * gauss_legendre_block; i < std::min(n, std::size_t(chunk + 1) * gauss_legendre_block); ++i)
+                if (st[i].active) active[count++] = i;
+            find_speed_zeros_of<Real, 3>(count, [&](std::size_t k) -> speed_function<Real, 3>& { return *st[active[k]].f; });
         }
         std::vector<std::int32_t> offsets;
         std::vector<Real> rule = gauss_legendre_table<Real>(offsets);

@@ -16,7 +16,7 @@
 // more accurate but would make those comparisons depend on the compiler's whims.
 #pragma once
 
-#include "arcbench/speed_error_bound.hpp"
+#include "arcbench/speed_factorization.hpp"
 
 #include <array>
 #include <cmath>
@@ -136,10 +136,17 @@ struct speed_function {
     // |d1|, |d2|, |d3| (Euclidean), for the rounding bound.
     Real norms[3];
 
-    explicit speed_function(const cubic<Real, Dim>& c) {
+    explicit speed_function(const cubic<Real, Dim>& c) : speed_function(c, unfactored) {
+        zeros = find_speed_zeros<Real, Dim>(d1, d2, d3);
+    }
+
+    // Without its zeros, which find_speed_zeros_of then finds for many curves at once (the
+    // batches), the same bits as the constructor above.
+    struct unfactored_t {};
+    static constexpr unfactored_t unfactored{};
+    speed_function(const cubic<Real, Dim>& c, unfactored_t) {
         using std::sqrt;
         for (int i = 0; i < Dim; ++i) d1[i] = c.p[1][i], d2[i] = Real(2) * c.p[2][i], d3[i] = Real(3) * c.p[3][i];
-        zeros = find_speed_zeros<Real, Dim>(d1, d2, d3);
         Real n1(0), n2(0), n3(0);
         for (int i = 0; i < Dim; ++i) n1 += d1[i] * d1[i], n2 += d2[i] * d2[i], n3 += d3[i] * d3[i];
         norms[0] = sqrt(n1), norms[1] = sqrt(n2), norms[2] = sqrt(n3);

@@ -140,7 +140,7 @@ void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arcle
                 }
                 const bool invalid = !form;
                 if (invalid) form.emplace(cubic<Real, 3>{});
-                curves.push_back({speed_function<Real, 3>(form->s), *form, form->scaled(opt.tol)});
+                curves.push_back({speed_function<Real, 3>(form->s, speed_function<Real, 3>::unfactored), *form, form->scaled(opt.tol)});
                 auto& pc = curves.back();
                 pc.invalid = invalid;
                 pc.empty = invalid || c.is_point();
@@ -148,6 +148,8 @@ void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arcle
                 pc.allowed = gauss_legendre_allowance(pc.f, Real(0), Real(1), pc.tol);
                 planned.push_back(std::uint32_t(curves.size() - 1));
             }
+            // The block's zeros, eight curves at a time (find_speed_zeros_of).
+            find_speed_zeros_of<Real, 3>(planned.size(), [&](std::size_t r) -> speed_function<Real, 3>& { return curves[planned[r]].f; });
             // (curves holds every curve of the block before the plan points into it.)
             for (std::uint32_t j : planned) requests.push_back({&curves[j].f, Real(0), Real(1), curves[j].allowed});
             spans.resize(requests.size());

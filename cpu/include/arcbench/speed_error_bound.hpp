@@ -370,15 +370,6 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
 
 }  // namespace detail
 
-// The factored speed of the cubic with derivative coefficients d1, d2, d3 (file comment).
-template <class Real, int Dim>
-speed_zeros<Real> find_speed_zeros(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim]) {
-    if constexpr (std::is_floating_point_v<Real> && sizeof(Real) <= sizeof(double))
-        return detail::find_speed_zeros_in<Real, long double, Dim>(d1, d2, d3);
-    else
-        return detail::find_speed_zeros_in<Real, Real, Dim>(d1, d2, d3);
-}
-
 // rho^n by repeated squaring (the same multiplications as the GLSL twin).
 template <class Real>
 Real power_of(Real rho, int n) {

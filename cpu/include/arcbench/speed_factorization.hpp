@@ -1,0 +1,356 @@
+// speed_factorization.hpp: the factored speed of speed_error_bound.hpp (speed_zeros: the zeros of
+// P = |Q'|^2, their certified radii and the residual majorant), for many curves at once.
+//
+// find_speed_zeros_of factors n curves; find_speed_zeros one (the same code, so the same bits:
+// a curve's zeros never depend on the curves factored beside it).  Curves in three dimensions
+// whose P is a true quartic (d3 != 0, not planar) go eight at a time through one loop whose
+// iterations are SIMD lanes (quartic_lane), every step branch-free:
+//   - P's coefficients in the residual arithmetic R: double words (double_word.hpp) for double
+//     curves, double for float ones; products of the curve's coefficients are exact there;
+//   - the zeros in the working precision, as speed_error_bound.hpp's quartic_pair_zeros finds
+//     them (Ferrari's resolvent cubic, then a Newton step per zero), except that the resolvent's
+//     largest root starts from a polynomial in place of cos(acos(x) / 3) (resolvent_cosine, no
+//     transcendental function, so that the lanes stay vectors) and takes three Newton steps;
+//   - Smith's radii in the working precision, as pair_radii computes them;
+//   - the residual P - a^2 prod (u - z_k)(u - conj z_k) in R from the rounded zeros, with the
+//     rounding term 32 epsilon_R times the sizes of its terms (each operation of R errs by at
+//     most epsilon_R / 16 of its result, double_word.hpp), and, for double words, 64 times the
+//     smallest subnormal for what underflow can lose.
+// The zeros need no certificate of their own: the radii and the residual are computed from the
+// rounded zeros, so a less accurate zero gives a larger radius or residual, never a false one.
+// A lane whose resolvent cubic has a single real root (a cusp's double zero, split by rounding)
+// or whose results are not finite is factored again, with the other curves (planar ones, d3 = 0,
+// other precisions), by speed_error_bound.hpp's scalar find_speed_zeros_in.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "arcbench/double_word.hpp"
+#include "arcbench/speed_error_bound.hpp"
+
+namespace arcbench {
+
+namespace detail {
+
+// The residual arithmetic of the file comment: exact products of two working-precision numbers,
+// +, -, * and a rounded-up magnitude.
+template <class Real>
+struct residual_arithmetic;
+
+template <>
+struct residual_arithmetic<float> {
+    using type = double;
+    static constexpr double epsilon = std::numeric_limits<double>::epsilon();
+    static double product(float a, float b) { return double(a) * double(b); }
+    static double of(float a) { return a; }
+    static float nearest(double x) { return float(x); }
+    static double twice(double x) { return 2.0 * x; }
+    static float majorant(double x) { return round_up<float>(std::fabs(x)); }
+};
+
+template <>
+struct residual_arithmetic<double> {
+    using type = double_word;
+    static constexpr double epsilon = double_word_epsilon;
+    static double_word product(double a, double b) { return two_prod(a, b); }
+    static double_word of(double a) { return {a, 0.0}; }
+    static double nearest(const double_word& x) { return x.hi; }
+    static double_word twice(const double_word& x) { return times_power_of_two(x, 2.0); }
+    static double majorant(const double_word& x) {
+        return round_up<double>(magnitude(x)) + 64.0 * std::numeric_limits<double>::denorm_min();
+    }
+};
+
+// cos(acos(x) / 3) for x in [-1, 1], the largest root of 4 t^3 - 3 t = x, as a polynomial in
+// s = sqrt((1 + x) / 2) = cos(acos(x) / 2): cos(2 acos(s) / 3) is analytic on [0, 1] (even in
+// acos(s) at s = 1, singular only at s = -1), and its degree-6 Chebyshev fit on [0, 1], in
+// monomial form, is within 1.7e-7 of it (speed_factorization_test).  A starting value only: the
+// resolvent's Newton steps make it exact.
+template <class Real>
+[[gnu::always_inline]] inline Real resolvent_cosine(const Real& x) {
+    using std::sqrt;
+    const Real s = sqrt((Real(1) + x) / Real(2));
+    return Real(0.5000001632013474) +
+           s * (Real(0.5773334600449833) +
+                s * (Real(-0.11082304023665707) +
+                     s * (Real(0.051547910131039966) +
+                          s * (Real(-0.02653821791632713) + s * (Real(0.010623049578120394) + s * Real(-0.0021434481548435304))))));
+}
+
+// The largest root of m^3 + a m^2 + b m + c when all three are real (false otherwise): the
+// trigonometric form t = 2 k cos(acos(-Q / (2 k^3)) / 3) by resolvent_cosine, then three Newton
+// steps, each kept only where it reduces |f| (largest_cubic_root's, branch-free).
+template <class Real>
+[[gnu::always_inline]] inline bool largest_resolvent_root(const Real& a, const Real& b, const Real& c, Real& m) {
+    using std::abs;
+    using std::sqrt;
+    const Real P = b - a * a / Real(3), Q = Real(2) * a * a * a / Real(27) - a * b / Real(3) + c;
+    const Real delta = Q * Q / Real(4) + P * P * P / Real(27);
+    const Real kk = -P / Real(3);
+    const Real k = sqrt(kk > Real(0) ? kk : Real(0));
+    const Real quotient = -Q / (Real(2) * k * k * k);  // (every arm computed: selects, no branches)
+    Real arg = k == Real(0) ? Real(0) : quotient;
+    arg = arg > Real(1) ? Real(1) : (arg < Real(-1) ? Real(-1) : arg);
+    m = Real(2) * k * resolvent_cosine(arg) - a / Real(3);
+    Real f = ((m + a) * m + b) * m + c;
+#pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i) {
+        const Real df = (Real(3) * m + Real(2) * a) * m + b;
+        const Real next = m - f / df;
+        const Real fn = ((next + a) * next + b) * next + c;
+        const bool keep = (df != Real(0)) & (abs(fn) < abs(f));
+        m = keep ? next : m;
+        f = keep ? fn : f;
+    }
+    return !(delta > Real(0));
+}
+
+// The real quartic sum_k c[k] z^k at z, and its derivative (Horner).
+template <class Real>
+[[gnu::always_inline]] inline cplx<Real> quartic_at(const Real (&c)[5], const cplx<Real>& z, cplx<Real>& dp) {
+    cplx<Real> p{c[4], Real(0)};
+    dp = {Real(0), Real(0)};
+#pragma GCC unroll 8
+    for (int j = 3; j >= 0; --j) {
+        dp = dp * z + p;
+        p = p * z;
+        p.x = p.x + c[j];
+    }
+    return p;
+}
+
+// One Newton step on the quartic, kept only where it reduces |p| (polish_zero's, branch-free).
+template <class Real>
+[[gnu::always_inline]] inline cplx<Real> polish_lane(const Real (&c)[5], const cplx<Real>& z) {
+    cplx<Real> dp, dn;
+    const cplx<Real> p = quartic_at(c, z, dp);
+    const bool moves = ((p.x != Real(0)) | (p.y != Real(0))) & ((dp.x != Real(0)) | (dp.y != Real(0)));
+    const cplx<Real> next = z - p / dp;
+    const cplx<Real> pn = quartic_at(c, next, dn);
+    const bool keep = moves & (modulus(pn) < modulus(p));
+    return {keep ? next.x : z.x, keep ? next.y : z.y};
+}
+
+// The principal square root, branch-free (complex_sqrt's).
+template <class Real>
+[[gnu::always_inline]] inline cplx<Real> complex_sqrt_lane(const cplx<Real>& a) {
+    using std::abs;
+    using std::sqrt;
+    const Real r = modulus(a);
+    const Real t = sqrt((r + abs(a.x)) / Real(2));
+    const Real ay = abs(a.y) / (Real(2) * t), y = a.y / (Real(2) * t);
+    const Real other = t == Real(0) ? Real(0) : ay, y_right = t == Real(0) ? Real(0) : y;
+    const Real minus_t = -t;
+    const Real y_left = a.y < Real(0) ? minus_t : t;
+    const bool right = a.x >= Real(0);
+    return {right ? t : other, right ? y_right : y_left};
+}
+
+// z or its conjugate, whichever has Im >= 0.
+template <class Real>
+[[gnu::always_inline]] inline cplx<Real> upper(const cplx<Real>& z) {
+    const Real mx = -z.x, my = -z.y;
+    const bool flip = z.y < Real(0);
+    return {flip ? mx : z.x, flip ? my : z.y};
+}
+
+// One zero of each conjugate pair (Im >= 0) of the quartic sum_k c[k] z^k, c[4] > 0, >= 0 on the
+// real line: quartic_pair_zeros, branch-free, with largest_resolvent_root.  False where the
+// resolvent has a single real root.
+template <class Real>
+[[gnu::always_inline]] inline bool quartic_pair_lane(const Real (&c)[5], cplx<Real>& z0, cplx<Real>& z1) {
+    using std::abs;
+    using std::sqrt;
+    const Real B = c[3] / c[4], C = c[2] / c[4], D = c[1] / c[4], E = c[0] / c[4];
+    const Real B2 = B * B;
+    const Real p = C - Real(3) * B2 / Real(8), q = D - B * C / Real(2) + B2 * B / Real(8),
+               r = E - B * D / Real(4) + B2 * C / Real(16) - Real(3) * B2 * B2 / Real(256);
+    const Real shift = -B / Real(4);
+    Real m;
+    const bool ok = largest_resolvent_root(p, p * p / Real(4) - r, -q * q / Real(8), m);
+    m = m > Real(0) ? m : Real(0);
+    const bool biquadratic = m <= Real(16) * std::numeric_limits<Real>::epsilon() * (abs(p) + sqrt(abs(r)));
+    // Ferrari: y^2 -+ s y + h +- g, the root with Im >= 0 or the midpoint of two real roots.
+    const Real s = sqrt(Real(2) * m), h = p / Real(2) + m, g = q / (Real(2) * s);
+    const Real disc0 = s * s - Real(4) * (h + g), disc1 = s * s - Real(4) * (h - g);
+    const Real root0 = sqrt(-disc0) / Real(2), root1 = sqrt(-disc1) / Real(2);
+    cplx<Real> f0{s / Real(2) + shift, disc0 < Real(0) ? root0 : Real(0)};
+    cplx<Real> f1{-s / Real(2) + shift, disc1 < Real(0) ? root1 : Real(0)};
+    // Biquadratic: w = y^2 solves w^2 + p w + r = 0 (complex_quadratic_zeros with real
+    // coefficients: t = -(p + sign sqrt(p^2 - 4 r)) / 2, zeros t and r / t).
+    const cplx<Real> sq = complex_sqrt_lane(cplx<Real>{p * p - Real(4) * r, Real(0)});
+    const bool plus = p * sq.x >= Real(0);
+    const Real sum = p + sq.x, difference = p - sq.x, minus_y = -sq.y;
+    const cplx<Real> t{-(plus ? sum : difference) / Real(2), -(plus ? sq.y : minus_y) / Real(2)};
+    const bool t_zero = (t.x == Real(0)) & (t.y == Real(0));
+    const cplx<Real> w1 = cplx<Real>{r, Real(0)} / t;
+    const cplx<Real> y0 = upper(complex_sqrt_lane(t)), y1 = upper(complex_sqrt_lane(cplx<Real>{t_zero ? Real(0) : w1.x, t_zero ? Real(0) : w1.y}));
+    f0 = {biquadratic ? y0.x + shift : f0.x, biquadratic ? y0.y : f0.y};
+    f1 = {biquadratic ? y1.x + shift : f1.x, biquadratic ? y1.y : f1.y};
+    z0 = polish_lane(c, f0), z1 = polish_lane(c, f1);
+    z0.y = abs(z0.y), z1.y = abs(z1.y);
+    return ok;
+}
+
+// Smith's radius (speed_singularities.hpp) of the approximation z_i among z_0, conj z_0, z_1,
+// conj z_1 of the zeros of the real quartic c with sizes m: smith_radius<Real, 4>, branch-free.
+template <int i, class Real>
+[[gnu::always_inline]] inline Real smith_radius_lane(const Real (&c)[5], const Real (&m)[5], const cplx<Real> (&z)[4]) {
+    cplx<Real> p{c[4], Real(0)};
+    Real size = m[4];
+    const Real az = modulus(z[i]);
+#pragma GCC unroll 8
+    for (int k = 3; k >= 0; --k) {
+        p = p * z[i];
+        p.x = p.x + c[k];
+        size = size * az + m[k];
+    }
+    cplx<Real> prod{c[4], Real(0)};
+#pragma GCC unroll 8
+    for (int j = 0; j < 4; ++j)
+        if (j != i) prod = prod * (z[i] - z[j]);
+    const Real denominator = modulus(prod);
+    const Real numerator = Real(4) * (modulus(p) + Real(64) * std::numeric_limits<Real>::epsilon() * size);
+    const Real radius = numerator / denominator * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon());
+    return denominator > Real(0) ? radius : std::numeric_limits<Real>::infinity();
+}
+
+// The factored speed of one three-dimensional quartic curve (file comment), as one SIMD lane;
+// false where the scalar path must factor it instead.
+template <class Real>
+[[gnu::always_inline]] inline bool quartic_lane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[3], Real (&zre)[2],
+                                                Real (&zim)[2], Real (&radius)[2], Real (&residual)[5], Real& scale) {
+    using A = residual_arithmetic<Real>;
+    using W = typename A::type;
+    using std::abs;
+    using std::sqrt;
+    W c[5];
+    Real m[5] = {};
+#pragma GCC unroll 8
+    for (int j = 0; j < 5; ++j) c[j] = A::of(Real(0));
+#pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i) {
+        c[4] = c[4] + A::product(d3[i], d3[i]);
+        c[3] = c[3] + A::twice(A::product(d3[i], d2[i]));
+        c[2] = c[2] + A::product(d2[i], d2[i]) + A::twice(A::product(d3[i], d1[i]));
+        c[1] = c[1] + A::twice(A::product(d2[i], d1[i]));
+        c[0] = c[0] + A::product(d1[i], d1[i]);
+        m[4] += d3[i] * d3[i];
+        m[3] += Real(2) * abs(d3[i] * d2[i]);
+        m[2] += d2[i] * d2[i] + Real(2) * abs(d3[i] * d1[i]);
+        m[1] += Real(2) * abs(d2[i] * d1[i]);
+        m[0] += d1[i] * d1[i];
+    }
+    Real cr[5];
+#pragma GCC unroll 8
+    for (int j = 0; j < 5; ++j) cr[j] = A::nearest(c[j]);
+    cplx<Real> z0, z1;
+    const bool ok = quartic_pair_lane(cr, z0, z1);
+    zre[0] = z0.x, zim[0] = z0.y, zre[1] = z1.x, zim[1] = z1.y;
+    const cplx<Real> all[4] = {z0, {z0.x, -z0.y}, z1, {z1.x, -z1.y}};
+    radius[0] = smith_radius_lane<0>(cr, m, all);
+    radius[1] = smith_radius_lane<2>(cr, m, all);
+    // (u - z)(u - conj z) = u^2 + a u + b, a = -2 x, b = |z|^2; their product q, in R.
+    const W a1 = A::of(Real(-2) * z0.x), b1 = A::product(z0.x, z0.x) + A::product(z0.y, z0.y);
+    const W a2 = A::of(Real(-2) * z1.x), b2 = A::product(z1.x, z1.x) + A::product(z1.y, z1.y);
+    const W q[5] = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, A::of(Real(1))};
+    const Real A1 = abs(Real(2) * z0.x), B1 = A::nearest(b1), A2 = abs(Real(2) * z1.x), B2 = A::nearest(b2);
+    const Real qm[5] = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
+    const Real lead_size = A::nearest(c[4]), rounding = Real(32 * A::epsilon);
+    bool finite = ok;
+#pragma GCC unroll 8
+    for (int j = 0; j < 5; ++j) {
+        residual[j] = A::majorant(c[j] - c[4] * q[j]) + rounding * (m[j] + lead_size * qm[j]);
+        finite = finite & (residual[j] - residual[j] == Real(0));
+    }
+    scale = sqrt(lead_size);
+#pragma GCC unroll 8
+    for (int k = 0; k < 2; ++k) finite = finite & (zre[k] - zre[k] == Real(0)) & (zim[k] - zim[k] == Real(0));
+    return finite;
+}
+
+}  // namespace detail
+
+// The factored speeds of n curves: curve(i) (i < n) is an object with arrays d1, d2, d3 of Dim
+// Reals and a speed_zeros<Real> member zeros, which is set (file comment).
+template <class Real, int Dim, class Curve>
+void find_speed_zeros_of(std::size_t n, Curve&& curve) {
+    using W = std::conditional_t<std::is_floating_point_v<Real> && sizeof(Real) <= sizeof(double), long double, Real>;
+    auto scalar = [&](std::size_t i) {
+        auto& f = curve(i);
+        f.zeros = detail::find_speed_zeros_in<Real, W, Dim>(f.d1, f.d2, f.d3);
+    };
+    if constexpr (Dim != 3 || !(std::is_same_v<Real, double> || std::is_same_v<Real, float>)) {
+        for (std::size_t i = 0; i < n; ++i) scalar(i);
+    } else {
+        constexpr int lanes = 8;
+        using lane_int = std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t>;
+        std::size_t member[lanes];
+        int used = 0;
+        auto flush = [&] {
+            alignas(64) Real d1[3][lanes], d2[3][lanes], d3[3][lanes];
+            for (int l = 0; l < lanes; ++l) {
+                // Unused lanes repeat the first curve; their results are dropped.
+                const auto& f = curve(member[l < used ? l : 0]);
+                for (int i = 0; i < 3; ++i) d1[i][l] = f.d1[i], d2[i][l] = f.d2[i], d3[i][l] = f.d3[i];
+            }
+            alignas(64) Real re[2][lanes], im[2][lanes], radius[2][lanes], residual[5][lanes], scale[lanes];
+            alignas(64) lane_int ok[lanes];
+            // (No omp simd: it would make the double words' temporaries lane arrays in memory
+            // before inlining; GCC's loop vectorizer takes the loop as it is.)
+            for (int l = 0; l < lanes; ++l) {
+                const Real e1[3] = {d1[0][l], d1[1][l], d1[2][l]}, e2[3] = {d2[0][l], d2[1][l], d2[2][l]}, e3[3] = {d3[0][l], d3[1][l], d3[2][l]};
+                Real zre[2], zim[2], rad[2], res[5], sc;
+                ok[l] = detail::quartic_lane(e1, e2, e3, zre, zim, rad, res, sc);
+                for (int k = 0; k < 2; ++k) re[k][l] = zre[k], im[k][l] = zim[k], radius[k][l] = rad[k];
+                for (int j = 0; j < 5; ++j) residual[j][l] = res[j];
+                scale[l] = sc;
+            }
+            for (int l = 0; l < used; ++l) {
+                if (!ok[l]) {
+                    scalar(member[l]);
+                    continue;
+                }
+                auto& z = curve(member[l]).zeros;
+                z = speed_zeros<Real>{};
+                z.count = 2, z.squared = true, z.scale = scale[l];
+                for (int k = 0; k < 2; ++k) z.re[k] = re[k][l], z.im[k] = im[k][l], z.radius[k] = radius[k][l];
+                for (int j = 0; j < 5; ++j) z.residual[j] = residual[j][l];
+            }
+            used = 0;
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto& f = curve(i);
+            const bool quartic = (f.d1[2] != Real(0) || f.d2[2] != Real(0) || f.d3[2] != Real(0)) &&
+                                 (f.d3[0] != Real(0) || f.d3[1] != Real(0) || f.d3[2] != Real(0));
+            if (!quartic) {
+                scalar(i);
+                continue;
+            }
+            member[used++] = i;
+            if (used == lanes) flush();
+        }
+        if (used > 0) flush();
+    }
+}
+
+// The factored speed of the cubic with derivative coefficients d1, d2, d3
+// (speed_error_bound.hpp's file comment), as find_speed_zeros_of factors it.
+template <class Real, int Dim>
+speed_zeros<Real> find_speed_zeros(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim]) {
+    struct one {
+        const Real (&d1)[Dim];
+        const Real (&d2)[Dim];
+        const Real (&d3)[Dim];
+        speed_zeros<Real> zeros;
+    } curve{d1, d2, d3, {}};
+    find_speed_zeros_of<Real, Dim>(1, [&](std::size_t) -> one& { return curve; });
+    return curve.zeros;
+}
+
+}  // namespace arcbench
