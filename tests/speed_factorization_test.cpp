@@ -1,0 +1,164 @@
+// The factorization across curves (speed_factorization.hpp): the same bits as one curve at a time
+// in any company, residual majorants that bound the exact residuals, and the resolvent's
+// starting polynomial within its stated error.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "arcbench/curve_sets.hpp"
+#include "arcbench/reference.hpp"
+#include "arcbench/speed_factorization.hpp"
+
+using namespace arcbench;
+
+namespace {
+
+template <class Real>
+struct speed_curve {
+    Real d1[3], d2[3], d3[3];
+    speed_zeros<Real> zeros;
+};
+
+// Random 3D cubics, planar ones, ones with d3 = 0 (P quadratic), straight lines (double zeros)
+// and the hard set (cusps, hairpins, Pythagorean-hodograph curves, extreme scales), shuffled.
+template <class Real>
+std::vector<speed_curve<Real>> mixed_curves() {
+    std::vector<cubic<double, 3>> cs = random_beziers(31, 200);
+    for (auto c : random_beziers(32, 60)) {
+        for (auto& p : c.p) p[2] = 0;
+        cs.push_back(c);
+    }
+    for (auto c : random_beziers(33, 30)) {
+        c.p[3] = {0, 0, 0};
+        cs.push_back(c);
+    }
+    for (const auto& c : random_beziers(34, 20)) {
+        cubic<double, 3> line;
+        line.p[1] = c.p[1];
+        line.p[2] = c.p[1] * 0.25;
+        line.p[3] = c.p[1] * -0.5;
+        cs.push_back(line);
+    }
+    for (const auto& h : hard_curves()) cs.push_back(h.curve.segments[0]);
+    std::mt19937_64 rng(35);
+    std::shuffle(cs.begin(), cs.end(), rng);
+    std::vector<speed_curve<Real>> out(cs.size());
+    for (std::size_t i = 0; i < cs.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            out[i].d1[k] = Real(cs[i].p[1][k]), out[i].d2[k] = Real(2 * cs[i].p[2][k]), out[i].d3[k] = Real(3 * cs[i].p[3][k]);
+    return out;
+}
+
+template <class Real>
+bool same_bits(const speed_zeros<Real>& a, const speed_zeros<Real>& b) {
+    auto eq = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+    return a.count == b.count && a.squared == b.squared && eq(a.scale, b.scale) && eq(a.re, b.re) && eq(a.im, b.im) && eq(a.residual, b.residual) &&
+           eq(a.radius, b.radius);
+}
+
+template <class Real>
+void check_same_bits() {
+    auto curves = mixed_curves<Real>();
+    // All at once, then in groups of 3 from an offset (every lane position and company changes).
+    find_speed_zeros_of<Real, 3>(curves.size(), [&](std::size_t i) -> speed_curve<Real>& { return curves[i]; });
+    auto again = curves;
+    for (std::size_t begin = 0; begin < again.size(); begin += 3) {
+        const std::size_t count = std::min<std::size_t>(3, again.size() - begin);
+        find_speed_zeros_of<Real, 3>(count, [&](std::size_t i) -> speed_curve<Real>& { return again[begin + i]; });
+    }
+    int quartics = 0;
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const auto& c = curves[i];
+        const speed_zeros<Real> one = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
+        EXPECT_TRUE(same_bits(one, c.zeros)) << "curve " << i;
+        EXPECT_TRUE(same_bits(one, again[i].zeros)) << "curve " << i;
+        quartics += c.zeros.count == 2 && c.zeros.squared;
+    }
+    EXPECT_GE(quartics, 200);
+    // The lanes are the path of the generic curve: every random 3D one takes it (none is sent to
+    // the scalar path).
+    for (const auto& c : random_beziers(31, 200)) {
+        Real d1[3], d2[3], d3[3], re[2], im[2], radius[2], residual[5], scale;
+        for (int k = 0; k < 3; ++k) d1[k] = Real(c.p[1][k]), d2[k] = Real(2 * c.p[2][k]), d3[k] = Real(3 * c.p[3][k]);
+        EXPECT_TRUE(detail::quartic_lane(d1, d2, d3, re, im, radius, residual, scale));
+    }
+}
+
+}  // namespace
+
+TEST(speed_factorization_test, lanes_give_each_curve_the_bits_it_gets_alone) {
+    check_same_bits<double>();
+    check_same_bits<float>();
+}
+
+// Every residual coefficient bounds the exact one, c_j - lead q_j in 50 digits (P's coefficients
+// from the curve's own, the product q from the stored zeros), and is not loose: a median of at
+// most 1 eps of the sizes of its terms and a 99th percentile of at most 8 (what the zeros' own
+// rounding leaves is a few eps of them; more where two zeros nearly coincide and are found less
+// accurately).  The scale is sqrt(lead) within the 2 eps the bound allows for it.
+template <class Real>
+void check_residuals() {
+    using R = reference_real;
+    auto curves = mixed_curves<Real>();
+    find_speed_zeros_of<Real, 3>(curves.size(), [&](std::size_t i) -> speed_curve<Real>& { return curves[i]; });
+    const double eps = double(std::numeric_limits<Real>::epsilon());
+    double worst = 0;
+    int checked = 0;
+    std::vector<double> ratios;
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const auto& c = curves[i];
+        const auto& z = c.zeros;
+        if (!z.squared || z.count != 2) continue;
+        R p[5] = {0, 0, 0, 0, 0}, size[5] = {0, 0, 0, 0, 0};
+        for (int k = 0; k < 3; ++k) {
+            const R e1 = c.d1[k], e2 = c.d2[k], e3 = c.d3[k];
+            p[4] += e3 * e3, p[3] += 2 * e3 * e2, p[2] += e2 * e2 + 2 * e3 * e1, p[1] += 2 * e2 * e1, p[0] += e1 * e1;
+            size[4] += e3 * e3, size[3] += abs(2 * e3 * e2), size[2] += e2 * e2 + abs(2 * e3 * e1), size[1] += abs(2 * e2 * e1),
+                size[0] += e1 * e1;
+        }
+        const R a1 = -2 * R(z.re[0]), b1 = R(z.re[0]) * R(z.re[0]) + R(z.im[0]) * R(z.im[0]);
+        const R a2 = -2 * R(z.re[1]), b2 = R(z.re[1]) * R(z.re[1]) + R(z.im[1]) * R(z.im[1]);
+        const R q[5] = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, 1};
+        const R qm[5] = {b1 * b2, abs(a1) * b2 + abs(a2) * b1, b1 + b2 + abs(a1 * a2), abs(a1) + abs(a2), 1};
+        for (int j = 0; j < 5; ++j) {
+            const R e = abs(p[j] - p[4] * q[j]);
+            EXPECT_LE(e, R(z.residual[j])) << "curve " << i << " coefficient " << j;
+            const double ratio = double(z.residual[j]) / (eps * double(size[j] + p[4] * qm[j]));
+            ratios.push_back(ratio);
+            worst = std::max(worst, ratio);
+        }
+        const R lead = sqrt(p[4]);
+        EXPECT_LE(abs(R(z.scale) - lead), 2 * eps * lead) << "curve " << i;
+        ++checked;
+    }
+    EXPECT_GE(checked, 200);
+    std::sort(ratios.begin(), ratios.end());
+    const double median = ratios[ratios.size() / 2], p99 = ratios[ratios.size() * 99 / 100];
+    std::printf("%s: %d quartics, residual coefficients in eps of their terms' sizes: median %.2f, 99th percentile %.2f, worst %.2f\n",
+                sizeof(Real) == 8 ? "double" : "float", checked, median, p99, worst);
+    EXPECT_LE(median, 1.0);
+    EXPECT_LE(p99, 8.0);
+}
+
+TEST(speed_factorization_test, residual_majorants_bound_the_exact_residuals) {
+    check_residuals<double>();
+    check_residuals<float>();
+}
+
+// resolvent_cosine(x) against cos(acos(x) / 3) in long double, on 200001 points of [-1, 1] and
+// at the ends: within the 1.7e-7 its comment states.
+TEST(speed_factorization_test, resolvent_start_is_within_its_stated_error) {
+    double worst = 0;
+    for (int i = 0; i <= 200000; ++i) {
+        const double x = -1.0 + i * 1e-5;
+        const long double exact = std::cos(std::acos((long double)x) / 3.0L);
+        worst = std::max(worst, double(std::fabs((long double)detail::resolvent_cosine(x) - exact)));
+    }
+    std::printf("resolvent_cosine: worst error %.3g\n", worst);
+    EXPECT_LE(worst, 1.7e-7);
+}
