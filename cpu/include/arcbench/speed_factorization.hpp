@@ -220,6 +220,62 @@ template <int i, class Real>
     return denominator > Real(0) ? radius : std::numeric_limits<Real>::infinity();
 }
 
+// Smith's radius of the approximation w among w, v of the zeros of the complex quadratic
+// c0 + c1 z + c2 z^2 with sizes m0, m1, m2: smith_radius<Real, 2>, branch-free.
+template <class Real>
+[[gnu::always_inline]] inline Real smith_radius_quadratic_lane(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, Real m0, Real m1, Real m2,
+                                                               cplx<Real> w, cplx<Real> v) {
+    const cplx<Real> p = (c2 * w + c1) * w + c0;
+    const Real az = modulus(w);
+    const Real size = (m2 * az + m1) * az + m0;
+    const Real denominator = modulus(c2 * (w - v));
+    const Real numerator = Real(2) * (modulus(p) + Real(32) * std::numeric_limits<Real>::epsilon() * size);
+    const Real radius = numerator / denominator * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon());
+    return denominator > Real(0) ? radius : std::numeric_limits<Real>::infinity();
+}
+
+// The factored speed of one planar curve with d3 != 0 (speed_error_bound.hpp's planar case: the
+// zeros w0, w1 of F(u) = (d1x + i d1y) + (d2x + i d2y) u + (d3x + i d3y) u^2 in closed form, the
+// residual e = F - F2 (u - w0)(u - w1) in R), as one SIMD lane; false where the scalar path
+// must factor it instead.
+template <class Real>
+[[gnu::always_inline]] inline bool planar_lane(const Real (&x)[3], const Real (&y)[3], Real (&zre)[2], Real (&zim)[2], Real (&radius)[2],
+                                               Real (&residual)[5], Real& scale) {
+    using A = residual_arithmetic<Real>;
+    using W = typename A::type;
+    using std::abs;
+    const cplx<Real> c0{x[0], y[0]}, c1{x[1], y[1]}, c2{x[2], y[2]};
+    // complex_quadratic_zeros, branch-free.
+    const cplx<Real> sq = complex_sqrt_lane(c1 * c1 - cplx<Real>{Real(4), Real(0)} * c2 * c0);
+    const bool plus = c1.x * sq.x + c1.y * sq.y >= Real(0);
+    const cplx<Real> sum = c1 + sq, difference = c1 - sq;
+    const cplx<Real> t{-(plus ? sum.x : difference.x) / Real(2), -(plus ? sum.y : difference.y) / Real(2)};
+    const bool t_zero = abs(t.x) + abs(t.y) == Real(0);
+    const cplx<Real> w0 = t / c2, q1 = c0 / t;
+    const cplx<Real> w1{t_zero ? Real(0) : q1.x, t_zero ? Real(0) : q1.y};
+    const Real m0 = modulus(c0), m1 = modulus(c1), m2 = modulus(c2);
+    radius[0] = smith_radius_quadratic_lane(c0, c1, c2, m0, m1, m2, w0, w1);
+    radius[1] = smith_radius_quadratic_lane(c0, c1, c2, m0, m1, m2, w1, w0);
+    // e0 = F0 - F2 w0 w1, e1 = F1 + F2 (w0 + w1), in R; |x| + |y| >= |z| as sizes.
+    const W px = A::product(w0.x, w1.x) - A::product(w0.y, w1.y), py = A::product(w0.x, w1.y) + A::product(w0.y, w1.x);
+    const W sx = A::of(w0.x) + A::of(w1.x), sy = A::of(w0.y) + A::of(w1.y);
+    const W f2x = A::of(c2.x), f2y = A::of(c2.y);
+    const W e0x = A::of(c0.x) - (f2x * px - f2y * py), e0y = A::of(c0.y) - (f2x * py + f2y * px);
+    const W e1x = A::of(c1.x) + (f2x * sx - f2y * sy), e1y = A::of(c1.y) + (f2x * sy + f2y * sx);
+    const Real size_f2 = abs(c2.x) + abs(c2.y), size_w0 = abs(w0.x) + abs(w0.y), size_w1 = abs(w1.x) + abs(w1.y);
+    const Real rounding = Real(32 * A::epsilon);
+    residual[0] = A::majorant(e0x) + A::majorant(e0y) + rounding * (abs(c0.x) + abs(c0.y) + size_f2 * size_w0 * size_w1);
+    residual[1] = A::majorant(e1x) + A::majorant(e1y) + rounding * (abs(c1.x) + abs(c1.y) + size_f2 * (size_w0 + size_w1));
+    residual[2] = residual[3] = residual[4] = Real(0);
+    scale = m2;
+    zre[0] = w0.x, zim[0] = abs(w0.y), zre[1] = w1.x, zim[1] = abs(w1.y);
+    // x - x is 0 for a finite x and NaN otherwise: one comparison for all (a select of masks
+    // would not vectorize).
+    return (zre[0] - zre[0]) + (zim[0] - zim[0]) + (zre[1] - zre[1]) + (zim[1] - zim[1]) + (residual[0] - residual[0]) +
+               (residual[1] - residual[1]) ==
+           Real(0);
+}
+
 // The factored speed of one three-dimensional quartic curve (file comment), as one SIMD lane;
 // false where the scalar path must factor it instead.
 template <class Real>
@@ -262,16 +318,16 @@ template <class Real>
     const Real A1 = abs(Real(2) * z0.x), B1 = A::nearest(b1), A2 = abs(Real(2) * z1.x), B2 = A::nearest(b2);
     const Real qm[5] = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
     const Real lead_size = A::nearest(c[4]), rounding = Real(32 * A::epsilon);
-    bool finite = ok;
+    Real nonfinite(0);  // x - x: 0 for a finite x, NaN otherwise (as in planar_lane)
 #pragma GCC unroll 8
     for (int j = 0; j < 5; ++j) {
         residual[j] = A::majorant(c[j] - c[4] * q[j]) + rounding * (m[j] + lead_size * qm[j]);
-        finite = finite & (residual[j] - residual[j] == Real(0));
+        nonfinite = nonfinite + (residual[j] - residual[j]);
     }
     scale = sqrt(lead_size);
 #pragma GCC unroll 8
-    for (int k = 0; k < 2; ++k) finite = finite & (zre[k] - zre[k] == Real(0)) & (zim[k] - zim[k] == Real(0));
-    return finite;
+    for (int k = 0; k < 2; ++k) nonfinite = nonfinite + (zre[k] - zre[k]) + (zim[k] - zim[k]);
+    return ok & (nonfinite == Real(0));
 }
 
 }  // namespace detail
@@ -285,57 +341,82 @@ void find_speed_zeros_of(std::size_t n, Curve&& curve) {
         auto& f = curve(i);
         f.zeros = detail::find_speed_zeros_in<Real, W, Dim>(f.d1, f.d2, f.d3);
     };
-    if constexpr (Dim != 3 || !(std::is_same_v<Real, double> || std::is_same_v<Real, float>)) {
+    if constexpr ((Dim != 2 && Dim != 3) || !(std::is_same_v<Real, double> || std::is_same_v<Real, float>)) {
         for (std::size_t i = 0; i < n; ++i) scalar(i);
     } else {
         constexpr int lanes = 8;
         using lane_int = std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t>;
-        std::size_t member[lanes];
-        int used = 0;
-        auto flush = [&] {
-            alignas(64) Real d1[3][lanes], d2[3][lanes], d3[3][lanes];
+        struct group {
+            std::size_t member[lanes];
+            int used = 0;
+        };
+        group quartics, planars;
+        auto flush = [&](group& g, bool planar) {
+            alignas(64) Real d[3][3][lanes];  // d[derivative coefficient][coordinate][lane]
             for (int l = 0; l < lanes; ++l) {
                 // Unused lanes repeat the first curve; their results are dropped.
-                const auto& f = curve(member[l < used ? l : 0]);
-                for (int i = 0; i < 3; ++i) d1[i][l] = f.d1[i], d2[i][l] = f.d2[i], d3[i][l] = f.d3[i];
+                const auto& f = curve(g.member[l < g.used ? l : 0]);
+                for (int i = 0; i < 3; ++i) {
+                    d[0][i][l] = i < Dim ? f.d1[i < Dim ? i : 0] : Real(0);
+                    d[1][i][l] = i < Dim ? f.d2[i < Dim ? i : 0] : Real(0);
+                    d[2][i][l] = i < Dim ? f.d3[i < Dim ? i : 0] : Real(0);
+                }
             }
             alignas(64) Real re[2][lanes], im[2][lanes], radius[2][lanes], residual[5][lanes], scale[lanes];
             alignas(64) lane_int ok[lanes];
-            // (No omp simd: it would make the double words' temporaries lane arrays in memory
-            // before inlining; GCC's loop vectorizer takes the loop as it is.)
-            for (int l = 0; l < lanes; ++l) {
-                const Real e1[3] = {d1[0][l], d1[1][l], d1[2][l]}, e2[3] = {d2[0][l], d2[1][l], d2[2][l]}, e3[3] = {d3[0][l], d3[1][l], d3[2][l]};
-                Real zre[2], zim[2], rad[2], res[5], sc;
-                ok[l] = detail::quartic_lane(e1, e2, e3, zre, zim, rad, res, sc);
-                for (int k = 0; k < 2; ++k) re[k][l] = zre[k], im[k][l] = zim[k], radius[k][l] = rad[k];
-                for (int j = 0; j < 5; ++j) residual[j][l] = res[j];
-                scale[l] = sc;
-            }
-            for (int l = 0; l < used; ++l) {
+            // One loop per kind, lane by lane.  (No omp simd: it would make the double words'
+            // temporaries lane arrays in memory before inlining; GCC's loop vectorizer takes the
+            // loops as they are.)
+            auto run = [&](auto&& lane) __attribute__((always_inline)) {
+                for (int l = 0; l < lanes; ++l) {
+                    Real zre[2], zim[2], rad[2], res[5], sc;
+                    ok[l] = lane(l, zre, zim, rad, res, sc);
+#pragma GCC unroll 8
+                    for (int k = 0; k < 2; ++k) re[k][l] = zre[k], im[k][l] = zim[k], radius[k][l] = rad[k];
+#pragma GCC unroll 8
+                    for (int j = 0; j < 5; ++j) residual[j][l] = res[j];
+                    scale[l] = sc;
+                }
+            };
+            if (planar)
+                run([&](int l, auto& zre, auto& zim, auto& rad, auto& res, auto& sc) __attribute__((always_inline)) {
+                    const Real x[3] = {d[0][0][l], d[1][0][l], d[2][0][l]}, y[3] = {d[0][1][l], d[1][1][l], d[2][1][l]};
+                    return detail::planar_lane(x, y, zre, zim, rad, res, sc);
+                });
+            else
+                run([&](int l, auto& zre, auto& zim, auto& rad, auto& res, auto& sc) __attribute__((always_inline)) {
+                    const Real e1[3] = {d[0][0][l], d[0][1][l], d[0][2][l]}, e2[3] = {d[1][0][l], d[1][1][l], d[1][2][l]},
+                               e3[3] = {d[2][0][l], d[2][1][l], d[2][2][l]};
+                    return detail::quartic_lane(e1, e2, e3, zre, zim, rad, res, sc);
+                });
+            for (int l = 0; l < g.used; ++l) {
                 if (!ok[l]) {
-                    scalar(member[l]);
+                    scalar(g.member[l]);
                     continue;
                 }
-                auto& z = curve(member[l]).zeros;
+                auto& z = curve(g.member[l]).zeros;
                 z = speed_zeros<Real>{};
-                z.count = 2, z.squared = true, z.scale = scale[l];
+                z.count = 2, z.squared = !planar, z.scale = scale[l];
                 for (int k = 0; k < 2; ++k) z.re[k] = re[k][l], z.im[k] = im[k][l], z.radius[k] = radius[k][l];
                 for (int j = 0; j < 5; ++j) z.residual[j] = residual[j][l];
             }
-            used = 0;
+            g.used = 0;
         };
         for (std::size_t i = 0; i < n; ++i) {
             const auto& f = curve(i);
-            const bool quartic = (f.d1[2] != Real(0) || f.d2[2] != Real(0) || f.d3[2] != Real(0)) &&
-                                 (f.d3[0] != Real(0) || f.d3[1] != Real(0) || f.d3[2] != Real(0));
-            if (!quartic) {
+            bool planar = true, quadratic = true;
+            for (int k = 0; k < Dim; ++k) quadratic = quadratic && f.d3[k] == Real(0);
+            for (int k = 2; k < Dim; ++k) planar = planar && f.d1[k] == Real(0) && f.d2[k] == Real(0) && f.d3[k] == Real(0);
+            if (quadratic) {  // d3 = 0: the scalar path's closed forms
                 scalar(i);
                 continue;
             }
-            member[used++] = i;
-            if (used == lanes) flush();
+            group& g = planar ? planars : quartics;
+            g.member[g.used++] = i;
+            if (g.used == lanes) flush(g, planar);
         }
-        if (used > 0) flush();
+        if (quartics.used > 0) flush(quartics, false);
+        if (planars.used > 0) flush(planars, true);
     }
 }
 
