@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <complex>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -96,7 +97,8 @@ TEST(speed_factorization_test, lanes_give_each_curve_the_bits_it_gets_alone) {
     check_same_bits<float>();
 }
 
-// Every residual coefficient bounds the exact one, c_j - lead q_j in 50 digits (P's coefficients
+// Every residual coefficient bounds the exact one (planar curves: those of the complex quadratic),
+// c_j - lead q_j in 50 digits (P's coefficients
 // from the curve's own, the product q from the stored zeros), and is not loose: a median of at
 // most 1 eps of the sizes of its terms and a 99th percentile of at most 8 (what the zeros' own
 // rounding leaves is a few eps of them; more where two zeros nearly coincide and are found less
@@ -108,12 +110,33 @@ void check_residuals() {
     find_speed_zeros_of<Real, 3>(curves.size(), [&](std::size_t i) -> speed_curve<Real>& { return curves[i]; });
     const double eps = double(std::numeric_limits<Real>::epsilon());
     double worst = 0;
-    int checked = 0;
+    int checked = 0, planar = 0;
     std::vector<double> ratios;
     for (std::size_t i = 0; i < curves.size(); ++i) {
         const auto& c = curves[i];
         const auto& z = c.zeros;
-        if (!z.squared || z.count != 2) continue;
+        if (z.count != 2) continue;
+        if (!z.squared) {
+            // Planar: e0 = F0 - F2 w0 w1, e1 = F1 + F2 (w0 + w1), F's coefficients the curve's
+            // own (w_k = re_k + i im_k or its conjugate: the stored im is |Im w_k|, so each
+            // sign pair is tried and the best taken, as one of them is the computed zero).
+            using Z = std::complex<R>;
+            const Z f0(c.d1[0], c.d1[1]), f1(c.d2[0], c.d2[1]), f2(c.d3[0], c.d3[1]);
+            R best0 = -1, best1 = -1;
+            for (double s0 : {1.0, -1.0})
+                for (double s1 : {1.0, -1.0}) {
+                    const Z w0(R(z.re[0]), R(s0 * z.im[0])), w1(R(z.re[1]), R(s1 * z.im[1]));
+                    const R e0 = abs(f0 - f2 * w0 * w1), e1 = abs(f1 + f2 * (w0 + w1));
+                    if (best0 < 0 || e0 + e1 < best0 + best1) best0 = e0, best1 = e1;
+                }
+            // (EXPECT_TRUE, not EXPECT_LE: GCC 12 warns falsely in Boost's printing of R.)
+            EXPECT_TRUE(best0 <= R(z.residual[0])) << "planar curve " << i << ": " << double(best0);
+            EXPECT_TRUE(best1 <= R(z.residual[1])) << "planar curve " << i << ": " << double(best1);
+            const R lead = sqrt(R(c.d3[0]) * R(c.d3[0]) + R(c.d3[1]) * R(c.d3[1]));
+            EXPECT_TRUE(abs(R(z.scale) - lead) <= 2 * eps * lead) << "planar curve " << i;
+            ++planar;
+            continue;
+        }
         R p[5] = {0, 0, 0, 0, 0}, size[5] = {0, 0, 0, 0, 0};
         for (int k = 0; k < 3; ++k) {
             const R e1 = c.d1[k], e2 = c.d2[k], e3 = c.d3[k];
@@ -127,16 +150,17 @@ void check_residuals() {
         const R qm[5] = {b1 * b2, abs(a1) * b2 + abs(a2) * b1, b1 + b2 + abs(a1 * a2), abs(a1) + abs(a2), 1};
         for (int j = 0; j < 5; ++j) {
             const R e = abs(p[j] - p[4] * q[j]);
-            EXPECT_LE(e, R(z.residual[j])) << "curve " << i << " coefficient " << j;
+            EXPECT_TRUE(e <= R(z.residual[j])) << "curve " << i << " coefficient " << j << ": " << double(e);
             const double ratio = double(z.residual[j]) / (eps * double(size[j] + p[4] * qm[j]));
             ratios.push_back(ratio);
             worst = std::max(worst, ratio);
         }
         const R lead = sqrt(p[4]);
-        EXPECT_LE(abs(R(z.scale) - lead), 2 * eps * lead) << "curve " << i;
+        EXPECT_TRUE(abs(R(z.scale) - lead) <= 2 * eps * lead) << "curve " << i;
         ++checked;
     }
     EXPECT_GE(checked, 200);
+    EXPECT_GE(planar, 60);
     std::sort(ratios.begin(), ratios.end());
     const double median = ratios[ratios.size() / 2], p99 = ratios[ratios.size() * 99 / 100];
     std::printf("%s: %d quartics, residual coefficients in eps of their terms' sizes: median %.2f, 99th percentile %.2f, worst %.2f\n",
