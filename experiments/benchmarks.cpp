@@ -243,13 +243,17 @@ void boost_tanh_sinh(benchmark::State& state, double tol, std::string set) {
 
 // The per-curve set-up of the error bound alone: the factorization of |Q'|^2 of the whole set,
 // as the batches make it (find_speed_zeros_of, speed_factorization.hpp: eight curves per SIMD
-// loop).  Items are curves.
-void speed_factorization(benchmark::State& state, std::string set) {
+// loop), or one curve at a time as a segment alone gets it (find_speed_zeros; the same bits).
+// Items are curves.
+void speed_factorization(benchmark::State& state, std::string set, bool alone) {
     const auto& curves = curve_set(set);
     std::vector<speed_function<double, 3>> fs;
     for (const auto& c : curves) fs.emplace_back(c, speed_function<double, 3>::unfactored);
     for (auto _ : state) {
-        find_speed_zeros_of<double, 3>(fs.size(), [&](std::size_t i) -> speed_function<double, 3>& { return fs[i]; });
+        if (alone)
+            for (auto& f : fs) f.zeros = find_speed_zeros<double, 3>(f.d1, f.d2, f.d3);
+        else
+            find_speed_zeros_of<double, 3>(fs.size(), [&](std::size_t i) -> speed_function<double, 3>& { return fs[i]; });
         benchmark::DoNotOptimize(fs.data());
         benchmark::ClobberMemory();
     }
@@ -627,7 +631,8 @@ void register_all() {
             RegisterBenchmark(("invert_with_setup/method:newton/quadrature:gauss-legendre-bounded" + tail).c_str(), invert_with_setup,
                               inversion_method::newton, 1e-12, set, q, arclength_method::gauss_legendre_bounded);
         }
-        RegisterBenchmark(("baseline/speed_factorization/set:" + set).c_str(), speed_factorization, set);
+        RegisterBenchmark(("baseline/speed_factorization/set:" + set).c_str(), speed_factorization, set, false);
+        RegisterBenchmark(("baseline/speed_factorization/block:1/set:" + set).c_str(), speed_factorization, set, true);
         RegisterBenchmark(("baseline/gauss_legendre_plan/set:" + set).c_str(), gauss_legendre_plan, set, false);
         RegisterBenchmark(("baseline/gauss_legendre_plan/block:1/set:" + set).c_str(), gauss_legendre_plan, set, true);
         RegisterBenchmark(("invert_setup/method:newton/tol:1e-12/set:" + set).c_str(), invert_setup, inversion_method::newton, 1e-12, set);
@@ -643,7 +648,8 @@ void register_all() {
         RegisterBenchmark("baseline/boost_gauss_kronrod31/tol:1e-12/set:random2d", boost_gauss_kronrod<31>, 1e-12, set);
         RegisterBenchmark("baseline/boost_gauss_kronrod61/tol:1e-12/set:random2d", boost_gauss_kronrod<61>, 1e-12, set);
         RegisterBenchmark("baseline/boost_tanh_sinh/tol:1e-12/set:random2d", boost_tanh_sinh, 1e-12, set);
-        RegisterBenchmark("baseline/speed_factorization/set:random2d", speed_factorization, set);
+        RegisterBenchmark("baseline/speed_factorization/set:random2d", speed_factorization, set, false);
+        RegisterBenchmark("baseline/speed_factorization/block:1/set:random2d", speed_factorization, set, true);
         RegisterBenchmark("baseline/gauss_legendre_plan/set:random2d", gauss_legendre_plan, set, false);
         RegisterBenchmark("baseline/gauss_legendre_plan/block:1/set:random2d", gauss_legendre_plan, set, true);
     }

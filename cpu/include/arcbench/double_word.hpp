@@ -7,11 +7,14 @@
 // J.-M. Muller and V. Popescu, "Tight and rigorous error bounds for basic building blocks of
 // double-word arithmetic", ACM Trans. Math. Software 44 (2017), article 15:
 //   two_sum, fast_two_sum (|a| >= |b| or a = 0), two_prod (with an FMA): exact, s + e = a op b;
-//   add (their Algorithm 6, AccurateDWPlusDW): relative error at most 3u^2 / (1 - 4u);
+//   add (their Algorithm 6, AccurateDWPlusDW): relative error about 3u^2 (3u^2 + O(u^3));
 //   mul (their Algorithm 12, DWTimesDW3): relative error at most 4u^2.
+// The callers budget 32 u^2 per operation (below), eight times these, so that the rounding terms
+// do not hang on the last digit of either constant.
 // Each bound is relative to the exact result of that one operation on its (already rounded)
-// operands.  double_word_epsilon = 2^-100 = 64 u^2 is what the callers budget per operation: far
-// above both bounds, far below long double's 2^-63.
+// operands, barring underflow.  double_word_epsilon = 2^-100 = 64 u^2 plays the part of a machine
+// epsilon for the callers' rounding terms: its half is above both bounds, and it is far below long
+// double's 2^-63.
 #pragma once
 
 #include <cmath>

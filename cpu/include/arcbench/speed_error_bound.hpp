@@ -18,9 +18,11 @@
 //     z_k = w_k or its conjugate, whichever has Im >= 0), |f - f0| <= |e(u)|;
 //   other curves: with the residual E = P - a^2 prod (u - z_k)(u - conj z_k),
 //     |f - f0| = |E| / (f + f0) <= min(sqrt|E|, |E| / min f0).
-// The residuals are computed in long double from the rounded zeros, as majorants with
-// nonnegative coefficients that include their own rounding (16 ulps of long double of the sizes
-// of the terms involved); 2 eps f0 covers the rounding of a.
+// The residuals are computed in a wider arithmetic than Real from the rounded zeros (double words
+// or double in speed_factorization.hpp's SIMD lanes, long double in find_speed_zeros_in below), as
+// majorants with nonnegative coefficients that include their own rounding (16 ulps of that
+// arithmetic, twice, of the sizes of the terms involved); 2 eps f0 covers the rounding of a.
+// find_speed_zeros and find_speed_zeros_of (speed_factorization.hpp) are the entries.
 //
 // The bound on a panel [a, b], centre c, half-width h.  For a rule with positive weights summing
 // to 2 on [-1, 1] that integrates polynomials of degree n exactly, any g, and the sup norm on the

@@ -2,25 +2,40 @@
 // P = |Q'|^2, their certified radii and the residual majorant), for many curves at once.
 //
 // find_speed_zeros_of factors n curves; find_speed_zeros one (the same code, so the same bits:
-// a curve's zeros never depend on the curves factored beside it).  Curves in three dimensions
-// whose P is a true quartic (d3 != 0, not planar) go eight at a time through one loop whose
-// iterations are SIMD lanes (quartic_lane), every step branch-free:
-//   - P's coefficients in the residual arithmetic R: double words (double_word.hpp) for double
-//     curves, double for float ones; products of the curve's coefficients are exact there;
-//   - the zeros in the working precision, as speed_error_bound.hpp's quartic_pair_zeros finds
-//     them (Ferrari's resolvent cubic, then a Newton step per zero), except that the resolvent's
-//     largest root starts from a polynomial in place of cos(acos(x) / 3) (resolvent_cosine, no
-//     transcendental function, so that the lanes stay vectors) and takes three Newton steps;
-//   - Smith's radii in the working precision, as pair_radii computes them;
-//   - the residual P - a^2 prod (u - z_k)(u - conj z_k) in R from the rounded zeros, with the
-//     rounding term 32 epsilon_R times the sizes of its terms (each operation of R errs by at
-//     most epsilon_R / 16 of its result, double_word.hpp), and, for double words, 64 times the
-//     smallest subnormal for what underflow can lose.
+// a curve's zeros never depend on the curves factored beside it).  Curves with d3 != 0 go eight
+// at a time through a loop whose iterations are SIMD lanes, every step branch-free (selects, both
+// arms computed), one loop for the planar ones (planar_lane) and one for the others
+// (quartic_lane):
+//   - the zeros in the working precision:
+//       planar: those of the complex quadratic F = (d1x + i d1y) + (d2x + i d2y) u + (d3x + i d3y) u^2
+//         in closed form, as speed_error_bound.hpp's complex_quadratic_zeros finds them;
+//       others: P's coefficients first, in the residual arithmetic R below, then the quartic's
+//         zeros as quartic_pair_zeros finds them (Ferrari's resolvent cubic, a Newton step per
+//         zero), except that the resolvent's largest root starts from a polynomial in place of
+//         cos(acos(x) / 3) (resolvent_cosine: no transcendental function, so the lanes stay
+//         vectors) and takes three Newton steps;
+//   - Smith's radii in the working precision, as the scalar path computes them;
+//   - the residual (F - F2 (u - w0)(u - w1), or P - a^2 prod (u - z_k)(u - conj z_k)) in R from
+//     the rounded zeros: double words (double_word.hpp) for double curves, double for float ones.
+//     Products of two working-precision numbers are exact in R, and each other operation errs by
+//     at most the unit roundoff of R, epsilon_R / 2, of its result (double: IEEE rounding; double
+//     words: at most 4u^2 = 2^-104, within epsilon_R / 2 = 2^-101).  A coefficient takes fewer
+//     than 20 such operations, all on numbers no larger than the sizes of its terms, so the
+//     rounding term 32 epsilon_R times those sizes covers them with room for the sizes' own
+//     rounding in the working precision; for double words, 64 times the smallest subnormal more
+//     covers what underflow can lose (there two_prod is not exact).
 // The zeros need no certificate of their own: the radii and the residual are computed from the
 // rounded zeros, so a less accurate zero gives a larger radius or residual, never a false one.
 // A lane whose resolvent cubic has a single real root (a cusp's double zero, split by rounding)
-// or whose results are not finite is factored again, with the other curves (planar ones, d3 = 0,
-// other precisions), by speed_error_bound.hpp's scalar find_speed_zeros_in.
+// or whose results are not finite is factored again by speed_error_bound.hpp's scalar
+// find_speed_zeros_in (residuals in long double), as are the curves with d3 = 0 (P quadratic,
+// F linear) and other precisions.  speed_factorization_test checks the bits in any company, the
+// residuals against 50 digits and that every random 3D curve takes the lanes.
+//
+// A curve factored alone runs the eight-lane loop for one lane: 0.32 to 0.36 us on the random 3D
+// set against 0.29 us for the scalar path with long double and acos (`baseline/speed_factorization/
+// block:1` against the same row of the scalar form, alternated), which adaptive Gauss, factoring
+// each segment as it integrates it, pays.
 #pragma once
 
 #include <array>
