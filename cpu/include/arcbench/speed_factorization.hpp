@@ -32,10 +32,11 @@
 // F linear) and other precisions.  speed_factorization_test checks the bits in any company, the
 // residuals against 50 digits and that every random 3D curve takes the lanes.
 //
-// A curve factored alone runs the eight-lane loop for one lane: 0.32 to 0.36 us on the random 3D
-// set against 0.29 us for the scalar path with long double and acos (`baseline/speed_factorization/
-// block:1` against the same row of the scalar form, alternated), which adaptive Gauss, factoring
-// each segment as it integrates it, pays.
+// A curve factored alone runs the loop for that one lane, as scalar code (the same operations,
+// IEEE-exact in either form, so the same bits: speed_factorization_test): 0.28 to 0.32 us on the
+// random 3D set, against 0.28 us for the scalar path with long double and acos that it replaces
+// (`baseline/speed_factorization/block:1` and the former form, alternated runs); adaptive Gauss,
+// which factors each segment as it integrates it, pays that.  Eight at a time, 0.05 us a curve.
 #pragma once
 
 #include <array>
@@ -383,7 +384,8 @@ void find_speed_zeros_of(std::size_t n, Curve&& curve) {
             // temporaries lane arrays in memory before inlining; GCC's loop vectorizer takes the
             // loops as they are.)
             auto run = [&](auto&& lane) __attribute__((always_inline)) {
-                for (int l = 0; l < lanes; ++l) {
+                const int count = g.used == 1 ? 1 : lanes;
+                for (int l = 0; l < count; ++l) {
                     Real zre[2], zim[2], rad[2], res[5], sc;
                     ok[l] = lane(l, zre, zim, rad, res, sc);
 #pragma GCC unroll 8
