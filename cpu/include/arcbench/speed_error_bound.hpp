@@ -198,6 +198,17 @@ cplx<Real> polish_zero(const std::array<Real, 5>& c, cplx<Real> z, int steps) {
     return z;
 }
 
+// The quartic sum_k c[k] z^k, c[4] > 0, as y^4 + p y^2 + q y + r in y = z - shift (shift = -c3 / (4 c4)),
+// divided by c4 (also speed_factorization.hpp's quartic_pair_lane).
+template <class Real, class Coefficients>
+[[gnu::always_inline]] inline void depressed_quartic(const Coefficients& c, Real& p, Real& q, Real& r, Real& shift) {
+    const Real B = c[3] / c[4], C = c[2] / c[4], D = c[1] / c[4], E = c[0] / c[4];
+    const Real B2 = B * B;
+    p = C - Real(3) * B2 / Real(8), q = D - B * C / Real(2) + B2 * B / Real(8);
+    r = E - B * D / Real(4) + B2 * C / Real(16) - Real(3) * B2 * B2 / Real(256);
+    shift = -B / Real(4);
+}
+
 // One zero of each conjugate pair (Im >= 0) of the real quartic sum_k c[k] z^k, c[4] > 0, which
 // is >= 0 on the real line: Ferrari's factorization into two real quadratics through the largest
 // root of the resolvent cubic (M. Abramowitz and I. A. Stegun, "Handbook of Mathematical
@@ -207,11 +218,8 @@ template <class Real>
 void quartic_pair_zeros(const std::array<Real, 5>& c, cplx<Real>* rep) {
     using std::abs;
     using std::sqrt;
-    const Real B = c[3] / c[4], C = c[2] / c[4], D = c[1] / c[4], E = c[0] / c[4];
-    const Real B2 = B * B;
-    const Real p = C - Real(3) * B2 / Real(8), q = D - B * C / Real(2) + B2 * B / Real(8),
-               r = E - B * D / Real(4) + B2 * C / Real(16) - Real(3) * B2 * B2 / Real(256);
-    const Real shift = -B / Real(4);
+    Real p, q, r, shift;
+    depressed_quartic(c, p, q, r, shift);
     // y^2 + b y + k = 0: the root with Im >= 0, or the midpoint of two real roots.
     auto pair_of = [&](const Real& b, const Real& k) {
         const Real disc = b * b - Real(4) * k;

@@ -182,11 +182,8 @@ template <class Real>
 [[gnu::always_inline]] inline bool quartic_pair_lane(const Real (&c)[5], cplx<Real>& z0, cplx<Real>& z1) {
     using std::abs;
     using std::sqrt;
-    const Real B = c[3] / c[4], C = c[2] / c[4], D = c[1] / c[4], E = c[0] / c[4];
-    const Real B2 = B * B;
-    const Real p = C - Real(3) * B2 / Real(8), q = D - B * C / Real(2) + B2 * B / Real(8),
-               r = E - B * D / Real(4) + B2 * C / Real(16) - Real(3) * B2 * B2 / Real(256);
-    const Real shift = -B / Real(4);
+    Real p, q, r, shift;
+    depressed_quartic(c, p, q, r, shift);
     Real m;
     const bool ok = largest_resolvent_root(p, p * p / Real(4) - r, -q * q / Real(8), m);
     m = m > Real(0) ? m : Real(0);
