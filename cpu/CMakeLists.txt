@@ -16,13 +16,14 @@ target_include_directories(arcbench_cpu PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(arcbench_cpu PUBLIC cxx_std_20)
 # The contraction policy (cubic.hpp): no multiply-add is ever fused by the compiler, so that CPU
-# scalar, CPU batch and GPU results can be compared bit for bit (the one explicit std::fma is
-# double_word.hpp's, exact by construction).  PUBLIC: the templates compile in the user's
+# scalar, CPU batch and GPU results can be compared bit for bit (the explicit std::fma calls are
+# double_word.hpp's, whose algorithms specify them).  PUBLIC: the templates compile in the user's
 # translation units too.
 # -fno-math-errno: sqrt need not set errno (nothing here reads it), which lets loops of square
 # roots vectorize.  -fno-trapping-math: nothing here reads the floating-point exception flags, so
 # a loop may compute both arms of a select (a comparison, a division) and vectorize
-# (speed_factorization.hpp's lanes); the results are the same bits.
+# (speed_factorization.hpp's lanes).  It changes which operations are evaluated, not how any of them
+# rounds (contraction stays off).
 target_compile_options(arcbench_cpu PUBLIC -ffp-contract=off -fno-math-errno -fno-trapping-math)
 target_link_libraries(arcbench_cpu PUBLIC Boost::headers OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:arcbench_warnings>)
 

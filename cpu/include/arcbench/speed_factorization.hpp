@@ -8,13 +8,15 @@
 // (quartic_lane):
 //   - the zeros in the working precision:
 //       planar: those of the complex quadratic F = (d1x + i d1y) + (d2x + i d2y) u + (d3x + i d3y) u^2
-//         in closed form, as speed_error_bound.hpp's complex_quadratic_zeros finds them;
+//         in closed form, by speed_singularities.hpp's complex_quadratic_zeros itself;
 //       others: P's coefficients first, in the residual arithmetic R below, then the quartic's
 //         zeros as quartic_pair_zeros finds them (Ferrari's resolvent cubic, a Newton step per
 //         zero), except that the resolvent's largest root starts from a polynomial in place of
 //         cos(acos(x) / 3) (resolvent_cosine: no transcendental function, so the lanes stay
 //         vectors) and takes three Newton steps;
-//   - Smith's radii in the working precision, as the scalar path computes them;
+//   - Smith's radii in the working precision, by speed_singularities.hpp's smith_radius itself
+//     (that file's complex_sqrt, complex_quadratic_zeros and smith_radius are branch-free, so the
+//     scalar path and the lanes share them);
 //   - the residual (F - F2 (u - w0)(u - w1), or P - a^2 prod (u - z_k)(u - conj z_k)) in R from
 //     the rounded zeros: double words (double_word.hpp) for double curves, double for float ones.
 //     Products of two working-precision numbers are exact in R, and each other operation errs by
@@ -33,10 +35,12 @@
 // residuals against 50 digits and that every random 3D curve takes the lanes.
 //
 // A curve factored alone runs the loop for that one lane, as scalar code (the same operations,
-// IEEE-exact in either form, so the same bits: speed_factorization_test): 0.28 to 0.32 us on the
-// random 3D set, against 0.28 us for the scalar path with long double and acos that it replaces
-// (`baseline/speed_factorization/block:1` and the former form, alternated runs); adaptive Gauss,
-// which factors each segment as it integrates it, pays that.  Eight at a time, 0.05 us a curve.
+// IEEE-exact in either form, so the same bits: speed_factorization_test): 0.28 to 0.34 us on the
+// random 3D set (`arcbench_benchmarks --benchmark_filter='speed_factorization/(block:1/)?set:random'`,
+// five runs), against 0.28 to 0.29 us for the scalar path with long double and acos that it
+// replaces (the `baseline/speed_factorization` row of the binary before it, alternated runs);
+// adaptive Gauss, which factors each segment as it integrates it, pays that.  Eight at a time,
+// 0.05 us a curve (the same rows).
 #pragma once
 
 #include <array>
@@ -152,21 +156,6 @@ template <class Real>
     return {keep ? next.x : z.x, keep ? next.y : z.y};
 }
 
-// The principal square root, branch-free (complex_sqrt's).
-template <class Real>
-[[gnu::always_inline]] inline cplx<Real> complex_sqrt_lane(const cplx<Real>& a) {
-    using std::abs;
-    using std::sqrt;
-    const Real r = modulus(a);
-    const Real t = sqrt((r + abs(a.x)) / Real(2));
-    const Real ay = abs(a.y) / (Real(2) * t), y = a.y / (Real(2) * t);
-    const Real other = t == Real(0) ? Real(0) : ay, y_right = t == Real(0) ? Real(0) : y;
-    const Real minus_t = -t;
-    const Real y_left = a.y < Real(0) ? minus_t : t;
-    const bool right = a.x >= Real(0);
-    return {right ? t : other, right ? y_right : y_left};
-}
-
 // z or its conjugate, whichever has Im >= 0.
 template <class Real>
 [[gnu::always_inline]] inline cplx<Real> upper(const cplx<Real>& z) {
@@ -194,57 +183,15 @@ template <class Real>
     const Real root0 = sqrt(-disc0) / Real(2), root1 = sqrt(-disc1) / Real(2);
     cplx<Real> f0{s / Real(2) + shift, disc0 < Real(0) ? root0 : Real(0)};
     cplx<Real> f1{-s / Real(2) + shift, disc1 < Real(0) ? root1 : Real(0)};
-    // Biquadratic: w = y^2 solves w^2 + p w + r = 0 (complex_quadratic_zeros with real
-    // coefficients: t = -(p + sign sqrt(p^2 - 4 r)) / 2, zeros t and r / t).
-    const cplx<Real> sq = complex_sqrt_lane(cplx<Real>{p * p - Real(4) * r, Real(0)});
-    const bool plus = p * sq.x >= Real(0);
-    const Real sum = p + sq.x, difference = p - sq.x, minus_y = -sq.y;
-    const cplx<Real> t{-(plus ? sum : difference) / Real(2), -(plus ? sq.y : minus_y) / Real(2)};
-    const bool t_zero = (t.x == Real(0)) & (t.y == Real(0));
-    const cplx<Real> w1 = cplx<Real>{r, Real(0)} / t;
-    const cplx<Real> y0 = upper(complex_sqrt_lane(t)), y1 = upper(complex_sqrt_lane(cplx<Real>{t_zero ? Real(0) : w1.x, t_zero ? Real(0) : w1.y}));
+    // Biquadratic: w = y^2 solves w^2 + p w + r = 0; y = sqrt(w), the one with Im >= 0.
+    cplx<Real> w[2];
+    complex_quadratic_zeros(cplx<Real>{r, Real(0)}, cplx<Real>{p, Real(0)}, cplx<Real>{Real(1), Real(0)}, w);
+    const cplx<Real> y0 = upper(complex_sqrt(w[0])), y1 = upper(complex_sqrt(w[1]));
     f0 = {biquadratic ? y0.x + shift : f0.x, biquadratic ? y0.y : f0.y};
     f1 = {biquadratic ? y1.x + shift : f1.x, biquadratic ? y1.y : f1.y};
     z0 = polish_lane(c, f0), z1 = polish_lane(c, f1);
     z0.y = abs(z0.y), z1.y = abs(z1.y);
     return ok;
-}
-
-// Smith's radius (speed_singularities.hpp) of the approximation z_i among z_0, conj z_0, z_1,
-// conj z_1 of the zeros of the real quartic c with sizes m: smith_radius<Real, 4>, branch-free.
-template <int i, class Real>
-[[gnu::always_inline]] inline Real smith_radius_lane(const Real (&c)[5], const Real (&m)[5], const cplx<Real> (&z)[4]) {
-    cplx<Real> p{c[4], Real(0)};
-    Real size = m[4];
-    const Real az = modulus(z[i]);
-#pragma GCC unroll 8
-    for (int k = 3; k >= 0; --k) {
-        p = p * z[i];
-        p.x = p.x + c[k];
-        size = size * az + m[k];
-    }
-    cplx<Real> prod{c[4], Real(0)};
-#pragma GCC unroll 8
-    for (int j = 0; j < 4; ++j)
-        if (j != i) prod = prod * (z[i] - z[j]);
-    const Real denominator = modulus(prod);
-    const Real numerator = Real(4) * (modulus(p) + Real(64) * std::numeric_limits<Real>::epsilon() * size);
-    const Real radius = numerator / denominator * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon());
-    return denominator > Real(0) ? radius : std::numeric_limits<Real>::infinity();
-}
-
-// Smith's radius of the approximation w among w, v of the zeros of the complex quadratic
-// c0 + c1 z + c2 z^2 with sizes m0, m1, m2: smith_radius<Real, 2>, branch-free.
-template <class Real>
-[[gnu::always_inline]] inline Real smith_radius_quadratic_lane(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, Real m0, Real m1, Real m2,
-                                                               cplx<Real> w, cplx<Real> v) {
-    const cplx<Real> p = (c2 * w + c1) * w + c0;
-    const Real az = modulus(w);
-    const Real size = (m2 * az + m1) * az + m0;
-    const Real denominator = modulus(c2 * (w - v));
-    const Real numerator = Real(2) * (modulus(p) + Real(32) * std::numeric_limits<Real>::epsilon() * size);
-    const Real radius = numerator / denominator * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon());
-    return denominator > Real(0) ? radius : std::numeric_limits<Real>::infinity();
 }
 
 // The factored speed of one planar curve with d3 != 0 (speed_error_bound.hpp's planar case: the
@@ -258,17 +205,14 @@ template <class Real>
     using W = typename A::type;
     using std::abs;
     const cplx<Real> c0{x[0], y[0]}, c1{x[1], y[1]}, c2{x[2], y[2]};
-    // complex_quadratic_zeros, branch-free.
-    const cplx<Real> sq = complex_sqrt_lane(c1 * c1 - cplx<Real>{Real(4), Real(0)} * c2 * c0);
-    const bool plus = c1.x * sq.x + c1.y * sq.y >= Real(0);
-    const cplx<Real> sum = c1 + sq, difference = c1 - sq;
-    const cplx<Real> t{-(plus ? sum.x : difference.x) / Real(2), -(plus ? sum.y : difference.y) / Real(2)};
-    const bool t_zero = abs(t.x) + abs(t.y) == Real(0);
-    const cplx<Real> w0 = t / c2, q1 = c0 / t;
-    const cplx<Real> w1{t_zero ? Real(0) : q1.x, t_zero ? Real(0) : q1.y};
-    const Real m0 = modulus(c0), m1 = modulus(c1), m2 = modulus(c2);
-    radius[0] = smith_radius_quadratic_lane(c0, c1, c2, m0, m1, m2, w0, w1);
-    radius[1] = smith_radius_quadratic_lane(c0, c1, c2, m0, m1, m2, w1, w0);
+    cplx<Real> w[2];
+    complex_quadratic_zeros(c0, c1, c2, w);
+    const cplx<Real> w0 = w[0], w1 = w[1];
+    const Real m2 = modulus(c2);
+    const std::array<cplx<Real>, 3> cc{c0, c1, c2};
+    const std::array<Real, 3> cm{modulus(c0), modulus(c1), m2};
+    radius[0] = smith_radius<Real, 2>(cc, cm, w, 0);
+    radius[1] = smith_radius<Real, 2>(cc, cm, w, 1);
     // e0 = F0 - F2 w0 w1, e1 = F1 + F2 (w0 + w1), in R; |x| + |y| >= |z| as sizes.
     const W px = A::product(w0.x, w1.x) - A::product(w0.y, w1.y), py = A::product(w0.x, w1.y) + A::product(w0.y, w1.x);
     const W sx = A::of(w0.x) + A::of(w1.x), sy = A::of(w0.y) + A::of(w1.y);
@@ -322,8 +266,10 @@ template <class Real>
     const bool ok = quartic_pair_lane(cr, z0, z1);
     zre[0] = z0.x, zim[0] = z0.y, zre[1] = z1.x, zim[1] = z1.y;
     const cplx<Real> all[4] = {z0, {z0.x, -z0.y}, z1, {z1.x, -z1.y}};
-    radius[0] = smith_radius_lane<0>(cr, m, all);
-    radius[1] = smith_radius_lane<2>(cr, m, all);
+    const std::array<cplx<Real>, 5> cc{cplx<Real>{cr[0], Real(0)}, {cr[1], Real(0)}, {cr[2], Real(0)}, {cr[3], Real(0)}, {cr[4], Real(0)}};
+    const std::array<Real, 5> cm{m[0], m[1], m[2], m[3], m[4]};
+    radius[0] = smith_radius<Real, 4>(cc, cm, all, 0);
+    radius[1] = smith_radius<Real, 4>(cc, cm, all, 2);
     // (u - z)(u - conj z) = u^2 + a u + b, a = -2 x, b = |z|^2; their product q, in R.
     const W a1 = A::of(Real(-2) * z0.x), b1 = A::product(z0.x, z0.x) + A::product(z0.y, z0.y);
     const W a2 = A::of(Real(-2) * z1.x), b2 = A::product(z1.x, z1.x) + A::product(z1.y, z1.y);
@@ -365,15 +311,11 @@ void find_speed_zeros_of(std::size_t n, Curve&& curve) {
         };
         group quartics, planars;
         auto flush = [&](group& g, bool planar) {
-            alignas(64) Real d[3][3][lanes];  // d[derivative coefficient][coordinate][lane]
+            alignas(64) Real d[3][3][lanes] = {};  // d[derivative coefficient][coordinate][lane]; z = 0 in 2D
             for (int l = 0; l < lanes; ++l) {
                 // Unused lanes repeat the first curve; their results are dropped.
                 const auto& f = curve(g.member[l < g.used ? l : 0]);
-                for (int i = 0; i < 3; ++i) {
-                    d[0][i][l] = i < Dim ? f.d1[i < Dim ? i : 0] : Real(0);
-                    d[1][i][l] = i < Dim ? f.d2[i < Dim ? i : 0] : Real(0);
-                    d[2][i][l] = i < Dim ? f.d3[i < Dim ? i : 0] : Real(0);
-                }
+                for (int i = 0; i < Dim; ++i) d[0][i][l] = f.d1[i], d[1][i][l] = f.d2[i], d[2][i][l] = f.d3[i];
             }
             alignas(64) Real re[2][lanes], im[2][lanes], radius[2][lanes], residual[5][lanes], scale[lanes];
             alignas(64) lane_int ok[lanes];

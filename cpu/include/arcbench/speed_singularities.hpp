@@ -62,48 +62,59 @@ inline Real modulus(cplx<Real> a) {
     using std::sqrt;
     return sqrt(a.x * a.x + a.y * a.y);
 }
-// The principal square root.
+// The principal square root.  Branch-free (every arm computed, then selected), like the
+// functions below, so that speed_factorization.hpp's SIMD lanes can use them as they are.
 template <class Real>
-inline cplx<Real> complex_sqrt(cplx<Real> a) {
+[[gnu::always_inline]] inline cplx<Real> complex_sqrt(cplx<Real> a) {
     using std::abs;
     using std::sqrt;
     const Real r = modulus(a);
-    if (r == Real(0)) return {Real(0), Real(0)};
     const Real t = sqrt((r + abs(a.x)) / Real(2));
-    if (a.x >= Real(0)) return {t, a.y / (Real(2) * t)};
-    return {abs(a.y) / (Real(2) * t), a.y < Real(0) ? -t : t};
+    const Real ay = abs(a.y) / (Real(2) * t), y = a.y / (Real(2) * t);
+    const Real other = t == Real(0) ? Real(0) : ay, y_right = t == Real(0) ? Real(0) : y;
+    const Real minus_t = -t;
+    const Real y_left = a.y < Real(0) ? minus_t : t;
+    const bool right = a.x >= Real(0);
+    return {right ? t : other, right ? y_right : y_left};
 }
 
 // Smith's radius of approximation z[i] of a zero of sum_k c[k] z^k (degree n, c[n] != 0), with
 // magnitudes m[k] for the rounding term.  Infinite when two approximations coincide.
 template <class Real, int N>
-Real smith_radius(const std::array<cplx<Real>, N + 1>& c, const std::array<Real, N + 1>& m, const cplx<Real>* z, int i) {
+[[gnu::always_inline]] inline Real smith_radius(const std::array<cplx<Real>, N + 1>& c, const std::array<Real, N + 1>& m,
+                                                const cplx<Real>* z, int i) {
     cplx<Real> p = c[N];
     Real size = m[N];
     const Real az = modulus(z[i]);
+#pragma GCC unroll 8
     for (int k = N - 1; k >= 0; --k) {
         p = p * z[i] + c[k];
         size = size * az + m[k];
     }
     cplx<Real> prod = c[N];
+#pragma GCC unroll 8
     for (int j = 0; j < N; ++j)
         if (j != i) prod = prod * (z[i] - z[j]);
     const Real denominator = modulus(prod);
     const Real numerator = Real(N) * (modulus(p) + Real(16 * N) * std::numeric_limits<Real>::epsilon() * size);
-    if (!(denominator > Real(0))) return std::numeric_limits<Real>::infinity();
-    return numerator / denominator * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon());
+    const Real radius = numerator / denominator * (Real(1) + Real(64) * std::numeric_limits<Real>::epsilon());
+    return denominator > Real(0) ? radius : std::numeric_limits<Real>::infinity();
 }
 
 // The zeros of c0 + c1 z + c2 z^2 (complex coefficients, c2 != 0), in the stable form
 // t = -(c1 + sign sqrt(c1^2 - 4 c2 c0)) / 2, zeros t / c2 and c0 / t.
 template <class Real>
-void complex_quadratic_zeros(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, cplx<Real>* z) {
+[[gnu::always_inline]] inline void complex_quadratic_zeros(cplx<Real> c0, cplx<Real> c1, cplx<Real> c2, cplx<Real>* z) {
+    using std::abs;
     const cplx<Real> sq = complex_sqrt(c1 * c1 - cplx<Real>{Real(4), Real(0)} * c2 * c0);
     const bool plus = c1.x * sq.x + c1.y * sq.y >= Real(0);
-    const cplx<Real> s = plus ? c1 + sq : c1 - sq;
-    const cplx<Real> t{-s.x / Real(2), -s.y / Real(2)};
+    const cplx<Real> sum = c1 + sq, difference = c1 - sq;
+    const cplx<Real> t{-(plus ? sum.x : difference.x) / Real(2), -(plus ? sum.y : difference.y) / Real(2)};
+    // (one comparison: a combination of two masks in a select would not vectorize)
+    const bool t_zero = abs(t.x) + abs(t.y) == Real(0);
+    const cplx<Real> q = c0 / t;
     z[0] = t / c2;
-    z[1] = (t.x == Real(0) && t.y == Real(0)) ? cplx<Real>{Real(0), Real(0)} : c0 / t;
+    z[1] = {t_zero ? Real(0) : q.x, t_zero ? Real(0) : q.y};
 }
 
 // The roots of c0 + c1 z + c2 z^2 (complex coefficients; c2 or c1 nonzero) and their radii.
