@@ -273,10 +273,9 @@ private:
 
     Real share(const node& n) const { return segments_[n.curve].density * (n.b - n.a); }
 
-    // Per order of the ladder: k0 = 2n and the variation bound's coefficients
-    // (gauss_legendre_chebyshev_errors), as variation_bound takes them.
+    // Per order of the ladder: the variation bound's coefficients (gauss_legendre_chebyshev_errors),
+    // as variation_bound takes them.
     struct ladder_table {
-        std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t> k0[16];
         Real first[16], second[16], middle[16], tail[16];
     };
     static const ladder_table& ladder_factors() {
@@ -285,7 +284,6 @@ private:
             for (std::size_t i = 0; i < gauss_legendre_orders.size(); ++i) {
                 const int n = gauss_legendre_orders[i];
                 const auto& e = gauss_legendre_chebyshev_errors<Real>()[std::size_t(n)];
-                r.k0[i] = 2 * n;
                 r.first[i] = e.first, r.second[i] = e.second, r.middle[i] = e.middle, r.tail[i] = e.tail;
             }
             return r;
@@ -327,8 +325,7 @@ private:
                 count[l] = z.count, scale[l] = z.scale;
                 x0[l] = z.re[0], y0[l] = z.im[0], r0[l] = z.radius[0], x1[l] = z.re[1], y1[l] = z.im[1], r1[l] = z.radius[1];
             }
-            alignas(64) Real rho[lanes], coef[lanes], lead[lanes], r[lanes], best[lanes], axis0[lanes], axis1[lanes], chosen_power[lanes],
-                chosen_sum[lanes];
+            alignas(64) Real rho[lanes], coef[lanes], lead[lanes], r[lanes], best[lanes], axis0[lanes], axis1[lanes];
             alignas(64) lane_int ok[lanes], order[lanes];
 #pragma omp simd
             for (int l = 0; l < lanes; ++l) {
@@ -336,80 +333,49 @@ private:
                                                axis0[l], axis1[l], rho[l], coef[l], lead[l]);
                 r[l] = Real(1) / (rho[l] * rho[l]);
             }
-            // rho^2n and r^n by power_of's steps, lane by lane, for a uniform n.
-            alignas(64) Real power[lanes], rn[lanes];
-            const auto powers = [&](int n) {
-                alignas(64) Real base[lanes], base_r[lanes];
-#pragma omp simd
-                for (int l = 0; l < lanes; ++l) power[l] = rn[l] = Real(1), base[l] = rho[l], base_r[l] = r[l];
-                for (int e = 2 * n; e > 0; e >>= 1) {
-                    if (e & 1) {
-#pragma omp simd
-                        for (int l = 0; l < lanes; ++l) power[l] = power[l] * base[l];
-                    }
-#pragma omp simd
-                    for (int l = 0; l < lanes; ++l) base[l] = base[l] * base[l];
-                }
-                for (int e = n; e > 0; e >>= 1) {
-                    if (e & 1) {
-#pragma omp simd
-                        for (int l = 0; l < lanes; ++l) rn[l] = rn[l] * base_r[l];
-                    }
-#pragma omp simd
-                    for (int l = 0; l < lanes; ++l) base_r[l] = base_r[l] * base_r[l];
-                }
-            };
-            // The best bound, at the largest order, by variation_bound's operations.
+            // Every order of the ladder in turn, from the cheapest, each lane keeping the first that
+            // meets its allowance: variation_sum <= allowance rho^2n (the bound's inequality
+            // without its division), with rho^2n and r^n carried from one order to the next by
+            // the ladder's steps (rho^2, rho^4, rho^8, rho^12 and r, r^2, r^4, r^6: exact enough, a
+            // dozen roundings at most, inside the 128 eps the bound's coefficients carry), and the
+            // ladder's factors the same for every lane (no gathers).  The largest order gives the
+            // best bound.
             const auto& ladder = ladder_factors();
-            {
-                constexpr int i = last_rule;
-                powers(gauss_legendre_max_order);
+            alignas(64) Real power[lanes], rn[lanes], rho_to[4][lanes], r_to[4][lanes], sum[lanes], chosen_sum[lanes], chosen_power[lanes];
+            alignas(64) lane_int chosen[lanes];
+#pragma omp simd
+            for (int l = 0; l < lanes; ++l) {
+                const Real rho2 = rho[l] * rho[l], rho4 = rho2 * rho2, rho8 = rho4 * rho4, r2 = r[l] * r[l], r4 = r2 * r2;
+                rho_to[0][l] = rho2, rho_to[1][l] = rho4, rho_to[2][l] = rho8, rho_to[3][l] = rho8 * rho4;
+                r_to[0][l] = r[l], r_to[1][l] = r2, r_to[2][l] = r4, r_to[3][l] = r4 * r2;
+                power[l] = rho4, rn[l] = r2;  // n = 2
+                chosen[l] = -1, chosen_sum[l] = Real(0), chosen_power[l] = Real(1);
+            }
+            for (int i = 0; i <= last_rule; ++i) {
+                if (i > 0) {
+                    const int step = gauss_legendre_orders[std::size_t(i)] - gauss_legendre_orders[std::size_t(i - 1)];
+                    const int k = step == 1 ? 0 : step == 2 ? 1 : step == 4 ? 2 : 3;
+#pragma omp simd
+                    for (int l = 0; l < lanes; ++l) power[l] = power[l] * rho_to[k][l], rn[l] = rn[l] * r_to[k][l];
+                }
+                const Real first = ladder.first[i], second = ladder.second[i], middle = ladder.middle[i], tail = ladder.tail[i];
 #pragma omp simd
                 for (int l = 0; l < lanes; ++l) {
-                    const Real sum = detail::variation_sum(lead[l], coef[l], r[l], rn[l], ladder.first[i], ladder.second[i],
-                                                           ladder.middle[i], ladder.tail[i]);
-                    best[l] = power[l] < std::numeric_limits<Real>::infinity() ? sum / power[l] : std::numeric_limits<Real>::infinity();
-                    const bool meets = (ok[l] != 0) & (power[l] < std::numeric_limits<Real>::infinity()) & (sum <= allowance[l] * power[l]);
-                    order[l] = meets ? lane_int(last_rule) : lane_int(-1);
-                    chosen_power[l] = power[l], chosen_sum[l] = sum;
+                    sum[l] = detail::variation_sum(lead[l], coef[l], r[l], rn[l], first, second, middle, tail);
+                    const bool meets =
+                        (chosen[l] < 0) & (power[l] < std::numeric_limits<Real>::infinity()) & (sum[l] <= allowance[l] * power[l]);
+                    chosen[l] = meets ? lane_int(i) : chosen[l];
+                    chosen_sum[l] = meets ? sum[l] : chosen_sum[l];
+                    chosen_power[l] = meets ? power[l] : chosen_power[l];
                 }
             }
-            // The least order whose variation bound meets the allowance, where the largest does:
-            // variation_sum <= allowance rho^k0 (the bound's inequality without its division),
-            // which holds from some order on, found by binary search over the ladder, lane by lane
-            // (rho^k0 and r^n, n = k0 / 2, by power_of's steps for k0 < 64, each a select).
-            alignas(64) lane_int lo[lanes];
-#pragma omp simd
-            for (int l = 0; l < lanes; ++l) lo[l] = 0;
-            static_assert(gauss_legendre_orders.size() <= 16 && 2 * gauss_legendre_max_order < 64);
-            for (int step = 0; step < 4; ++step) {
-#pragma omp simd
-                for (int l = 0; l < lanes; ++l) {
-                    const bool active = (order[l] >= 0) & (lo[l] < order[l]);
-                    const lane_int mid = (lo[l] + (order[l] < 0 ? lo[l] : order[l])) / 2;
-                    const lane_int k0 = ladder.k0[mid], nm = k0 >> 1;
-                    Real p = Real(1), q = rho[l], pr = Real(1), qr = r[l];
-#pragma GCC unroll 6
-                    for (int bit = 0; bit < 6; ++bit) {
-                        const Real times = p * q, times_r = pr * qr;
-                        p = ((k0 >> bit) & 1) != 0 ? times : p;
-                        pr = ((nm >> bit) & 1) != 0 ? times_r : pr;
-                        q = q * q, qr = qr * qr;
-                    }
-                    const Real sum = detail::variation_sum(lead[l], coef[l], r[l], pr, ladder.first[mid], ladder.second[mid],
-                                                           ladder.middle[mid], ladder.tail[mid]);
-                    const bool meets = (p < std::numeric_limits<Real>::infinity()) & (sum <= allowance[l] * p);
-                    const bool lower = active & meets;
-                    order[l] = lower ? mid : order[l];
-                    chosen_power[l] = lower ? p : chosen_power[l];
-                    chosen_sum[l] = lower ? sum : chosen_sum[l];
-                    lo[l] = active & !meets ? mid + 1 : lo[l];
-                }
-            }
-            // The bound at the chosen order, by variation_bound's operations.
             alignas(64) Real bound[lanes];
 #pragma omp simd
-            for (int l = 0; l < lanes; ++l) bound[l] = chosen_sum[l] / chosen_power[l];
+            for (int l = 0; l < lanes; ++l) {
+                best[l] = power[l] < std::numeric_limits<Real>::infinity() ? sum[l] / power[l] : std::numeric_limits<Real>::infinity();
+                order[l] = ok[l] != 0 ? chosen[l] : lane_int(-1);
+                bound[l] = chosen_sum[l] / chosen_power[l];
+            }
             for (int l = 0; l < used; ++l) {
                 node& n = nodes_[g + std::size_t(l)];
                 n.axis[0] = axis0[l], n.axis[1] = axis1[l];
