@@ -2,7 +2,7 @@
 // with the panels of many curves evaluated together, one SIMD lane per panel:
 // batch_gauss_legendre_bounded.
 //
-// The work is cut into blocks of gauss_legendre_block curves.  Within a block:
+// The work is cut into blocks of curves (gauss_legendre_batch_block).  Within a block:
 //   plan     every curve is prepared as segment_arclength prepares it (scaled_segment), and all
 //            of them are planned together (gauss_legendre_planner, one SIMD lane per panel); the
 //            panels of all of them go into one flat list of (curve, a, b, rule);
@@ -39,7 +39,19 @@
 
 namespace arcbench {
 
-// Curves per block: gauss_legendre_block (gauss_legendre.hpp).
+// Curves per block of the batch, planned gauss_legendre_block (gauss_legendre.hpp) at a time: up to
+// four times that, so that each rule's vectors get more of their lanes filled (about 2 panels per
+// curve spread over a dozen rules), but no more than a quarter of each thread's share, so that
+// small batches still spread over the threads.  Measured (`arcbench_benchmarks
+// --benchmark_filter='^arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|random2d|hard)/threads:1/'
+// --benchmark_min_time=0.2 --benchmark_repetitions=3`, medians, two runs alternated with a build
+// of 32 per block): 3.41 and 3.44 M curves/s against 3.33 and 3.33 M on the random set, 3.12 and
+// 3.13 M against 3.04 and 3.02 M on random2d, 2.72 and 2.68 M against 2.61 and 2.60 M on the
+// hard set.
+inline std::size_t gauss_legendre_batch_block(std::size_t n, int threads) {
+    const std::size_t share = n / (4 * std::size_t(threads > 0 ? threads : 1)) / gauss_legendre_block * gauss_legendre_block;
+    return std::clamp(share, gauss_legendre_block, 4 * gauss_legendre_block);
+}
 
 namespace detail {
 
@@ -114,7 +126,8 @@ void evaluate_panel_group(const std::vector<planned_curve<Real>>& curves, const 
 // comment).  A NaN or infinite curve gets a NaN value and status invalid_input.
 template <class Real, class CubicOf, class Emit>
 void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arclength_options<Real>& opt, int threads, Emit&& emit) {
-    const std::ptrdiff_t blocks = std::ptrdiff_t((n + gauss_legendre_block - 1) / gauss_legendre_block);
+    const std::size_t block_size = gauss_legendre_batch_block(n, threads);
+    const std::ptrdiff_t blocks = std::ptrdiff_t((n + block_size - 1) / block_size);
 #pragma omp parallel num_threads(threads)
     {
         std::vector<detail::planned_curve<Real>> curves;
@@ -125,10 +138,10 @@ void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arcle
         std::vector<gauss_legendre_plan_request<Real, 3>> requests;
         std::vector<gauss_legendre_plan_span> spans;
         gauss_legendre_planner<Real, 3> planner;
-        curves.reserve(gauss_legendre_block);
+        curves.reserve(block_size);
 #pragma omp for schedule(dynamic, 1)
         for (std::ptrdiff_t block = 0; block < blocks; ++block) {
-            const std::size_t begin = std::size_t(block) * gauss_legendre_block, end = std::min(n, begin + gauss_legendre_block);
+            const std::size_t begin = std::size_t(block) * block_size, end = std::min(n, begin + block_size);
             curves.clear(), panels.clear(), owner.clear(), planned.clear(), requests.clear();
             for (auto& v : by_rule) v.clear();
             for (std::size_t i = begin; i < end; ++i) {
