@@ -13,8 +13,9 @@
 // 2013, Theorem 8.2), with the zeros projected onto the real axis or the double-pair quadratic
 // where that is smaller; and 2 h sup f.  The n-point Gauss-Legendre rule is symmetric with
 // positive weights and degree 2n - 1, so the least n of the ladder below with bound(2n - 1) <=
-// the panel's share of the tolerance (its share of the width) is found by binary search
-// (order_for; the bound falls with n).  A panel that no order of the ladder can bound is split: at the real part of
+// the panel's share of the tolerance (its share of the width) is found: the planner's lanes scan
+// the ladder from the cheapest order, order_for (every candidate) searches it by bisection, since
+// the bound falls with n.  A panel that no order of the ladder can bound is split: at the real part of
 // the zero nearest to it when that lies well inside, else a fifth of the way from the end nearest
 // to that zero, so that panels grade geometrically toward cusps, near-cusps and hairpins
 // (hp-quadrature; e.g. Schwab, "p- and hp-Finite Element Methods", 1998, ch. 4) and stay few
@@ -182,12 +183,16 @@ inline constexpr std::size_t gauss_legendre_block = 32;
 
 // The plan of many segments at once (file comment, "The plan"), round by round: every panel waiting
 // in a round gets its variation bound and its order one SIMD lane per panel (variation_lane; the
-// order by binary search over the ladder, lane by lane), and only then, panel by panel, is it
+// order by a scan of the ladder, every lane at once), and only then, panel by panel, is it
 // accepted or split; the halves of a split wait for the next round.  Every candidate of the bound
 // is computed only where the variation bound does not apply, or where a split does not reduce it.
 // A segment's panels, its decisions and every bit of their bounds depend on that segment alone (a
-// lane's operations are the scalar ones in the same order, and its panels are decided in an order
-// of its own), so plan_gauss_legendre, one segment, gives the same plan as any batch that holds it.
+// lane's operations do not depend on the other lanes, and its panels are decided in an order of
+// its own), so plan_gauss_legendre, one segment, gives the same plan as any batch that holds it.
+// The scan costs less than the bisection it replaced, whose ladder factors each lane gathered
+// (`baseline/gauss_legendre_plan`, alternated runs: 7.04 and 7.21 M curves/s against 4.95 and
+// 5.26 M on the random set, 4.45 and 5.39 M against 3.77 and 4.18 M on random2d; the same
+// evaluations per curve on both sets).
 // Not thread-safe; one per thread.
 template <class Real, int Dim>
 class gauss_legendre_planner {
