@@ -172,13 +172,16 @@ struct gauss_legendre_plan_span {
     plan_outcome outcome = plan_outcome::met;
 };
 
-// Curves per block of the batch (gauss_legendre_batch.hpp), and segments planned together by
-// gauss_legendre_planner (its working set then stays in cache).  Measured in one run each (`arcbench_benchmarks
+// Segments planned together by gauss_legendre_planner (its working set then stays in cache), and
+// the unit of the batch's blocks (gauss_legendre_batch_block, gauss_legendre_batch.hpp).  Measured,
+// as the batch's block too and before the plan's lanes scanned the ladder, in one run each (`arcbench_benchmarks
 // --benchmark_filter='arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|hard)/threads:(1|2)'
 // --benchmark_min_time=0.3 --benchmark_repetitions=3`, medians, curves/s): random, 1 and 2
 // threads: 858 k and 1.84 M with 32, 867 k and 1.71 M with 128, 864 k and 1.73 M with 512; hard:
 // 2.05 M and 4.00 M, 1.80 M and 3.75 M, 1.94 M and 3.88 M.  Within the runs' noise on one thread;
-// 32 the fastest on two (smaller blocks balance better).
+// 32 the fastest on two (smaller blocks balance better).  Planning 128 at a time, with the batch's
+// blocks of 128, was within this machine's noise of 32 after the scan (two alternated runs of the
+// bounded rows: 2.90 and 3.41 M against 2.89 and 3.30 M curves/s on the random set).
 inline constexpr std::size_t gauss_legendre_block = 32;
 
 // The plan of many segments at once (file comment, "The plan"), round by round: every panel waiting
