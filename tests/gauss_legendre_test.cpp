@@ -140,7 +140,7 @@ TEST(gauss_legendre_test, a_batch_plan_is_each_segments_own_plan) {
 // The batch form (gauss_legendre_batch.hpp) equals segment_arclength bit for bit, in double and
 // float, on the adversarial curves, random curves over several blocks, points and NaN curves; and
 // for 1, 2 and 3 threads and any order of the curves (which changes which panels share a vector).
-// The 950-odd curves make blocks of 128, 96 and 64 curves on 1, 2 and 3 threads
+// The 978 curves make blocks of 128, 96 and 64 curves on 1, 2 and 3 threads
 // (gauss_legendre_batch_block), so blocks of several planner blocks are checked too.
 template <class Real>
 void check_batch_equals_scalar() {

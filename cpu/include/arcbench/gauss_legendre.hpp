@@ -284,8 +284,21 @@ private:
     // Per order of the ladder: the variation bound's coefficients (gauss_legendre_chebyshev_errors),
     // as variation_bound takes them.
     struct ladder_table {
-        Real first[16], second[16], middle[16], tail[16];
+        Real first[gauss_legendre_orders.size()], second[gauss_legendre_orders.size()], middle[gauss_legendre_orders.size()],
+            tail[gauss_legendre_orders.size()];
     };
+    // The scan's step from order i - 1 of the ladder to order i, as an index into its powers
+    // (rho^2, rho^4, rho^8, rho^12 for steps of 1, 2, 4 and 6 points); -1 for a step it lacks.
+    static constexpr int step_power(std::size_t i) {
+        const int step = gauss_legendre_orders[i] - gauss_legendre_orders[i - 1];
+        return step == 1 ? 0 : step == 2 ? 1 : step == 4 ? 2 : step == 6 ? 3 : -1;
+    }
+    static constexpr bool every_step_has_its_power() {
+        for (std::size_t i = 1; i < gauss_legendre_orders.size(); ++i)
+            if (step_power(i) < 0) return false;
+        return gauss_legendre_orders[0] == 2;  // the scan starts from rho^4 and r^2
+    }
+    static_assert(every_step_has_its_power(), "a step of gauss_legendre_orders that terms_of_group's scan has no power for");
     static const ladder_table& ladder_factors() {
         static const ladder_table t = [] {
             ladder_table r{};
@@ -344,10 +357,13 @@ private:
             // Every order of the ladder in turn, from the cheapest, each lane keeping the first that
             // meets its allowance: variation_sum <= allowance rho^2n (the bound's inequality
             // without its division), with rho^2n and r^n carried from one order to the next by
-            // the ladder's steps (rho^2, rho^4, rho^8, rho^12 and r, r^2, r^4, r^6: exact enough, a
-            // dozen roundings at most, inside the 128 eps the bound's coefficients carry), and the
-            // ladder's factors the same for every lane (no gathers).  The largest order gives the
-            // best bound.
+            // the ladder's steps (step_power: rho^2, rho^4, rho^8, rho^12 and r, r^2, r^4, r^6), and
+            // the ladder's factors the same for every lane (no gathers).  Like the repeated
+            // squaring it replaced, a product for rho^2n errs by at most about 2n units of
+            // roundoff (59 at n = 30: 30 eps), and r^n by about 3n (r = 1 / rho^2 carries two of
+            // its own; 89 at n = 30: 45 eps, in the tail term only); with the variation lane's own
+            // few dozen operations that stays inside the 128 eps its coefficients carry.  The
+            // largest order gives the best bound.
             const auto& ladder = ladder_factors();
             alignas(64) Real power[lanes], rn[lanes], rho_to[4][lanes], r_to[4][lanes], sum[lanes], chosen_sum[lanes], chosen_power[lanes];
             alignas(64) lane_int chosen[lanes];
@@ -361,8 +377,7 @@ private:
             }
             for (int i = 0; i <= last_rule; ++i) {
                 if (i > 0) {
-                    const int step = gauss_legendre_orders[std::size_t(i)] - gauss_legendre_orders[std::size_t(i - 1)];
-                    const int k = step == 1 ? 0 : step == 2 ? 1 : step == 4 ? 2 : 3;
+                    const int k = step_power(std::size_t(i));
 #pragma omp simd
                     for (int l = 0; l < lanes; ++l) power[l] = power[l] * rho_to[k][l], rn[l] = rn[l] * r_to[k][l];
                 }

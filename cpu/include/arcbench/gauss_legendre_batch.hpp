@@ -40,8 +40,8 @@
 namespace arcbench {
 
 // Curves per block of the batch, planned gauss_legendre_block (gauss_legendre.hpp) at a time: up to
-// four times that, so that each rule's vectors get more of their lanes filled (about 2 panels per
-// curve spread over a dozen rules), but no more than a quarter of each thread's share, so that
+// four times that, so that each rule's vectors get more of their lanes filled (2.1 to 2.6 panels
+// per random curve, spread over the ladder's 14 rules), but no more than a quarter of each thread's share, so that
 // small batches still spread over the threads.  Measured (`arcbench_benchmarks
 // --benchmark_filter='^arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|random2d|hard)/threads:1/'
 // --benchmark_min_time=0.2 --benchmark_repetitions=3`, medians, two runs alternated with a build
