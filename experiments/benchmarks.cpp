@@ -609,7 +609,7 @@ void register_all() {
             // The table method at 1e-8: at 1e-12 its a-priori table size (inversion.hpp, M =
             // sqrt(max|Q''| / (4 T))) is far above max_table_size (2^16; docs/performance.md), so
             // it would only report not_met.
-            for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table}) {
+            for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table, inversion_method::chebyshev}) {
                 const double tol = m == inversion_method::table ? 1e-8 : 1e-12;
                 RegisterBenchmark(("invert/method:" + std::string(to_string(m)) + "/tol:" + fmt(tol) + tail).c_str(), invert, m, tol, set, t)->UseRealTime();
             }
@@ -630,6 +630,8 @@ void register_all() {
             RegisterBenchmark(("invert_with_setup/method:bisection" + tail).c_str(), invert_with_setup, inversion_method::bisection, 1e-12, set, q, arclength_method::gauss);
             RegisterBenchmark(("invert_with_setup/method:newton/quadrature:gauss-legendre-bounded" + tail).c_str(), invert_with_setup,
                               inversion_method::newton, 1e-12, set, q, arclength_method::gauss_legendre_bounded);
+            RegisterBenchmark(("invert_with_setup/method:chebyshev" + tail).c_str(), invert_with_setup, inversion_method::chebyshev, 1e-12, set, q,
+                              arclength_method::gauss);
         }
         RegisterBenchmark(("baseline/speed_factorization/set:" + set).c_str(), speed_factorization, set, false);
         RegisterBenchmark(("baseline/speed_factorization/block:1/set:" + set).c_str(), speed_factorization, set, true);
@@ -637,6 +639,7 @@ void register_all() {
         RegisterBenchmark(("baseline/gauss_legendre_plan/block:1/set:" + set).c_str(), gauss_legendre_plan, set, true);
         RegisterBenchmark(("invert_setup/method:newton/tol:1e-12/set:" + set).c_str(), invert_setup, inversion_method::newton, 1e-12, set);
         RegisterBenchmark(("invert_setup/method:table/tol:1e-08/set:" + set).c_str(), invert_setup, inversion_method::table, 1e-8, set);
+        RegisterBenchmark(("invert_setup/method:chebyshev/tol:1e-12/set:" + set).c_str(), invert_setup, inversion_method::chebyshev, 1e-12, set);
     }
     // Planar curves, where Boost's standing differs: adaptive Gauss against every Boost rule.
     {

@@ -261,3 +261,40 @@ TEST(inversion_test, float_round_trips) {
         }
     }
 }
+
+// The chebyshev inversion (Newton on each panel's integrated Chebyshev interpolant): on the hard
+// curves (tolerances 1e-2 to 1e-13), the adversarial ones (hairpins, non-dyadic cusps,
+// near-cusps, scales 1e-9 to 1e6) and random ones, every answer meets |s_ref(U) - s| <= T and its
+// reported residual bounds that true error; its set-up length is within its bound R of the
+// reference length; and a query needs no speed evaluation.
+TEST(inversion_test, chebyshev_residual_bounds_the_true_error) {
+    std::vector<std::pair<std::string, spline<double, 3>>> curves;
+    for (const auto& h : test::hard_curves()) curves.emplace_back(h.name, h.curve);
+    for (const auto& nc : test::adversarial_curves(405)) curves.emplace_back(nc.name, spline<double, 3>{{nc.c}});
+    for (const auto& c : random_beziers(11, 32)) curves.emplace_back("random", spline<double, 3>{{c}});
+    int checked = 0;
+    double worst = 0;  // the largest true error / T
+    for (const auto& [name, sp] : curves) {
+        for (double tol : {1e-2, 1e-6, 1e-9, 1e-12, 1e-13}) {
+            const arclength_inverse<double, 3> inv(sp, with(inversion_method::chebyshev, tol));
+            const double L = inv.length(), T = inv.absolute_tolerance();
+            const reference_real L_ref = reference_distance(sp, double(sp.size()));
+            for (double f : {0.0, 0.013, 0.37, 0.5, 0.77, 0.999, 1.0}) {
+                const double s = f * L;
+                const auto r = inv(s);
+                ASSERT_TRUE(std::isfinite(r.U)) << name;
+                const double err = std::fabs(double(reference_distance(sp, r.U) - reference_real(s)));
+                EXPECT_TRUE(r.met_tolerance) << name << " tol " << tol << " fraction " << f;
+                EXPECT_LE(err, T) << name << " tol " << tol << " fraction " << f;
+                if (f > 0 && f < 1) {
+                    EXPECT_LE(err, r.residual) << name << " tol " << tol << " fraction " << f;
+                }
+                EXPECT_EQ(r.evaluations, 0u);
+                worst = std::max(worst, err / T);
+                ++checked;
+            }
+            EXPECT_LE(std::fabs(double(L_ref - reference_real(L))), T / 2) << name << " tol " << tol;
+        }
+    }
+    std::printf("%d answers checked, largest true error %.3g T\n", checked, worst);
+}

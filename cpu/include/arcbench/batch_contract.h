@@ -29,6 +29,7 @@
 // CPU only (no GLSL twin).
 #define ARCBENCH_INVERSION_ITP 3
 #define ARCBENCH_INVERSION_WANG_TABLE 4
+#define ARCBENCH_INVERSION_CHEBYSHEV 5
 
 // The status of a quadrature (quadrature_status), inside the shaders as on the CPU; one more
 // that only a device has: its loop limiter stopped the invocation before the work was done

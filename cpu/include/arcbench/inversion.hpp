@@ -35,6 +35,19 @@
 //              reached (the count was not capped); the residual is an estimate, not a bound: the
 //              chord sums' deficit estimates (C_n - C_(n/2)) / 3 summed over the segments up to
 //              the answer's.  CPU only.
+//   chebyshev  no quadrature at query time: the set-up builds each segment's
+//              arclength_interpolant (arclength_interpolant.hpp: panels from the speed's zeros, on
+//              each the speed interpolated at Chebyshev points and integrated exactly, with proven
+//              truncation and rounding bounds); a query finds its panel by binary search on the
+//              panels' cumulative lengths and its node interval in the panel by another, guesses
+//              by inverse cubic Hermite interpolation of the node values and slopes, and runs
+//              Newton's method on the panel's polynomial (bracketed as newton is).  The set-up's
+//              bounds summed over every panel (each panel's truncation within its share of T/4)
+//              plus the rounding of the cumulative sums make R; the residual reported is
+//              |F| (1 + u) + R, a bound on the true distance error, Newton stops once it is at
+//              most T (or |F| at most T/4, where R leaves less), and met_tolerance says it is
+//              at most T.  Speed evaluations happen only in
+//              the set-up (a query reports 0).  CPU only.
 //
 // Splines: the segment is found by binary search on the cumulative table at the keys, the
 // inversion is local, and the result is the global U = segment + u.
@@ -61,6 +74,7 @@
 #include <vector>
 
 #include "arcbench/arclength.hpp"
+#include "arcbench/arclength_interpolant.hpp"
 
 namespace arcbench {
 
@@ -70,6 +84,7 @@ enum class inversion_method {
     table = ARCBENCH_INVERSION_TABLE,
     itp = ARCBENCH_INVERSION_ITP,
     wang_table = ARCBENCH_INVERSION_WANG_TABLE,
+    chebyshev = ARCBENCH_INVERSION_CHEBYSHEV,
 };
 
 inline std::string_view to_string(inversion_method m) {
@@ -78,16 +93,22 @@ inline std::string_view to_string(inversion_method m) {
         case inversion_method::newton: return "newton";
         case inversion_method::itp: return "itp";
         case inversion_method::wang_table: return "wang-table";
+        case inversion_method::chebyshev: return "chebyshev";
         default: return "table";
     }
 }
 
-inline constexpr std::array<inversion_method, 5> inversion_methods = {inversion_method::bisection, inversion_method::newton,
-                                                                     inversion_method::table, inversion_method::itp,
-                                                                     inversion_method::wang_table};
+inline constexpr std::array<inversion_method, 6> inversion_methods = {inversion_method::bisection, inversion_method::newton,
+                                                                     inversion_method::table,     inversion_method::itp,
+                                                                     inversion_method::wang_table, inversion_method::chebyshev};
 
 // Whether the Vulkan backend has the method's GLSL twin (shaders/inverse.comp).
-inline bool has_gpu_twin(inversion_method m) { return m != inversion_method::itp && m != inversion_method::wang_table; }
+inline bool has_gpu_twin(inversion_method m) {
+    return m != inversion_method::itp && m != inversion_method::wang_table && m != inversion_method::chebyshev;
+}
+
+// Whether the method answers only from a set-up of its own (the others share theirs).
+inline bool has_own_setup(inversion_method m) { return m == inversion_method::wang_table || m == inversion_method::chebyshev; }
 
 inline inversion_method parse_inversion_method(std::string_view s) {
     for (auto m : inversion_methods)
@@ -157,7 +178,9 @@ public:
         curve_ = original_;
         for (auto& seg : curve_.segments) seg = seg.times_power_of_two(-scale_);
         pieces_.reserve(curve_.size());
-        for (const auto& seg : curve_.segments) pieces_.push_back(piece_setup::of(seg));
+        // (chebyshev needs no speed minima: its panels come from the speed's zeros)
+        const bool minima = options_.method != inversion_method::chebyshev;
+        for (const auto& seg : curve_.segments) pieces_.push_back(piece_setup::of(seg, minima));
         options_.tol.absolute = times_two_to(options_.tol.absolute, -scale_);
         if (options_.max_iterations < 1) throw std::invalid_argument("max_iterations must be positive");
         if (options_.quadrature != arclength_method::gauss && options_.quadrature != arclength_method::gauss_legendre_bounded)
@@ -166,6 +189,10 @@ public:
         const std::size_t n = curve_.size();
         if (options_.method == inversion_method::wang_table) {
             build_wang_table();
+            return;
+        }
+        if (options_.method == inversion_method::chebyshev) {
+            build_interpolants();
             return;
         }
         // First pass: the lengths, to turn a relative tolerance into T.
@@ -233,10 +260,10 @@ public:
         bool point;
         std::array<Real, 2> minima;
         int count;
-        static piece_setup of(const cubic<Real, Dim>& c) {
+        static piece_setup of(const cubic<Real, Dim>& c, bool minima = true) {
             const scaled_segment<Real, Dim> form(c);
             std::array<Real, 2> m{};
-            const int count = speed_minima(form.s, Real(0), Real(1), m);
+            const int count = minima ? speed_minima(form.s, Real(0), Real(1), m) : 0;
             return {form, speed_function<Real, Dim>(form.s), c.is_point(), m, count};
         }
     };
@@ -270,8 +297,8 @@ public:
     // The chord table (wang-table) answers only from its own set-up, and the other methods only
     // from theirs (std::invalid_argument).
     inversion_result<Real> invert(Real s, inversion_method method, std::size_t* hint = nullptr) const {
-        if ((method == inversion_method::wang_table) != (options_.method == inversion_method::wang_table))
-            throw std::invalid_argument("the wang-table inversion and the other methods need their own set-up (" +
+        if ((has_own_setup(method) || has_own_setup(options_.method)) && method != options_.method)
+            throw std::invalid_argument("the wang-table and chebyshev inversions need a set-up of their own (" +
                                         std::string(to_string(method)) + " asked of a " +
                                         std::string(to_string(options_.method)) + " set-up)");
         auto r = invert_scaled(times_two_to(s, -scale_), method, hint);
@@ -317,7 +344,8 @@ private:
         // The segment: by division for the uniform tables; by search in the chord table, whose
         // segments have their own counts.
         const std::size_t segment =
-            options_.method == inversion_method::wang_table
+            options_.method == inversion_method::chebyshev ? std::size_t(interpolant_segment_[k])
+            : options_.method == inversion_method::wang_table
                 ? std::min(static_cast<std::size_t>(std::upper_bound(segment_first_.begin(), segment_first_.end(), k) - segment_first_.begin()) - 1,
                            n - 1)
                 : std::min(k / static_cast<std::size_t>(table_size_), n - 1);
@@ -334,6 +362,7 @@ private:
                 break;
             case inversion_method::bisection: solve_bisection(segment, b, s, r); break;
             case inversion_method::itp: solve_itp(segment, b, s, r); break;
+            case inversion_method::chebyshev: solve_interpolant(k, s, r); break;
             default: solve_newton(segment, b, s, r); break;
         }
         r.U = Real(segment) + r.U;
@@ -392,6 +421,120 @@ private:
         table_size_ = static_cast<int>(std::min<std::size_t>(nodes_.size() - 1, std::size_t(std::numeric_limits<int>::max())));
         tolerance_ = flattest;
         length_ = nodes_.back();
+    }
+
+    // The chebyshev set-up (file comment): every segment's interpolant, planned for T0 = max(abs,
+    // rel L0) with L0 the sum of the chords (at most the length, so T0 <= T), and planned again
+    // for T = max(abs, rel L) when the plan for T0 missed T0's quarter and T is larger (a chord
+    // of zero: a closed segment), at most twice.
+    void build_interpolants() {
+        const auto& t = options_.tol;
+        const std::size_t n = curve_.size();
+        Real chords(0);
+        for (const auto& seg : curve_.segments) chords += norm(seg.position(Real(1)) - seg.position(Real(0)));
+        Real T = std::max(t.absolute, t.relative * chords);
+        for (int pass = 0;; ++pass) {
+            interpolant_panels_.clear(), interpolant_data_.clear(), interpolant_segment_.clear();
+            segment_first_.assign(n + 1, 0);
+            nodes_.assign(1, Real(0));
+            compensated_sum<Real> running;
+            Real truncation(0), rounding(0);
+            bool capped = false;
+            for (std::size_t i = 0; i < n; ++i) {
+                const piece_setup& p = pieces_[i];
+                segment_first_[i] = interpolant_panels_.size();
+                if (p.point) continue;
+                arclength_interpolant<Real> a;
+                a.data.reserve(std::size_t(8 * (4 * interpolant_max_degree + 5)));
+                a.panels.reserve(8);
+                const Real allowed = times_two_to(T / Real(4 * n), -p.form.e);
+                if (allowed > Real(0)) build_arclength_interpolant<Real, Dim>(p.f, allowed, a);
+                else build_arclength_interpolant<Real, Dim>(p.f, std::numeric_limits<Real>::min(), a);
+                capped = capped || a.capped;
+                setup_evaluations_ += a.evaluations;
+                const std::uint32_t offset = std::uint32_t(interpolant_data_.size());
+                interpolant_data_.resize(offset + a.data.size());
+                for (std::size_t j = 0; j < a.data.size(); ++j) interpolant_data_[offset + j] = times_two_to(a.data[j], p.form.e);
+                for (auto q : a.panels) {
+                    q.first += offset;
+                    q.length = times_two_to(q.length, p.form.e);
+                    q.truncation = times_two_to(q.truncation, p.form.e);
+                    q.rounding = times_two_to(q.rounding, p.form.e);
+                    truncation += q.truncation, rounding += q.rounding;
+                    running.add(q.length);
+                    nodes_.push_back(running.value());
+                    interpolant_panels_.push_back(q);
+                    interpolant_segment_.push_back(std::uint32_t(i));
+                }
+            }
+            segment_first_[n] = interpolant_panels_.size();
+            length_ = nodes_.back();
+            const Real eps = std::numeric_limits<Real>::epsilon();
+            const Real allowed_T = std::max(t.absolute, t.relative * length_);
+            // 4 eps L covers the rounding of the cumulative sums (compensated), of t = s - s_k and
+            // of the residual h S - t.
+            interpolant_bound_ = (truncation + rounding + Real(4) * eps * length_) * (Real(1) + Real(4) * eps);
+            interpolant_capped_ = capped;
+            tolerance_ = allowed_T;
+            if (truncation <= allowed_T / Real(4) || pass == 2 || !(allowed_T > T)) break;
+            T = allowed_T;
+        }
+        table_size_ = static_cast<int>(std::min<std::size_t>(interpolant_panels_.size(), std::size_t(std::numeric_limits<int>::max())));
+    }
+
+    // Newton on a panel's polynomial (file comment, chebyshev); k is the panel.
+    void solve_interpolant(std::size_t k, const Real& s, inversion_result<Real>& r) const {
+        using std::abs;
+        const auto& q = interpolant_panels_[k];
+        const int N = q.degree;
+        const Real* a = interpolant_data_.data() + q.first;
+        const Real* B = a + (N + 1);
+        const Real* nodes = B + (N + 2);
+        const Real* slopes = nodes + (N + 1);
+        const auto& cosine = detail::chebyshev_table<Real>().cosine[std::size_t(N)];
+        const auto node_x = [&](int i) { return i == 0 ? Real(-1) : i == N ? Real(1) : cosine[std::size_t(N - i)]; };
+        const Real t = s - nodes_[k];
+        const int i = std::clamp(int(std::upper_bound(nodes, nodes + N + 1, t) - nodes) - 1, 0, N - 1);
+        Real lo = node_x(i), hi = node_x(i + 1);
+        // The guess: x as a cubic Hermite function of s between the two nodes (slopes dx/ds =
+        // 1 / (h f)), or linear where a slope is not positive or the cubic may not be monotone
+        // (derivatives above 3: Fritsch and Carlson, SIAM J. Numer. Anal. 17(2), 1980).
+        Real x;
+        {
+            const Real ds = nodes[i + 1] - nodes[i], w = hi - lo;
+            const Real sigma = ds > Real(0) ? std::clamp((t - nodes[i]) / ds, Real(0), Real(1)) : Real(0);
+            Real X = sigma;
+            if (slopes[i] > Real(0) && slopes[i + 1] > Real(0)) {
+                const Real m0 = ds / (w * slopes[i]), m1 = ds / (w * slopes[i + 1]);
+                if (m0 <= Real(3) && m1 <= Real(3)) {
+                    const Real s2 = sigma * sigma, s3 = s2 * sigma;
+                    X = (s3 - Real(2) * s2 + sigma) * m0 + (Real(3) * s2 - Real(2) * s3) + (s3 - s2) * m1;
+                }
+            }
+            x = lo + w * std::clamp(X, Real(0), Real(1));
+        }
+        // Stop where the bound |F| (1 + u) + R meets T, or at T/4 when R leaves less.
+        const Real u = std::numeric_limits<Real>::epsilon() / Real(2);
+        const Real target = std::max((tolerance_ - interpolant_bound_) / (Real(1) + Real(2) * u), tolerance_ / Real(4));
+        Real residual(0);
+        for (;;) {
+            Real S, p;
+            arclength_interpolant<Real>::clenshaw_pair(a, B, N, x, S, p);
+            residual = q.h * S - t;
+            if (abs(residual) <= target) break;
+            if (residual < Real(0)) lo = x;
+            else hi = x;
+            if (r.iterations >= options_.max_iterations) break;
+            const Real slope = q.h * p;
+            Real next = slope > Real(0) ? x - residual / slope : lo;  // lo forces bisection below
+            if (!(next > lo && next < hi)) next = (lo + hi) / Real(2);
+            if (!(next > lo && next < hi)) break;  // two adjacent doubles
+            ++r.iterations;
+            x = next;
+        }
+        r.U = std::clamp(q.c + q.h * x, q.a, q.b);
+        r.residual = abs(residual) * (Real(1) + u) + interpolant_bound_;
+        r.met_tolerance = r.residual <= tolerance_ && !interpolant_capped_;
     }
 
     // The length of segment `segment` between a and b, with its rescaling, its factored speed and
@@ -563,6 +706,13 @@ private:
     int table_size_ = 1;
     std::size_t setup_evaluations_ = 0;
     std::vector<piece_setup> pieces_;
+    // chebyshev: every segment's panels in order (their numbers in interpolant_data_, each
+    // panel's segment), R of the file comment, and whether some panel missed its share.
+    std::vector<interpolant_panel<Real>> interpolant_panels_;
+    std::vector<Real> interpolant_data_;
+    std::vector<std::uint32_t> interpolant_segment_;
+    Real interpolant_bound_{0};
+    bool interpolant_capped_ = false;
 };
 
 }  // namespace arcbench
