@@ -16,7 +16,9 @@
 // The truncation bound (uniform in x on the panel).  With f = sum alpha_k T_k, interpolation at
 // these points maps T_k (k > N) to T_k' with k' = min(k mod 2N, 2N - k mod 2N) (aliasing, ATAP
 // Theorem 4.2), so h int_(-1)^x (f - p) = h sum_(k>N) alpha_k int_(-1)^x (T_k - T_k'), and
-// |int_(-1)^x T_m| <= C_m with C_0 = 2, C_1 = 1/2 and C_m = 1 / (m + 1) + 1 / (m - 1) for m >= 2.
+// |int_(-1)^x T_m| <= C_m with C_0 = 2, C_1 = 1/2 and C_m = 1 / (m - 1) for m >= 2 (the
+// antiderivative T_(m+1) / (2 (m + 1)) - T_(m-1) / (2 (m - 1)) is at most m / (m^2 - 1) in size,
+// and its value at -1 is (-1)^m / (m^2 - 1)).
 // The coefficients are bounded by the candidates of speed_error_bound.hpp:
 //   variation  h |alpha_k| <= lead rho^-k / k (lead = h V / pi, the speed analytic inside the
 //              ellipse E_rho through the nearest certified zero and V the integral of |f'| along
@@ -37,14 +39,21 @@
 //
 // The rounding bound (uniform in x, what the computed h S^(x) can differ from h S(x) by), with
 // u = eps / 2, F the largest sample and F' >= sup f on the panel:
-//   samples       each f_j is off by at most d = speed_rounding_bound / (b - a) for resabs =
-//                 (b - a) F (nodes, Q', |Q'|: speed_error_bound.hpp), and the interpolant of
-//                 those errors is at most Lambda_N d, so h S by 2 h Lambda_N d;
+//   samples       each f_j is off by at most d = 1.02 (4 u t + 2 u F + u (|c| + 3 h) (|d2| + 2 r |d3|)),
+//                 r = max(|a|, |b|), t = |d1| + r |d2| + r^2 |d3|: the node c + h x_j off by
+//                 u (|c| + 3 h) (x_j's own rounding included) times sup |Q''|, Q' by Horner within
+//                 gamma_4 t, and |Q'| within 2 u (the squares, their sum, a correctly rounded
+//                 square root); the interpolant of those errors is at most Lambda_N d, so h S
+//                 moves by at most 2 h Lambda_N d;
 //   coefficients  each a_k, the N - 1 interior products with rounded cosines summed in four
 //                 partial sums, then the ends and the scale 2 / N: at most ceil((N - 1) / 4) + 7
-//                 roundings on a sum of size at most N F, so off by gamma_m 2 F <= (m + 1) eps F
-//                 (m = floor((N + 2) / 4) + 7), which moves h S by h (m + 1) eps F sum_k C_k;
-//   B_m           two roundings each, B_0 a sum of N + 1 terms: (N + 5) eps (sum |B_m| + sum |a_k|);
+//                 roundings on a sum of size at most sum'' f_j = N a_0 (f >= 0), so off by
+//                 gamma_m 2 a_0 <= (m + 1) eps a_0 (m = floor((N + 2) / 4) + 7), which moves h S
+//                 by h (m + 1) eps a_0 sum_k C_k;
+//   B_m           a subtraction and a division each: u (|a_(m-1)| + |a_(m+1)|) / m (B_1: u (|a_0| +
+//                 |a_2|)), and B_0, summed from the smallest terms, its running bound u sum
+//                 |partial sums| (Higham, "Accuracy and Stability of Numerical Algorithms",
+//                 2002, sec. 4.2); all grown by 2%;
 //   Clenshaw      the rounding of step k of b_k = B_k + 2 x b_(k+1) - b_(k+2) (one fused
 //                 multiply-add and a subtraction) is a perturbation e_k of B_k, which reaches the
 //                 sum with |T_k(x)| <= 1: at most gamma_3 (|B_k| + 2 |b_(k+1)| + |b_(k+2)|) each,
@@ -112,7 +121,7 @@ struct chebyshev_tables {
                 for (int j = 0; j <= N; ++j) M[std::size_t(k * (N + 1) + j)] = cosine[std::size_t(N)][std::size_t((j * k) % (2 * N))];
         }
         C[0] = Real(2), C[1] = Real(0.5);
-        for (std::size_t m = 2; m < C.size(); ++m) C[m] = Real(1.0L / (long double)(m + 1) + 1.0L / (long double)(m - 1)) * Real(1.0001);
+        for (std::size_t m = 2; m < C.size(); ++m) C[m] = Real(1.0L / (long double)(m - 1)) * Real(1.0001);
         for (int N = 0; N <= interpolant_max_degree; ++N) {
             lebesgue[std::size_t(N)] = Real((1.0L + 2.0L / pi * std::log((long double)N + 1.0L)) * 1.0001L);
             Real sum(0);
@@ -347,9 +356,17 @@ void build_arclength_interpolant(const speed_function<Real, Dim>& f, const Real&
         const auto coefficient = [&](int k) { return k <= N ? a[k] : Real(0); };
         B[1] = a[0] - coefficient(2) / Real(2);
         for (int m = 2; m <= N + 1; ++m) B[m] = (coefficient(m - 1) - coefficient(m + 1)) / Real(2 * m);
-        Real b0(0), sum_B(0), sum_b(0);
-        for (int m = 1; m <= N + 1; ++m) b0 += (m % 2 == 0 ? -B[m] : B[m]);
+        // B_0 summed from the smallest terms, with its running error bound u sum |partial sums|
+        // (N. J. Higham, "Accuracy and Stability of Numerical Algorithms", 2nd ed., 2002, sec. 4.2).
+        Real b0(0), partials(0), sum_B(0), sum_b(0);
+        for (int m = N + 1; m >= 1; --m) {
+            b0 += (m % 2 == 0 ? -B[m] : B[m]);
+            partials += abs(b0);
+        }
         B[0] = b0;
+        // B_1..B_(N+1): a subtraction and a division each (B_1: a halving and a subtraction).
+        Real B_error = partials + abs(a[0]) + abs(coefficient(2));
+        for (int m = 2; m <= N + 1; ++m) B_error += (abs(coefficient(m - 1)) + abs(coefficient(m + 1))) / Real(m);
         for (int m = 0; m <= N + 1; ++m) sum_B += abs(B[m]);
         // sum_k |b_k| <= sum_m |B_m| (m + 1) (m + 2) / 2 (the file comment).
         for (int m = 0; m <= N + 1; ++m) sum_b += abs(B[m]) * Real((m + 1) * (m + 2) / 2);
@@ -381,10 +398,15 @@ void build_arclength_interpolant(const speed_function<Real, Dim>& f, const Real&
             sup_f = sqrt(v0) + q.h * (sqrt(v1) + q.h * sqrt(v2));
         }
         const Real lambda = tables.lebesgue[std::size_t(N)];
-        const Real d = f.rounding_bound(p.a, p.b, (p.b - p.a) * F) / (p.b - p.a);
+        Real d;  // a sample's rounding bound (file comment)
+        {
+            const Real r = abs(p.a) > abs(p.b) ? abs(p.a) : abs(p.b);
+            const Real sizes = f.norms[0] + r * (f.norms[1] + r * f.norms[2]), curvature = f.norms[1] + Real(2) * r * f.norms[2];
+            d = Real(1.02) * (Real(4) * u * sizes + Real(2) * u * F + u * (abs(q.c) + Real(3) * q.h) * curvature);
+        }
         const Real gamma3 = Real(3) * u / (Real(1) - Real(3) * u);
-        const Real per_x = Real(2) * lambda * d + Real((N + 2) / 4 + 8) * eps * F * tables.C_sum[std::size_t(N)] +
-                           Real(N + 5) * eps * (sum_B + sum_a) + Real(1.01) * gamma3 * (sum_B + Real(3) * sum_b) + u * sum_B;
+        const Real per_x = Real(2) * lambda * d + Real((N + 2) / 4 + 8) * eps * abs(a[0]) * tables.C_sum[std::size_t(N)] +
+                           Real(1.02) * u * B_error + Real(1.01) * gamma3 * (sum_B + Real(3) * sum_b) + u * sum_B;
         q.rounding = Real(1.01) * (q.h * per_x + sup_f * u * (abs(q.c) + Real(2) * q.h));
         out.panels.push_back(q);
     }

@@ -44,9 +44,9 @@
 //              Newton's method on the panel's polynomial (bracketed as newton is).  The set-up's
 //              bounds summed over every panel (each panel's truncation within its share of T/4)
 //              plus the rounding of the cumulative sums make R; the residual reported is
-//              |F| (1 + u) + R, a bound on the true distance error, Newton stops once it is at
-//              most T (or |F| at most T/4, where R leaves less), and met_tolerance says it is
-//              at most T.  Speed evaluations happen only in
+//              |F| (1 + u) + R, a bound on the true distance error; Newton stops at |F| <= T/2,
+//              or lower where R is above T/2 so that the bound meets T (but not below T/4), and
+//              met_tolerance says the bound is at most T.  Speed evaluations happen only in
 //              the set-up (a query reports 0).  CPU only.
 //
 // Splines: the segment is found by binary search on the cumulative table at the keys, the
@@ -513,9 +513,10 @@ private:
             }
             x = lo + w * std::clamp(X, Real(0), Real(1));
         }
-        // Stop where the bound |F| (1 + u) + R meets T, or at T/4 when R leaves less.
+        // Stop at |F| <= T/2 as the other methods do, or lower where R is above T/2, so that the
+        // bound |F| (1 + u) + R meets T (but not below T/4: R above 3T/4 cannot be met).
         const Real u = std::numeric_limits<Real>::epsilon() / Real(2);
-        const Real target = std::max((tolerance_ - interpolant_bound_) / (Real(1) + Real(2) * u), tolerance_ / Real(4));
+        const Real target = std::max(std::min(tolerance_ / Real(2), (tolerance_ - interpolant_bound_) / (Real(1) + Real(2) * u)), tolerance_ / Real(4));
         Real residual(0);
         for (;;) {
             Real S, p;
