@@ -39,15 +39,21 @@ TEST(extremes_test, huge_and_tiny_coordinates) {
             EXPECT_EQ(r, std::ldexp(base, e)) << to_string(m) << " 2^" << e;
         }
     }
-    // Inversion too: the same U for the scaled distance.
-    inversion_options<double> o;
-    o.tol = {1e-12, 0};
-    const arclength_inverse<double, 3> unit(spline<double, 3>{{c}}, o);
-    const arclength_inverse<double, 3> huge(spline<double, 3>{{c.scaled(std::ldexp(1.0, 996))}}, o);
-    for (double f : {0.1, 0.5, 0.9}) {
-        const auto a = unit(f * unit.length()), b = huge(f * huge.length());
-        EXPECT_EQ(a.U, b.U);
-        EXPECT_LE(b.iterations, 8);  // Newton, not a fallback to bisection from overflowing speeds
+    // Inversion too: the same U for the scaled distance, by Newton and on the interpolants.
+    for (auto m : {inversion_method::newton, inversion_method::chebyshev}) {
+        inversion_options<double> o;
+        o.method = m;
+        o.tol = {1e-12, 0};
+        const arclength_inverse<double, 3> unit(spline<double, 3>{{c}}, o);
+        for (int e : {996, -996}) {
+            const arclength_inverse<double, 3> scaled(spline<double, 3>{{c.scaled(std::ldexp(1.0, e))}}, o);
+            for (double f : {0.1, 0.5, 0.9}) {
+                const auto a = unit(f * unit.length()), b = scaled(f * scaled.length());
+                EXPECT_EQ(a.U, b.U) << to_string(m) << " 2^" << e;
+                EXPECT_TRUE(b.met_tolerance) << to_string(m) << " 2^" << e;
+                EXPECT_LE(b.iterations, 8);  // Newton, not a fallback to bisection from overflowing speeds
+            }
+        }
     }
 }
 

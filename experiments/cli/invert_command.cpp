@@ -1,6 +1,6 @@
 // invert_command.cpp: `arcbench invert`, the global parameter U at given distances.
 //
-//   arcbench invert --curves FILE [--curve NAME] --method bisection|newton|table|itp|wang-table|reference
+//   arcbench invert --curves FILE [--curve NAME] --method bisection|newton|table|itp|wang-table|chebyshev|reference
 //                   [--tol T | --abs-tol T] (--fractions LIST | --s LIST) [--precision float|double]
 //                   [--out-of-range clamp|error] [--backend cpu|gpu] [--device INDEX|NAME]
 //                   [--quadrature gauss|gauss-legendre-bounded]
@@ -123,7 +123,7 @@ void add_invert_command(CLI::App& app) {
     auto* sub = app.add_subcommand("invert", "Global parameter U at given distances along each curve");
     add_curve_options(sub, o->curves, o->curve);
     sub->add_option("--method", o->method, "bisection, newton, table, itp (kurbo's root finder; cpu), wang-table (Skia's chord table; --tol is its flatness "
-                    "relative to the control polygon; cpu) or reference")->capture_default_str();
+                    "relative to the control polygon; cpu), chebyshev (Newton on each panel's integrated Chebyshev interpolant, no quadrature per query; cpu) or reference")->capture_default_str();
     auto* tol = sub->add_option("--tol", o->tol, "Tolerance on the distance, relative to the length")->capture_default_str();
     auto* abs_tol = sub->add_option("--abs-tol", o->abs_tol, "Absolute tolerance on the distance");
     auto* fr = sub->add_option("--fractions", o->fractions, "Comma-separated distances as fractions of the length");

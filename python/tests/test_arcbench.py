@@ -89,10 +89,11 @@ def test_results_equal_the_programs():
     e = arcbench.evaluate(q, u)[0]
     np.testing.assert_array_equal(e, [[float(row["x"]), float(row["y"])] for row in rows])
     s = [0.1, 0.5, 1.0]
-    rows = cli("invert", "--curves", EXAMPLES, "--curve", "cusp", "--method", "newton", "--s", ",".join(map(str, s)))
-    inv = arcbench.invert(c.select([c.names.index("cusp")]), s)
-    np.testing.assert_array_equal(inv.U[0], [float(row["U"]) for row in rows])
-    assert list(inv.iterations[0]) == [int(row["iterations"]) for row in rows]
+    for method in ("newton", "chebyshev"):
+        rows = cli("invert", "--curves", EXAMPLES, "--curve", "cusp", "--method", method, "--s", ",".join(map(str, s)))
+        inv = arcbench.invert(c.select([c.names.index("cusp")]), s, method=method)
+        np.testing.assert_array_equal(inv.U[0], [float(row["U"]) for row in rows])
+        assert list(inv.iterations[0]) == [int(row["iterations"]) for row in rows]
 
 
 def test_numpy_curves_equal_curve_file_curves(tmp_path):

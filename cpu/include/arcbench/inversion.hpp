@@ -171,12 +171,20 @@ public:
     arclength_inverse(spline<Real, Dim> curve, const inversion_options<Real>& options)
         : original_(std::move(curve)), options_(options) {
         if (original_.size() == 0) throw std::invalid_argument("cannot invert an empty spline");
-        // Work on the curve rescaled by 2^-e (exact), so that speeds neither overflow nor
-        // underflow for curves near 1e300 or 1e-300; distances are scaled on the way in and out.
-        scale_ = 0;
-        for (const auto& seg : original_.segments) scale_ = std::max(scale_, scale_exponent(seg));
+        // Work on the curve rescaled by 2^-e (exact), e the largest exponent of the segments'
+        // derivative coefficients (points aside), so that speeds neither overflow nor underflow
+        // for curves near 1e300 or 1e-300, and with p0 dropped (nothing here depends on where
+        // the curve lies, and p0 scaled up could overflow); distances are scaled on the way in
+        // and out.
+        scale_ = std::numeric_limits<int>::min();
+        for (const auto& seg : original_.segments)
+            if (!seg.is_point()) scale_ = std::max(scale_, scale_exponent(seg));
+        if (scale_ == std::numeric_limits<int>::min()) scale_ = 0;
         curve_ = original_;
-        for (auto& seg : curve_.segments) seg = seg.times_power_of_two(-scale_);
+        for (auto& seg : curve_.segments) {
+            seg.p[0] = vec<Real, Dim>{};
+            seg = seg.times_power_of_two(-scale_);
+        }
         pieces_.reserve(curve_.size());
         // (chebyshev needs no speed minima: its panels come from the speed's zeros)
         const bool minima = options_.method != inversion_method::chebyshev;
