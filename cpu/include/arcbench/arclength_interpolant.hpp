@@ -54,8 +54,8 @@
 //                 |a_2|)), and B_0, summed from the smallest terms, its running bound u sum
 //                 |partial sums| (Higham, "Accuracy and Stability of Numerical Algorithms",
 //                 2002, sec. 4.2); all grown by 2%;
-//   Clenshaw      the rounding of step k of b_k = B_k + 2 x b_(k+1) - b_(k+2) (one fused
-//                 multiply-add and a subtraction) is a perturbation e_k of B_k, which reaches the
+//   Clenshaw      the rounding of step k of b_k = 2 x b_(k+1) + (B_k - b_(k+2)) (three
+//                 operations, 2 x exact) is a perturbation e_k of B_k, which reaches the
 //                 sum with |T_k(x)| <= 1: at most gamma_3 (|B_k| + 2 |b_(k+1)| + |b_(k+2)|) each,
 //                 with |b_k| <= sum_(m>=k) (m - k + 1) |B_m| (b_k = sum B_m U_(m-k)(x),
 //                 |U_j| <= j + 1), grown by 1% for the second-order terms;
@@ -184,18 +184,27 @@ struct interpolant_terms {
     }
 };
 
+// The candidates on [a, b]: the variation bound first (it needs only the zeros' geometry, and it
+// is the smallest on nearly every panel), and the others only where it does not reach `share` at
+// the largest degree (as gauss_legendre_planner does): the degree then found may be above the
+// least, its bound holds either way.
 template <class Real, int Dim>
-interpolant_terms<Real> interpolant_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b) {
+interpolant_terms<Real> interpolant_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& share) {
     using std::sqrt;
     constexpr Real cap = rho_cap<Real>(2 * interpolant_max_degree + 2);
     const auto& z = f.zeros;
-    const panel_geometry<Real> g = geometry_of<Real, Dim>(f.d1, f.d2, f.d3, z, a, b);
     const Real cap_axis = (cap + Real(1) / cap) / Real(2);
     interpolant_terms<Real> t;
     t.count = 0;
     t.polynomial = false;
     t.polynomial_fixed = std::numeric_limits<Real>::infinity();
+    panel_geometry<Real> g;
+    zero_geometry(z, a, b, g);
     for (int k = 0; k < 2; ++k) t.axis[k] = k < z.count ? g.axis[k] : std::numeric_limits<Real>::infinity();
+    Real coef(0);
+    t.variation = variation_term(g, z, cap_axis, t.variation_rho, coef, t.variation_lead);
+    if (t.variation && t.bound(interpolant_max_degree) <= share) return t;
+    g = geometry_of<Real, Dim>(f.d1, f.d2, f.d3, z, a, b);
     for (int keep = 0; keep < (1 << z.count); ++keep) {
         Real fixed(0), A(0), M(0);
         if (!kept_factors(g, z, keep, cap_axis, fixed, A, M)) continue;
@@ -215,8 +224,6 @@ interpolant_terms<Real> interpolant_terms_of(const speed_function<Real, Dim>& f,
         t.polynomial = true;
         t.polynomial_fixed = candidate < t.polynomial_fixed ? candidate : t.polynomial_fixed;
     }
-    Real coef(0);
-    t.variation = variation_term(g, z, cap_axis, t.variation_rho, coef, t.variation_lead);
     return t;
 }
 
@@ -235,19 +242,21 @@ struct arclength_interpolant {
         const Real x2 = x + x;
         Real b1(0), b2(0);
         for (int k = n - 1; k >= 1; --k) {
-            const Real b = x2 * b1 - b2 + coef[k];
+            const Real b = x2 * b1 + (coef[k] - b2);
             b2 = b1, b1 = b;
         }
         return coef[0] + x * b1 - b2;
     }
 
-    // S and p at x together: two independent recurrences, interleaved.
+    // S and p at x together: two independent recurrences, interleaved.  Each step is written
+    // 2 x b_(k+1) + (B_k - b_(k+2)), so that the subtraction is off the chain of dependent
+    // operations (a multiplication and an addition per step, not three operations).
     static void clenshaw_pair(const Real* speed, const Real* integral, int N, const Real& x, Real& S, Real& p) {
         const Real x2 = x + x;
         Real s1 = integral[N + 1], s2(0), q1(0), q2(0);
         for (int k = N; k >= 1; --k) {
-            const Real s = x2 * s1 - s2 + integral[k];
-            const Real q = x2 * q1 - q2 + speed[k];
+            const Real s = x2 * s1 + (integral[k] - s2);
+            const Real q = x2 * q1 + (speed[k] - q2);
             s2 = s1, s1 = s, q2 = q1, q1 = q;
         }
         S = integral[0] + x * s1 - s2;
@@ -274,8 +283,8 @@ void build_arclength_interpolant(const speed_function<Real, Dim>& f, const Real&
     std::array<Real, interpolant_max_degree + 1> samples;
     while (top > 0) {
         const pending p = stack[--top];
-        const auto terms = detail::interpolant_terms_of<Real, Dim>(f, p.a, p.b);
         const Real share = allowed * (p.b - p.a);
+        const auto terms = detail::interpolant_terms_of<Real, Dim>(f, p.a, p.b, share);
         // The least degree of the ladder that meets the share, by bisection: the bound falls with
         // the degree (all but the Lebesgue constant's slow growth in the fixed parts, so the
         // degree found may be above the least; its bound is checked either way).
