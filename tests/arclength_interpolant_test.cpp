@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -36,7 +37,8 @@ TEST(arclength_interpolant_test, bound_holds_against_the_reference) {
     std::mt19937_64 rng(17);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int checked = 0, panels = 0, capped = 0;
-    std::vector<double> ratios;  // error / bound, where the error is above 1e-30
+    std::vector<double> ratios;    // error / bound, where the error is above 1e-30
+    std::vector<double> rounding;  // sum of the rounding bounds / length / eps, per interpolant
     const auto curves = test::adversarial_curves(406);
     for (std::size_t i = 0; i < curves.size(); ++i) {
         const auto& nc = curves[i];
@@ -46,6 +48,9 @@ TEST(arclength_interpolant_test, bound_holds_against_the_reference) {
             arclength_interpolant<double> a;
             build_arclength_interpolant<double, 3>(f, allowed, a);
             capped += a.capped;
+            double total_rounding = 0, length = 0;
+            for (const auto& q : a.panels) total_rounding += q.rounding, length += q.length;
+            if (length > 0) rounding.push_back(total_rounding / length / std::numeric_limits<double>::epsilon());
             ASSERT_FALSE(a.panels.empty()) << nc.name;
             EXPECT_EQ(a.panels.front().a, 0.0);
             EXPECT_EQ(a.panels.back().b, 1.0);
@@ -74,6 +79,8 @@ TEST(arclength_interpolant_test, bound_holds_against_the_reference) {
         }
     }
     std::sort(ratios.begin(), ratios.end());
+    std::sort(rounding.begin(), rounding.end());
+    std::printf("rounding bound / length: %.0f to %.0f eps, median %.0f\n", rounding.front(), rounding.back(), rounding[rounding.size() / 2]);
     std::printf("%d points on %d panels (%d interpolants capped); error / bound: median %.3g, max %.3g\n", checked, panels, capped,
                 ratios.empty() ? 0.0 : ratios[ratios.size() / 2], ratios.empty() ? 0.0 : ratios.back());
     EXPECT_EQ(capped, 0);

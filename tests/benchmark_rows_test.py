@@ -53,14 +53,15 @@ def main(path):
                 error_in_range(name, b)
     inversion = []
     for s in ("random", "hard"):
-        for m, tol in (("bisection", "1e-12"), ("newton", "1e-12"), ("table", "1e-08")):
+        for m, tol in (("bisection", "1e-12"), ("newton", "1e-12"), ("table", "1e-08"), ("chebyshev", "1e-12")):
             inversion.append(f"invert/method:{m}/tol:{tol}/set:{s}/threads:1/real_time")
         for q in (1, 16, 256):
             tail = f"/tol:1e-12/queries_per_curve:{q}/set:{s}"
             inversion += [f"invert_with_setup/method:newton{tail}", f"invert_with_setup/method:bisection{tail}",
-                          f"baseline/boost_toms748_gk61{tail}"]
+                          f"invert_with_setup/method:chebyshev{tail}", f"baseline/boost_toms748_gk61{tail}"]
         need(f"invert_setup/method:newton/tol:1e-12/set:{s}", "evaluations_per_item", "table_entries_per_curve")
         need(f"invert_setup/method:table/tol:1e-08/set:{s}", "evaluations_per_item", "table_entries_per_curve")
+        need(f"invert_setup/method:chebyshev/tol:1e-12/set:{s}", "evaluations_per_item", "table_entries_per_curve")
     for name in inversion:
         b = need(name, "max_rel_error", "tolerance_missed", "evaluations_per_item")
         if b:

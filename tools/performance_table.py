@@ -124,6 +124,13 @@ def main(path):
     for s in ("random", "hard"):
         row(f"newton vs bisection, 1e-12, queries alone, {s}, 1 thread", f"invert/method:newton/tol:1e-12/set:{s}/threads:1{rt}",
             f"invert/method:bisection/tol:1e-12/set:{s}/threads:1{rt}")
+        row(f"chebyshev vs newton, 1e-12, queries alone, {s}, 1 thread", f"invert/method:chebyshev/tol:1e-12/set:{s}/threads:1{rt}",
+            f"invert/method:newton/tol:1e-12/set:{s}/threads:1{rt}")
+        name = f"invert_setup/method:chebyshev/tol:1e-12/set:{s}"
+        if name in med:
+            b = med[name]
+            rows.append((f"chebyshev 1e-12 set-up alone, {s} (curves/s)", si(rate(name)), f"{1e6 / rate(name):.3g} us per curve",
+                         f"{b.get('table_entries_per_curve', 0):.1f} panels, {b.get('evaluations_per_item', 0):.0f} evaluations per curve"))
         name = f"invert_setup/method:newton/tol:1e-12/set:{s}"
         if name in med:
             rows.append((f"newton 1e-12 set-up alone, {s} (curves/s)", si(rate(name)), "",
@@ -139,6 +146,10 @@ def main(path):
                 f"invert_with_setup/method:bisection{tail}")
             row(f"newton vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
                 f"invert_with_setup/method:newton{tail}", f"baseline/boost_toms748_gk61{tail}")
+            row(f"chebyshev vs newton, 1e-12, set-up + {q} queries per curve, {s}", f"invert_with_setup/method:chebyshev{tail}",
+                f"invert_with_setup/method:newton{tail}")
+            row(f"chebyshev vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
+                f"invert_with_setup/method:chebyshev{tail}", f"baseline/boost_toms748_gk61{tail}")
     gpu = ["gpu/evaluate/precision:double/time:kernel/manual_time", "gpu/stream_write/precision:double/time:kernel/manual_time"]
     device = next((med[g].get("label") for g in gpu if g in med), None) or \
         next((v.get("label") for k, v in sorted(med.items()) if k.startswith("gpu/") and v.get("label")), None)
