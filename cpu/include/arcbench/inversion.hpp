@@ -254,7 +254,8 @@ public:
     Real length() const { return unscale(length_); }
     Real absolute_tolerance() const { return unscale(tolerance_); }
     std::size_t setup_evaluations() const { return setup_evaluations_; }
-    // Intervals per segment of the node table (wang-table: the chords of all segments).
+    // Intervals per segment of the node table (wang-table: the chords of all segments;
+    // chebyshev: the panels of all segments).
     int table_size() const { return table_size_; }
     const spline<Real, Dim>& curve() const { return original_; }
     const inversion_options<Real>& options() const { return options_; }
@@ -502,14 +503,22 @@ private:
         const auto& cosine = detail::chebyshev_table<Real>().cosine[std::size_t(N)];
         const auto node_x = [&](int i) { return i == 0 ? Real(-1) : i == N ? Real(1) : cosine[std::size_t(N - i)]; };
         const Real t = s - nodes_[k];
-        const int i = std::clamp(int(std::upper_bound(nodes, nodes + N + 1, t) - nodes) - 1, 0, N - 1);
-        Real lo = node_x(i), hi = node_x(i + 1);
+        // The node interval holding t, by bisection (the node values need not be monotone where
+        // the interpolant dips below zero beside a zero of the speed: any interval gives a guess).
+        const Real* base = nodes;
+        for (int len = N + 1; len > 1;) {
+            const int half = len / 2;
+            base = base[half] <= t ? base + half : base;
+            len -= half;
+        }
+        const int i = std::min(int(base - nodes), N - 1);
+        const Real node_lo = node_x(i), node_hi = node_x(i + 1);
         // The guess: x as a cubic Hermite function of s between the two nodes (slopes dx/ds =
         // 1 / (h f)), or linear where a slope is not positive or the cubic may not be monotone
         // (derivatives above 3: Fritsch and Carlson, SIAM J. Numer. Anal. 17(2), 1980).
         Real x;
         {
-            const Real ds = nodes[i + 1] - nodes[i], w = hi - lo;
+            const Real ds = nodes[i + 1] - nodes[i], w = node_hi - node_lo;
             const Real sigma = ds > Real(0) ? std::clamp((t - nodes[i]) / ds, Real(0), Real(1)) : Real(0);
             Real X = sigma;
             if (slopes[i] > Real(0) && slopes[i + 1] > Real(0)) {
@@ -519,8 +528,10 @@ private:
                     X = (s3 - Real(2) * s2 + sigma) * m0 + (Real(3) * s2 - Real(2) * s3) + (s3 - s2) * m1;
                 }
             }
-            x = lo + w * std::clamp(X, Real(0), Real(1));
+            x = node_lo + w * std::clamp(X, Real(0), Real(1));
         }
+        // Newton's bracket is the whole panel, where h S runs from 0 to the panel's length.
+        Real lo(-1), hi(1);
         // Stop at |F| <= T/2 as the other methods do, or lower where R is above T/2, so that the
         // bound |F| (1 + u) + R meets T (but not below T/4: R above 3T/4 cannot be met).
         const Real u = std::numeric_limits<Real>::epsilon() / Real(2);
