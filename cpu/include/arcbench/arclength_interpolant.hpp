@@ -190,7 +190,6 @@ struct interpolant_terms {
 // least, its bound holds either way.
 template <class Real, int Dim>
 interpolant_terms<Real> interpolant_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& share) {
-    using std::sqrt;
     constexpr Real cap = rho_cap<Real>(2 * interpolant_max_degree + 2);
     const auto& z = f.zeros;
     const Real cap_axis = (cap + Real(1) / cap) / Real(2);
@@ -205,25 +204,8 @@ interpolant_terms<Real> interpolant_terms_of(const speed_function<Real, Dim>& f,
     t.variation = variation_term(g, z, cap_axis, t.variation_rho, coef, t.variation_lead);
     if (t.variation && t.bound(interpolant_max_degree) <= share) return t;
     g = geometry_of<Real, Dim>(f.d1, f.d2, f.d3, z, a, b);
-    for (int keep = 0; keep < (1 << z.count); ++keep) {
-        Real fixed(0), A(0), M(0);
-        if (!kept_factors(g, z, keep, cap_axis, fixed, A, M)) continue;
-        if (keep == 0) {
-            t.polynomial = true;
-            t.polynomial_fixed = fixed < t.polynomial_fixed ? fixed : t.polynomial_fixed;
-            continue;
-        }
-        const Real rho = A + sqrt((A - Real(1)) * (A + Real(1)));
-        t.fixed[t.count] = fixed;
-        t.coef[t.count] = Real(8) * M * g.h / (rho - Real(1));
-        t.rho[t.count] = rho;
-        ++t.count;
-    }
-    if (z.count == 2) {
-        const Real candidate = double_pair_bound(g, z);
-        t.polynomial = true;
-        t.polynomial_fixed = candidate < t.polynomial_fixed ? candidate : t.polynomial_fixed;
-    }
+    t.count = kept_candidates(g, z, cap_axis, t.fixed, t.coef, t.rho, t.polynomial_fixed);
+    t.polynomial = t.polynomial_fixed < std::numeric_limits<Real>::infinity();
     return t;
 }
 

@@ -524,6 +524,36 @@ Real double_pair_bound(const panel_geometry<Real>& g, const speed_zeros<Real>& z
     return Real(4) * g.h * (g.residual + z.scale * (dx * dx + dy * dy));
 }
 
+// The candidates with kept factors (keep != 0, those that apply): their fixed parts, coef =
+// 8 M h / (rho - 1) and rho; returns their count.  `polynomial` receives the least fixed part of
+// a polynomial g of degree 2 (every factor projected, or the double pair), which any rule exact
+// to degree 2 integrates and any interpolant of degree 2 or more reproduces (infinite if none).
+template <class Real>
+int kept_candidates(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real (&fixed)[4], Real (&coef)[4],
+                    Real (&rho)[4], Real& polynomial) {
+    using std::sqrt;
+    int count = 0;
+    polynomial = std::numeric_limits<Real>::infinity();
+    for (int keep = 0; keep < (1 << z.count); ++keep) {
+        Real part(0), A(0), M(0);
+        if (!kept_factors(g, z, keep, cap_axis, part, A, M)) continue;
+        if (keep == 0) {
+            polynomial = part < polynomial ? part : polynomial;
+            continue;
+        }
+        const Real r = A + sqrt((A - Real(1)) * (A + Real(1)));
+        fixed[count] = part;
+        coef[count] = Real(8) * M * g.h / (r - Real(1));
+        rho[count] = r;
+        ++count;
+    }
+    if (z.count == 2) {
+        const Real candidate = double_pair_bound(g, z);
+        polynomial = candidate < polynomial ? candidate : polynomial;
+    }
+    return count;
+}
+
 // The variation bound of the file comment for the speed itself (no factorization residual):
 // with the ellipse E_rho through the nearest certified disk and, per pair of disks k,
 // D_k >= sup |u - zeta| and J_k >= the integral of |u - zeta|^(-1/2) along E_rho for a zero zeta
@@ -684,26 +714,10 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
     const detail::panel_geometry<Real> g = detail::geometry_of<Real, Dim>(d1, d2, d3, z, a, b);
     const Real cap_axis = (cap + Real(1) / cap) / Real(2);
     speed_bound_terms<Real> t;
-    t.count = 0;
-    t.flat = g.flat;
+    Real polynomial;
+    t.count = detail::kept_candidates(g, z, cap_axis, t.fixed, t.coef, t.rho, polynomial);
+    t.flat = polynomial < g.flat ? polynomial : g.flat;
     t.sup_bound = g.flat;
-    for (int keep = 0; keep < (1 << z.count); ++keep) {
-        Real fixed(0), A(0), M(0);
-        if (!detail::kept_factors(g, z, keep, cap_axis, fixed, A, M)) continue;
-        if (keep == 0) {
-            t.flat = fixed < t.flat ? fixed : t.flat;
-            continue;
-        }
-        const Real rho = A + sqrt((A - Real(1)) * (A + Real(1)));
-        t.fixed[t.count] = fixed;
-        t.coef[t.count] = Real(8) * M * g.h / (rho - Real(1));
-        t.rho[t.count] = rho;
-        ++t.count;
-    }
-    if (z.count == 2) {
-        const Real candidate = detail::double_pair_bound(g, z);
-        t.flat = candidate < t.flat ? candidate : t.flat;
-    }
     t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef, t.variation_lead);
     return t;
 }
