@@ -23,7 +23,8 @@
 //   variation  h |alpha_k| <= lead rho^-k / k (lead = h V / pi, the speed analytic inside the
 //              ellipse E_rho through the nearest certified zero and V the integral of |f'| along
 //              it): E(N) <= lead (sum_(k=N+1)^(2N-1) rho^-k (C_k + C_(2N-k)) / k + 3 rho^-2N /
-//              (2N (1 - 1 / rho))), the tail from C_k + C_k' <= 3 for k >= 2N >= 4;
+//              (2N (1 - 1 / rho))), the tail from C_k + C_k' <= 3 for k >= 2N >= 4 (the finite
+//              sum's terms past the fourth taken at their largest weight, a geometric tail);
 //   kept       g analytic in E_rho with |g| <= M and ||f - g|| known (the kept factors, the others
 //              projected): ||g - I_N g|| <= 4 M rho^-N / (rho - 1) (ATAP Theorem 8.2) and
 //              ||I_N (f - g)|| <= Lambda_N ||f - g||, Lambda_N <= 1 + (2 / pi) log(N + 1) the
@@ -33,7 +34,9 @@
 //   polynomial g of degree 2 (every factor projected, or the double pair a |u - m|^2), which
 //              interpolation reproduces: E(N) <= (1 + Lambda_N) fixed / 2.
 // The degree of a panel is the least of interpolant_degrees whose bound meets the panel's share
-// of the allowance (its share of the width); a panel that none meets is split as the bounded
+// of the allowance (its share of the width), found by bisection, with the variation bound alone
+// where that meets the share at the largest degree (otherwise every candidate); a panel that
+// none meets is split as the bounded
 // Gauss-Legendre planner splits (toward the zero nearest to it, gauss_legendre.hpp), so panels
 // grade toward cusps and near-cusps.
 //
@@ -362,8 +365,8 @@ void build_arclength_interpolant(const speed_function<Real, Dim>& f, const Real&
         // sum_k |b_k| <= sum_m |B_m| (m + 1) (m + 2) / 2 (the file comment).
         for (int m = 0; m <= N + 1; ++m) sum_b += abs(B[m]) * Real((m + 1) * (m + 2) / 2);
         // The nodes in increasing x: x = -cos(i pi / N) is the sample N - i, and S there is
-        // sum_m B_m cos(m (N - i) pi / N) = sum_m (-1)^m B_m cos(m i pi / N) (only the guess and
-        // the first bracket use them).
+        // sum_m B_m cos(m (N - i) pi / N) = sum_m (-1)^m B_m cos(m i pi / N) (only a query's guess
+        // uses them).
         for (int i = 0; i <= N; ++i) slopes[i] = q.h * samples[std::size_t(N - i)];
         {
             std::array<Real, interpolant_max_degree + 1> sums;  // (a local array: no aliasing with B)

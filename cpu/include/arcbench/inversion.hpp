@@ -41,7 +41,8 @@
 //              truncation and rounding bounds); a query finds its panel by binary search on the
 //              panels' cumulative lengths and its node interval in the panel by another, guesses
 //              by inverse cubic Hermite interpolation of the node values and slopes, and runs
-//              Newton's method on the panel's polynomial (bracketed as newton is).  The set-up's
+//              Newton's method on the panel's polynomial, bracketed by the panel (a step that
+//              would leave the bracket is replaced by bisection, as in newton).  The set-up's
 //              bounds summed over every panel (each panel's truncation within its share of T/4)
 //              plus the rounding of the cumulative sums make R; the residual reported is
 //              |F| (1 + u) + R, a bound on the true distance error; Newton stops at |F| <= T/2,
