@@ -316,10 +316,8 @@ TEST(inversion_test, chebyshev_on_splines_in_float_and_with_hints) {
         EXPECT_TRUE(inv(2 * inv.length()).clamped);
     }
     for (const auto& h : test::hard_curves()) {
-        spline<float, 3> sf;
-        for (const auto& seg : h.curve.segments) sf.segments.push_back(seg.cast<float>());
-        spline<double, 3> sd;
-        for (const auto& seg : sf.segments) sd.segments.push_back(seg.cast<double>());
+        const auto sf = h.curve.cast<float>();
+        const auto sd = sf.cast<double>();
         inversion_options<float> o;
         o.method = inversion_method::chebyshev;
         o.tol = {1e-4f, 0};  // (at 1e-5 the set-up's rounding bound alone, a few dozen eps of L, can exceed T/2)

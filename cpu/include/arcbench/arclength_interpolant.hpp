@@ -81,7 +81,9 @@
 namespace arcbench {
 
 // The degrees tried, from the cheapest; a query's Clenshaw recurrences are as long as its
-// panel's degree, so the ladder stops at 16 and larger panels are split instead.
+// panel's degree, so the ladder stops at 16 and larger panels are split instead (a ladder to 24
+// or 32 cut the panels per random curve from 8.3 to 4.2 and 3.2 but made a query about 1.5 and 1.7 times slower, in
+// a timing loop outside the project; not a benchmark of the binary).
 inline constexpr std::array<int, 8> interpolant_degrees = {2, 4, 6, 8, 10, 12, 14, 16};
 inline constexpr int interpolant_max_degree = 16;
 // At most this many panels per segment, and this many nested splits.
@@ -214,24 +216,14 @@ interpolant_terms<Real> interpolant_terms_of(const speed_function<Real, Dim>& f,
 
 }  // namespace detail
 
-// A segment's interpolant: its panels, in increasing order, tiling [0, 1].
+// The interpolants of one segment or more, appended in order: each segment's panels, in
+// increasing order, tile [0, 1]; a panel's numbers start at its `first` in data.
 template <class Real>
 struct arclength_interpolant {
     std::vector<interpolant_panel<Real>> panels;
     std::vector<Real> data;
     std::size_t evaluations = 0;
     bool capped = false;  // some panel could not meet its share (the panel cap or the smallest width)
-
-    // Clenshaw's recurrence for sum_(k<n) coef[k] T_k(x).
-    static Real clenshaw(const Real* coef, int n, const Real& x) {
-        const Real x2 = x + x;
-        Real b1(0), b2(0);
-        for (int k = n - 1; k >= 1; --k) {
-            const Real b = x2 * b1 + (coef[k] - b2);
-            b2 = b1, b1 = b;
-        }
-        return coef[0] + x * b1 - b2;
-    }
 
     // S and p at x together: two independent recurrences, interleaved.  Each step is written
     // 2 x b_(k+1) + (B_k - b_(k+2)), so that the subtraction is off the chain of dependent
@@ -250,7 +242,8 @@ struct arclength_interpolant {
 };
 
 // Builds the interpolant of the speed f on [0, 1] for the absolute allowance `allowed` (the
-// truncation bounds sum to at most that, each panel's share its width), appending to `out`.
+// truncation bounds sum to at most that, each panel's share its width), appending its panels,
+// numbers and evaluations to `out` (capped: also when an earlier segment's was).
 template <class Real, int Dim>
 void build_arclength_interpolant(const speed_function<Real, Dim>& f, const Real& allowed, arclength_interpolant<Real>& out) {
     using std::abs;
@@ -381,16 +374,7 @@ void build_arclength_interpolant(const speed_function<Real, Dim>& f, const Real&
         nodes[0] = Real(0);
         q.length = nodes[N];
         // The rounding bound of the file comment.
-        Real sup_f(0);
-        {
-            Real v0(0), v1(0), v2(0);
-            for (int i = 0; i < Dim; ++i) {
-                const Real q1 = f.d1[i] + q.c * (f.d2[i] + q.c * f.d3[i]);
-                const Real q2 = f.d2[i] + Real(2) * q.c * f.d3[i];
-                v0 += q1 * q1, v1 += q2 * q2, v2 += f.d3[i] * f.d3[i];
-            }
-            sup_f = sqrt(v0) + q.h * (sqrt(v1) + q.h * sqrt(v2));
-        }
+        const Real sup_f = detail::speed_sup_bound<Real, Dim>(f.d1, f.d2, f.d3, q.c, q.h);
         const Real lambda = tables.lebesgue[std::size_t(N)];
         Real d;  // a sample's rounding bound (file comment)
         {

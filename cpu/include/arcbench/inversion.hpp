@@ -304,8 +304,8 @@ public:
     // With a hint: the node interval of the previous query (animation steps move forward a
     // little each frame), checked first and then its successor, before the binary search; the
     // hint is updated.  The result is the same as without the hint.
-    // The chord table (wang-table) answers only from its own set-up, and the other methods only
-    // from theirs (std::invalid_argument).
+    // The chord table (wang-table) and the interpolants (chebyshev) answer only from their own
+    // set-ups, and the other methods only from theirs (std::invalid_argument).
     inversion_result<Real> invert(Real s, inversion_method method, std::size_t* hint = nullptr) const {
         if ((has_own_setup(method) || has_own_setup(options_.method)) && method != options_.method)
             throw std::invalid_argument("the wang-table and chebyshev inversions need a set-up of their own (" +
@@ -351,11 +351,10 @@ private:
         }
         // The node interval holding s: nodes_[k] <= s < nodes_[k+1] (skips zero-length pieces).
         const std::size_t k = find_node(s, hint);
-        // The segment: by division for the uniform tables; by search in the chord table, whose
-        // segments have their own counts.
+        // The segment: by division for the uniform tables; by search in the chord table and the
+        // interpolants, whose segments have their own counts.
         const std::size_t segment =
-            options_.method == inversion_method::chebyshev ? std::size_t(interpolant_segment_[k])
-            : options_.method == inversion_method::wang_table
+            has_own_setup(options_.method)
                 ? std::min(static_cast<std::size_t>(std::upper_bound(segment_first_.begin(), segment_first_.end(), k) - segment_first_.begin()) - 1,
                            n - 1)
                 : std::min(k / static_cast<std::size_t>(table_size_), n - 1);
@@ -444,60 +443,52 @@ private:
         for (const auto& seg : curve_.segments) chords += norm(seg.position(Real(1)) - seg.position(Real(0)));
         Real T = std::max(t.absolute, t.relative * chords);
         for (int pass = 0;; ++pass) {
-            interpolant_panels_.clear(), interpolant_data_.clear(), interpolant_segment_.clear();
+            // Every segment's panels append to one interpolant, each segment's part scaled back
+            // by its form's power of two (exact) once built.
+            interpolant_ = {};
             segment_first_.assign(n + 1, 0);
             nodes_.assign(1, Real(0));
             compensated_sum<Real> running;
             Real truncation(0), rounding(0);
-            bool capped = false;
             for (std::size_t i = 0; i < n; ++i) {
                 const piece_setup& p = pieces_[i];
-                segment_first_[i] = interpolant_panels_.size();
+                segment_first_[i] = interpolant_.panels.size();
                 if (p.point) continue;
-                arclength_interpolant<Real> a;
-                a.data.reserve(std::size_t(8 * (4 * interpolant_max_degree + 5)));
-                a.panels.reserve(8);
+                const std::size_t first_panel = interpolant_.panels.size(), first_value = interpolant_.data.size();
                 const Real allowed = times_two_to(T / Real(4 * n), -p.form.e);
-                if (allowed > Real(0)) build_arclength_interpolant<Real, Dim>(p.f, allowed, a);
-                else build_arclength_interpolant<Real, Dim>(p.f, std::numeric_limits<Real>::min(), a);
-                capped = capped || a.capped;
-                setup_evaluations_ += a.evaluations;
-                const std::uint32_t offset = std::uint32_t(interpolant_data_.size());
-                interpolant_data_.resize(offset + a.data.size());
-                for (std::size_t j = 0; j < a.data.size(); ++j) interpolant_data_[offset + j] = times_two_to(a.data[j], p.form.e);
-                for (auto q : a.panels) {
-                    q.first += offset;
+                build_arclength_interpolant<Real, Dim>(p.f, allowed > Real(0) ? allowed : std::numeric_limits<Real>::min(), interpolant_);
+                for (std::size_t j = first_value; j < interpolant_.data.size(); ++j) interpolant_.data[j] = times_two_to(interpolant_.data[j], p.form.e);
+                for (std::size_t j = first_panel; j < interpolant_.panels.size(); ++j) {
+                    auto& q = interpolant_.panels[j];
                     q.length = times_two_to(q.length, p.form.e);
                     q.truncation = times_two_to(q.truncation, p.form.e);
                     q.rounding = times_two_to(q.rounding, p.form.e);
                     truncation += q.truncation, rounding += q.rounding;
                     running.add(q.length);
                     nodes_.push_back(running.value());
-                    interpolant_panels_.push_back(q);
-                    interpolant_segment_.push_back(std::uint32_t(i));
                 }
             }
-            segment_first_[n] = interpolant_panels_.size();
+            segment_first_[n] = interpolant_.panels.size();
+            setup_evaluations_ += interpolant_.evaluations;
             length_ = nodes_.back();
             const Real eps = std::numeric_limits<Real>::epsilon();
             const Real allowed_T = std::max(t.absolute, t.relative * length_);
             // 4 eps L covers the rounding of the cumulative sums (compensated), of t = s - s_k and
             // of the residual h S - t.
             interpolant_bound_ = (truncation + rounding + Real(4) * eps * length_) * (Real(1) + Real(4) * eps);
-            interpolant_capped_ = capped;
             tolerance_ = allowed_T;
             if (truncation <= allowed_T / Real(4) || pass == 2 || !(allowed_T > T)) break;
             T = allowed_T;
         }
-        table_size_ = static_cast<int>(std::min<std::size_t>(interpolant_panels_.size(), std::size_t(std::numeric_limits<int>::max())));
+        table_size_ = static_cast<int>(std::min<std::size_t>(interpolant_.panels.size(), std::size_t(std::numeric_limits<int>::max())));
     }
 
     // Newton on a panel's polynomial (file comment, chebyshev); k is the panel.
     void solve_interpolant(std::size_t k, const Real& s, inversion_result<Real>& r) const {
         using std::abs;
-        const auto& q = interpolant_panels_[k];
+        const auto& q = interpolant_.panels[k];
         const int N = q.degree;
-        const Real* a = interpolant_data_.data() + q.first;
+        const Real* a = interpolant_.data.data() + q.first;
         const Real* B = a + (N + 1);
         const Real* nodes = B + (N + 2);
         const Real* slopes = nodes + (N + 1);
@@ -555,7 +546,7 @@ private:
         }
         r.U = std::clamp(q.c + q.h * x, q.a, q.b);
         r.residual = abs(residual) * (Real(1) + u) + interpolant_bound_;
-        r.met_tolerance = r.residual <= tolerance_ && !interpolant_capped_;
+        r.met_tolerance = r.residual <= tolerance_ && !interpolant_.capped;
     }
 
     // The length of segment `segment` between a and b, with its rescaling, its factored speed and
@@ -727,13 +718,10 @@ private:
     int table_size_ = 1;
     std::size_t setup_evaluations_ = 0;
     std::vector<piece_setup> pieces_;
-    // chebyshev: every segment's panels in order (their numbers in interpolant_data_, each
-    // panel's segment), R of the file comment, and whether some panel missed its share.
-    std::vector<interpolant_panel<Real>> interpolant_panels_;
-    std::vector<Real> interpolant_data_;
-    std::vector<std::uint32_t> interpolant_segment_;
+    // chebyshev: every segment's panels in order (segment_first_ says where each segment's
+    // start), and R of the file comment.
+    arclength_interpolant<Real> interpolant_;
     Real interpolant_bound_{0};
-    bool interpolant_capped_ = false;
 };
 
 }  // namespace arcbench

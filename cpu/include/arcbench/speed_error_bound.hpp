@@ -445,6 +445,21 @@ void zero_geometry(const speed_zeros<Real>& z, const Real& a, const Real& b, pan
     for (int k = 0; k < z.count; ++k) zero_distance_and_axis(c, h, z.re[k], z.im[k], g.dist[k], g.axis[k]);
 }
 
+// |Q'(c)| + h |Q''(c)| + h^2 |d3| >= sup f on [c - h, c + h] (Taylor at c, each term's norm).
+template <class Real, int Dim>
+Real speed_sup_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const Real& c, const Real& h) {
+    using std::sqrt;
+    Real v0(0), v1(0), v2(0);
+    for (int i = 0; i < Dim; ++i) {
+        const Real q1 = d1[i] + c * (d2[i] + c * d3[i]);
+        const Real q2 = d2[i] + Real(2) * c * d3[i];
+        v0 += q1 * q1;
+        v1 += q2 * q2;
+        v2 += d3[i] * d3[i];
+    }
+    return sqrt(v0) + h * (sqrt(v1) + h * sqrt(v2));
+}
+
 template <class Real, int Dim>
 panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
                                  const Real& a, const Real& b) {
@@ -454,15 +469,7 @@ panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], c
     panel_geometry<Real> g;
     zero_geometry(z, a, b, g);
     const Real c = g.c, h = g.h;
-    Real v0(0), v1(0), v2(0);
-    for (int i = 0; i < Dim; ++i) {
-        const Real q1 = d1[i] + c * (d2[i] + c * d3[i]);
-        const Real q2 = d2[i] + Real(2) * c * d3[i];
-        v0 += q1 * q1;
-        v1 += q2 * q2;
-        v2 += d3[i] * d3[i];
-    }
-    g.flat = Real(2) * h * (sqrt(v0) + h * (sqrt(v1) + h * sqrt(v2)));  // 2 h sup f
+    g.flat = Real(2) * h * speed_sup_bound<Real, Dim>(d1, d2, d3, c, h);  // 2 h sup f
     Real low[2];
     Real sup_f0 = z.scale, min_f0 = z.scale;
     for (int k = 0; k < z.count; ++k) {
