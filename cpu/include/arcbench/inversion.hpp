@@ -446,6 +446,8 @@ private:
             // Every segment's panels append to one interpolant, each segment's part scaled back
             // by its form's power of two (exact) once built.
             interpolant_ = {};
+            interpolant_.panels.reserve(8 * n);  // (about 9 panels per random segment)
+            interpolant_.data.reserve(8 * n * std::size_t(4 * interpolant_max_degree + 5));
             segment_first_.assign(n + 1, 0);
             nodes_.assign(1, Real(0));
             compensated_sum<Real> running;
