@@ -223,7 +223,7 @@ private:
             s.density = q.allowed / (q.b - q.a);
             s.min_width = Real(64) * std::numeric_limits<Real>::epsilon() * (abs(q.a) > abs(q.b) ? abs(q.a) : abs(q.b));
             s.live = 1;
-            nodes_.push_back({q.a, q.b, std::uint32_t(i), 0});
+            waiting(nodes_, q.a, q.b, std::uint32_t(i), 0);
         }
         for (bool roots = true; !nodes_.empty(); roots = false) {
             terms_of_round();
@@ -273,6 +273,12 @@ private:
         std::uint32_t curve;
         gauss_legendre_panel<Real> panel;
     };
+    // A panel appended field by field: built on the stack and copied, each wide load of the copy
+    // waited on the narrow stores that had just written it (a sixth of the plan's time in `perf`).
+    static void waiting(std::vector<node>& v, const Real& a, const Real& b, std::uint32_t curve, int depth) {
+        node& x = v.emplace_back();
+        x.a = a, x.b = b, x.curve = curve, x.depth = depth;
+    }
 
     static const Real& cap() {
         static const Real c = rho_cap<Real>(2 * gauss_legendre_max_order - 1);
@@ -375,9 +381,11 @@ private:
                 power[l] = rho4, rn[l] = r2;  // n = 2
                 chosen[l] = -1, chosen_sum[l] = Real(0), chosen_power[l] = Real(1);
             }
-            for (int i = 0; i <= last_rule; ++i) {
-                if (i > 0) {
-                    const int k = step_power(std::size_t(i));
+            // (Unrolled, each step's power known when compiled: the loop's own form chose the
+            // step's factors at run time and kept its vectors on the stack.)
+            const auto scan_order = [&]<int i>() {
+                if constexpr (i > 0) {
+                    constexpr int k = step_power(std::size_t(i));
 #pragma omp simd
                     for (int l = 0; l < lanes; ++l) power[l] = power[l] * rho_to[k][l], rn[l] = rn[l] * r_to[k][l];
                 }
@@ -391,7 +399,10 @@ private:
                     chosen_sum[l] = meets ? sum[l] : chosen_sum[l];
                     chosen_power[l] = meets ? power[l] : chosen_power[l];
                 }
-            }
+            };
+            [&]<int... i>(std::integer_sequence<int, i...>) {
+                (scan_order.template operator()<i>(), ...);
+            }(std::make_integer_sequence<int, last_rule + 1>{});
             alignas(64) Real bound[lanes];
 #pragma omp simd
             for (int l = 0; l < lanes; ++l) {
@@ -427,7 +438,8 @@ private:
         const Real bound = rule == n.order ? n.bound
                            : n.full >= 0   ? full_[std::size_t(n.full)].bound(2 * gauss_legendre_orders[std::size_t(rule)] - 1)
                                            : n.best;
-        accepted_.push_back({n.curve, {n.a, n.b, rule, bound}});
+        accepted& x = accepted_.emplace_back();
+        x.curve = n.curve, x.panel.a = n.a, x.panel.b = n.b, x.panel.rule = rule, x.panel.bound = bound;
     }
 
     // Accept a panel that meets its share, or split it (toward the zero nearest to it: the
@@ -452,8 +464,8 @@ private:
         if (!(split > n.a && split < n.b)) split = c;
         ++s.live;
         next_parents_.push_back(n);
-        next_.push_back({n.a, split, n.curve, n.depth + 1});
-        next_.push_back({split, n.b, n.curve, n.depth + 1});
+        waiting(next_, n.a, split, n.curve, n.depth + 1);
+        waiting(next_, split, n.b, n.curve, n.depth + 1);
     }
 
     // A split panel p and its halves, their terms known: the halves go on when together they bound
@@ -504,20 +516,30 @@ plan_outcome plan_gauss_legendre(const speed_function<Real, Dim>& f, const Real&
 }
 
 // The plan's first allowance (file comment, "The tolerance"): relative * L0, L0 = max(chord,
-// midpoint estimate), or the absolute tolerance if larger; one speed evaluation.
+// midpoint estimate), or the absolute tolerance if larger; one speed evaluation (the operations
+// of speed_function::operator()).  Branch-free, so that the batch computes it one SIMD lane per
+// curve (gauss_legendre_batch.hpp) with the same bits.
 template <class Real, int Dim>
-Real gauss_legendre_allowance(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const tolerance<Real>& tol) {
+[[gnu::always_inline]] inline Real allowance_lane(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const Real& a,
+                                                  const Real& b, const Real& relative, const Real& absolute) {
     using std::sqrt;
     const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
-    Real chord2(0);
+    Real chord2(0), s(0);
     for (int i = 0; i < Dim; ++i) {
         // Q(b) - Q(a) = d1 (b - a) + d2 (b^2 - a^2) / 2 + d3 (b^3 - a^3) / 3
-        const Real d = f.d1[i] * (b - a) + f.d2[i] * (b * b - a * a) / Real(2) + f.d3[i] * (b * b * b - a * a * a) / Real(3);
+        const Real d = d1[i] * (b - a) + d2[i] * (b * b - a * a) / Real(2) + d3[i] * (b * b * b - a * a * a) / Real(3);
         chord2 += d * d;
+        const Real v = d1[i] + c * (d2[i] + c * d3[i]);
+        s = i == 0 ? v * v : s + v * v;
     }
-    const Real chord = sqrt(chord2), mid = Real(2) * h * f(c);
-    const Real allowed = tol.relative * (chord > mid ? chord : mid);
-    return tol.absolute > allowed ? tol.absolute : allowed;
+    const Real chord = sqrt(chord2), mid = Real(2) * h * sqrt(s);
+    const Real allowed = relative * (chord > mid ? chord : mid);
+    return absolute > allowed ? absolute : allowed;
+}
+
+template <class Real, int Dim>
+Real gauss_legendre_allowance(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const tolerance<Real>& tol) {
+    return allowance_lane<Real, Dim>(f.d1, f.d2, f.d3, a, b, tol.relative, tol.absolute);
 }
 
 // One panel's rule applied: h sum w_k f(x_k), summed with compensation (the GLSL twin is

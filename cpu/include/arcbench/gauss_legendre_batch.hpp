@@ -59,6 +59,10 @@ namespace detail {
 // where its panels lie in the block's flat list.
 template <class Real>
 struct planned_curve {
+    // Built where it lies in the block's vector: a copy of a whole one, just written by smaller
+    // stores, made each wide load of the copy wait on them.
+    planned_curve(const scaled_segment<Real, 3>& scaled, const tolerance<Real>& t)
+        : f(scaled.s, speed_function<Real, 3>::unfactored), form(scaled), tol(scaled.scaled(t)) {}
     speed_function<Real, 3> f;
     scaled_segment<Real, 3> form;
     tolerance<Real> tol;
@@ -119,6 +123,29 @@ void evaluate_panel_group(const std::vector<planned_curve<Real>>& curves, const 
     }
 }
 
+// Every planned curve's allowed = gauss_legendre_allowance(f, 0, 1, tol), lane_width curves at a
+// time (allowance_lane: the same operations, so the same bits).
+template <class Real>
+void allowances_of(std::vector<planned_curve<Real>>& curves, const std::vector<std::uint32_t>& planned) {
+    constexpr int lanes = int(64 / sizeof(Real));
+    for (std::size_t g = 0; g < planned.size(); g += lanes) {
+        const int used = int(std::min<std::size_t>(lanes, planned.size() - g));
+        alignas(64) Real c1[3][lanes], c2[3][lanes], c3[3][lanes], relative[lanes], absolute[lanes], allowed[lanes];
+        for (int l = 0; l < lanes; ++l) {
+            // Unused lanes repeat the group's first curve; their results are dropped.
+            const auto& pc = curves[planned[g + std::size_t(l < used ? l : 0)]];
+            for (int i = 0; i < 3; ++i) c1[i][l] = pc.f.d1[i], c2[i][l] = pc.f.d2[i], c3[i][l] = pc.f.d3[i];
+            relative[l] = pc.tol.relative, absolute[l] = pc.tol.absolute;
+        }
+#pragma omp simd
+        for (int l = 0; l < lanes; ++l) {
+            const Real d1[3] = {c1[0][l], c1[1][l], c1[2][l]}, d2[3] = {c2[0][l], c2[1][l], c2[2][l]}, d3[3] = {c3[0][l], c3[1][l], c3[2][l]};
+            allowed[l] = allowance_lane<Real, 3>(d1, d2, d3, Real(0), Real(1), relative[l], absolute[l]);
+        }
+        for (int l = 0; l < used; ++l) curves[planned[g + std::size_t(l)]].allowed = allowed[l];
+    }
+}
+
 }  // namespace detail
 
 // emit(i, the length of cubic_of(i) over [0, 1]) for i < n, by bounded Gauss-Legendre to
@@ -153,14 +180,12 @@ void batch_gauss_legendre_bounded(std::size_t n, CubicOf&& cubic_of, const arcle
                 }
                 const bool invalid = !form;
                 if (invalid) form.emplace(cubic<Real, 3>{});
-                curves.push_back({speed_function<Real, 3>(form->s, speed_function<Real, 3>::unfactored), *form, form->scaled(opt.tol)});
-                auto& pc = curves.back();
+                auto& pc = curves.emplace_back(*form, opt.tol);
                 pc.invalid = invalid;
                 pc.empty = invalid || c.is_point();
-                if (pc.empty) continue;
-                pc.allowed = gauss_legendre_allowance(pc.f, Real(0), Real(1), pc.tol);
-                planned.push_back(std::uint32_t(curves.size() - 1));
+                if (!pc.empty) planned.push_back(std::uint32_t(curves.size() - 1));
             }
+            detail::allowances_of(curves, planned);
             // The block's zeros, eight curves at a time (find_speed_zeros_of).
             find_speed_zeros_of<Real, 3>(planned.size(), [&](std::size_t r) -> speed_function<Real, 3>& { return curves[planned[r]].f; });
             // (curves holds every curve of the block before the plan points into it.)
