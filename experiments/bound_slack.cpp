@@ -15,13 +15,32 @@
 //               bound's constant (8 M h / (rho - 1), M the sup of |f| on the ellipse) adds;
 //   rung        the panel's share of the tolerance / its bound at n (how far below its share
 //               the ladder's rounding of n left it);
+//   V           where the variation bound wins: its V (the bound on the integral of |f'| along
+//               the ellipse E_rho, speed_error_bound.hpp) / that integral, computed in long
+//               double from P = |Q'|^2 by the midpoint rule in the angle (2^16 points: the
+//               integrand's peak near the zero is integrable, so the rule errs by about 1%);
+//   V by zeros  the same integral's bound by the triangle inequality alone, |f'| <= (a / 2)
+//               sum_j prod_(i != j) |u - zeta_i|^(1/2) |u - zeta_j|^(-1/2) with the computed
+//               zeros, over the integral: the least any bound built on the zeros' distances
+//               alone can reach;
+//   V by arcs   a bound between the two: the upper half of E_rho cut into 8 or 16 arcs of equal
+//               angle (the lower half is its mirror image, as are the zeros), each factor
+//               |u - zeta| bounded on an arc by its value at the arc's midpoint plus the zero's
+//               radius and half the arc's length, the singular one by arc length / sqrt(its
+//               least distance) or 2 sqrt((pi + 2) arc length), whichever is smaller (the
+//               bound of speed_error_bound.hpp, within one arc); over the integral.  It shows
+//               what a sharper V would buy, at 8 square roots per arc where the plan's lane
+//               takes 12 in all;
 // and per curve the estimate / true error (the calibration table's ratio) and the part of the
 // estimate that is the rounding bound.  Prints medians and the 10th and 90th percentiles.
 // Usage: arcbench_bound_slack [reference-cache-file]
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "arcbench/arclength.hpp"
@@ -49,6 +68,86 @@ void print(const char* name, double tol, const std::vector<double>& v) {
     std::printf("%g,%s,%zu,%.3g,%.3g,%.3g\n", tol, name, v.size(), q.p10, q.median, q.p90);
 }
 
+// The integral of |f'| along E_rho of [a, b] (f = sqrt(P), |f'| = |P'| / (2 |P|^(1/2))), and its
+// bound by the zeros' distances (the file comment, "V by zeros").
+struct variation_integrals {
+    long double exact = 0, by_zeros = 0;
+};
+
+variation_integrals variation_along(const speed_function<double, 3>& f, double a, double b, double rho) {
+    using cplx = std::complex<long double>;
+    constexpr int points = 1 << 16;
+    const long double c = (static_cast<long double>(a) + b) / 2, h = (static_cast<long double>(b) - a) / 2, r = rho;
+    const auto& z = f.zeros;
+    std::array<cplx, 4> zeta{};
+    for (int k = 0; k < z.count; ++k) zeta[std::size_t(2 * k)] = {z.re[k], z.im[k]}, zeta[std::size_t(2 * k + 1)] = {z.re[k], -z.im[k]};
+    const int zeros = 2 * z.count;
+    const long double pi = 3.14159265358979323846264338327950288L, step = 2 * pi / points;
+    variation_integrals v;
+    for (int k = 0; k < points; ++k) {
+        const cplx e = std::polar(1.0L, step * (k + 0.5L));
+        const cplx u = c + h * (r * e + 1.0L / (r * e)) / 2.0L;
+        const long double ds = std::abs(h * (r * e - 1.0L / (r * e)) / 2.0L) * step;
+        cplx P = 0, dP = 0;
+        for (int i = 0; i < 3; ++i) {
+            const long double d1 = f.d1[i], d2 = f.d2[i], d3 = f.d3[i];
+            const cplx q = d1 + u * (d2 + u * d3);
+            const cplx dq = d2 + 2.0L * u * d3;
+            P += q * q;
+            dP += 2.0L * q * dq;
+        }
+        v.exact += std::abs(dP) / (2 * std::sqrt(std::abs(P))) * ds;
+        long double sum = 0;
+        for (int j = 0; j < zeros; ++j) {
+            long double product = 1;
+            for (int i = 0; i < zeros; ++i)
+                if (i != j) product *= std::sqrt(std::abs(u - zeta[std::size_t(i)]));
+            sum += product / std::sqrt(std::abs(u - zeta[std::size_t(j)]));
+        }
+        v.by_zeros += z.scale / 2.0L * sum * ds;
+    }
+    return v;
+}
+
+// "V by arcs" of the file comment, with `arcs` arcs on the upper half of E_rho.
+long double variation_by_arcs(const speed_function<double, 3>& f, double a, double b, double rho, int arcs) {
+    using cplx = std::complex<long double>;
+    const long double pi = 3.14159265358979323846264338327950288L;
+    const long double c = (static_cast<long double>(a) + b) / 2, h = (static_cast<long double>(b) - a) / 2;
+    const long double A = (rho + 1.0L / rho) / 2, B = (rho - 1.0L / rho) / 2, step = pi / arcs;
+    const auto& z = f.zeros;
+    std::array<cplx, 4> zeta{};
+    std::array<long double, 4> radius{};
+    for (int k = 0; k < z.count; ++k) {
+        zeta[std::size_t(2 * k)] = {z.re[k], z.im[k]}, zeta[std::size_t(2 * k + 1)] = {z.re[k], -z.im[k]};
+        radius[std::size_t(2 * k)] = radius[std::size_t(2 * k + 1)] = z.radius[std::size_t(k)];
+    }
+    const int zeros = 2 * z.count;
+    long double sum = 0;
+    for (int m = 0; m < arcs; ++m) {
+        const long double t0 = m * step, t1 = t0 + step, mid = t0 + step / 2;
+        // |du / dtheta| = h sqrt(A^2 sin^2 + B^2 cos^2) on the arc, at most with each at its largest.
+        const long double sin_max = t0 <= pi / 2 && t1 >= pi / 2 ? 1 : std::max(std::fabs(std::sin(t0)), std::fabs(std::sin(t1)));
+        const long double cos_max = std::max(std::fabs(std::cos(t0)), std::fabs(std::cos(t1)));
+        const long double length = step * h * std::sqrt(A * A * sin_max * sin_max + B * B * cos_max * cos_max), reach = length / 2;
+        const cplx um = c + h * cplx(A * std::cos(mid), B * std::sin(mid));
+        std::array<long double, 4> far{}, near{};
+        for (int i = 0; i < zeros; ++i) {
+            const long double d = std::abs(um - zeta[std::size_t(i)]);
+            far[std::size_t(i)] = d + radius[std::size_t(i)] + reach, near[std::size_t(i)] = d - radius[std::size_t(i)] - reach;
+        }
+        for (int j = 0; j < zeros; ++j) {
+            long double product = 1;
+            for (int i = 0; i < zeros; ++i)
+                if (i != j) product *= far[std::size_t(i)];
+            long double singular = 2 * std::sqrt((pi + 2) * length);
+            if (near[std::size_t(j)] > 0) singular = std::min(singular, length / std::sqrt(near[std::size_t(j)]));
+            sum += std::sqrt(product) * singular;
+        }
+    }
+    return 2 * z.scale / 2.0L * sum;  // both halves
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,7 +157,8 @@ int main(int argc, char** argv) {
     const double cap = rho_cap<double>(max_degree);
     std::printf("tolerance,quantity,count,p10,median,p90\n");
     for (double tol : {1e-3, 1e-6, 1e-9, 1e-12}) {
-        std::vector<double> ratio, residual, rho, rho_true, constant, rung, curve_ratio, rounding_part;
+        std::vector<double> ratio, residual, rho, rho_true, constant, rung, curve_ratio, rounding_part, variation, variation_by_zeros, by_8_arcs,
+            by_16_arcs;
         for (const auto& c : curves) {
             const scaled_segment<double, 3> form(c);
             const speed_function<double, 3> f(form.s);
@@ -87,6 +187,15 @@ int main(int argc, char** argv) {
                     k_best = terms.count, fixed = 0, rho_best = terms.variation_rho;
                 const double share = allowed * (p.b - p.a);
                 rung.push_back(share / p.bound);
+                if (k_best == terms.count) {
+                    const double h = (p.b - p.a) / 2;
+                    const double V = terms.variation_lead * std::numbers::pi / h / (1 + 128 * std::numeric_limits<double>::epsilon());
+                    const auto along = variation_along(f, p.a, p.b, terms.variation_rho);
+                    variation.push_back(double(V / along.exact));
+                    variation_by_zeros.push_back(double(along.by_zeros / along.exact));
+                    by_8_arcs.push_back(double(variation_by_arcs(f, p.a, p.b, terms.variation_rho, 8) / along.exact));
+                    by_16_arcs.push_back(double(variation_by_arcs(f, p.a, p.b, terms.variation_rho, 16) / along.exact));
+                }
                 if (!(err > 0) || k_best < 0) continue;
                 ratio.push_back(p.bound / err);
                 residual.push_back(fixed / p.bound);
@@ -116,5 +225,9 @@ int main(int argc, char** argv) {
         print("rho_true (the true error's rate)", tol, rho_true);
         print("constant (slack not in the rate)", tol, constant);
         print("share/bound (ladder rounding)", tol, rung);
+        print("V / its integral", tol, variation);
+        print("V by zeros / its integral", tol, variation_by_zeros);
+        print("V by 8 arcs / its integral", tol, by_8_arcs);
+        print("V by 16 arcs / its integral", tol, by_16_arcs);
     }
 }
