@@ -16,6 +16,7 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/tools/roots.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -263,7 +264,8 @@ void speed_factorization(benchmark::State& state, std::string set, bool alone) {
 // The plan of bounded Gauss-Legendre alone, as the batch makes it (gauss_legendre_planner, the
 // set's curves gauss_legendre_block at a time, or one at a time as plan_gauss_legendre plans a
 // segment alone; over [0, 1] at 1e-12 absolute; the factored speed built outside the loop): what
-// the method costs before any evaluation.  Items are curves; panels_per_curve counts the plan.
+// the method costs before any evaluation.  Items are curves; panels_per_curve and
+// one_panel_curves count the plan.
 void gauss_legendre_plan(benchmark::State& state, std::string set, bool alone) {
     std::vector<speed_function<double, 3>> fs;
     for (const auto& c : curve_set(set)) fs.emplace_back(c);
@@ -283,6 +285,8 @@ void gauss_legendre_plan(benchmark::State& state, std::string set, bool alone) {
     }
     state.SetItemsProcessed(state.iterations() * std::int64_t(fs.size()));
     state.counters["panels_per_curve"] = double(panels.size()) / double(fs.size());
+    // The curves planned as one panel: the whole segment, the plan's first try, kept.
+    state.counters["one_panel_curves"] = double(std::count_if(spans.begin(), spans.end(), [](const auto& s) { return s.count == 1; }));
 }
 
 struct query_set {
