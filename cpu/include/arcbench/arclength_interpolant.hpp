@@ -308,11 +308,11 @@ void build_arclength_interpolant(const speed_function<Real, Dim>& f, const Real&
         q.first = std::uint32_t(out.data.size());
         q.truncation = found_bound;
         const auto& cosine = tables.cosine[std::size_t(N)];
+        // (The samples first, a loop the compiler vectorizes, square roots included; then their
+        // largest, whose comparisons would keep the samples' loop scalar.)
+        for (int j = 0; j <= N; ++j) samples[std::size_t(j)] = f(q.c + q.h * cosine[std::size_t(j)]);
         Real F(0);
-        for (int j = 0; j <= N; ++j) {
-            samples[std::size_t(j)] = f(q.c + q.h * cosine[std::size_t(j)]);
-            F = samples[std::size_t(j)] > F ? samples[std::size_t(j)] : F;
-        }
+        for (int j = 0; j <= N; ++j) F = samples[std::size_t(j)] > F ? samples[std::size_t(j)] : F;
         out.evaluations += std::size_t(N) + 1;
         out.data.resize(out.data.size() + std::size_t(4 * N + 5));
         Real* a = out.data.data() + q.first;

@@ -449,6 +449,7 @@ private:
             interpolant_.panels.reserve(8 * n);  // (about 9 panels per random segment)
             interpolant_.data.reserve(8 * n * std::size_t(4 * interpolant_max_degree + 5));
             segment_first_.assign(n + 1, 0);
+            nodes_.reserve(interpolant_.panels.capacity() + 1);
             nodes_.assign(1, Real(0));
             compensated_sum<Real> running;
             Real truncation(0), rounding(0);
