@@ -202,13 +202,14 @@ interpolant_terms<Real> interpolant_terms_of(const speed_function<Real, Dim>& f,
     t.count = 0;
     t.polynomial = false;
     t.polynomial_fixed = std::numeric_limits<Real>::infinity();
-    panel_geometry<Real> g;
-    zero_geometry(z, a, b, g);
-    for (int k = 0; k < 2; ++k) t.axis[k] = k < z.count ? g.axis[k] : std::numeric_limits<Real>::infinity();
-    Real coef(0);
-    t.variation = variation_term(g, z, cap_axis, t.variation_rho, coef, t.variation_lead);
+    // The zeros' axes come from the variation lane, which computes them as zero_geometry does.
+    const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
+    Real coef(0), axis[2];
+    t.variation = variation_lane(c, h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.re[1], z.im[1], z.radius[1], cap_axis, axis[0],
+                                 axis[1], t.variation_rho, coef, t.variation_lead);
+    for (int k = 0; k < 2; ++k) t.axis[k] = k < z.count ? axis[k] : std::numeric_limits<Real>::infinity();
     if (t.variation && t.bound(interpolant_max_degree) <= share) return t;
-    g = geometry_of<Real, Dim>(f.d1, f.d2, f.d3, z, a, b);
+    const panel_geometry<Real> g = geometry_of<Real, Dim>(f.d1, f.d2, f.d3, z, a, b);
     t.count = kept_candidates(g, z, cap_axis, t.fixed, t.coef, t.rho, t.polynomial_fixed);
     t.polynomial = t.polynomial_fixed < std::numeric_limits<Real>::infinity();
     return t;
