@@ -17,8 +17,9 @@
 //               the ladder's rounding of n left it);
 //   V           where the variation bound wins: its V (the bound on the integral of |f'| along
 //               the ellipse E_rho, speed_error_bound.hpp) / that integral, computed in long
-//               double from P = |Q'|^2 by the midpoint rule in the angle (2^16 points: the
-//               integrand's peak near the zero is integrable, so the rule errs by about 1%);
+//               double from P = |Q'|^2 by the midpoint rule in the angle (2^16 points; against
+//               2^20, on the panels at 1e-3 and 1e-12, it moved by a median 0.1%, 0.3% at the
+//               90th percentile, at most 17% on one of the 406 panels);
 //   V by zeros  the same integral's bound by the triangle inequality alone, |f'| <= (a / 2)
 //               sum_j prod_(i != j) |u - zeta_i|^(1/2) |u - zeta_j|^(-1/2) with the computed
 //               zeros, over the integral: the least any bound built on the zeros' distances
@@ -29,8 +30,8 @@
 //               radius and half the arc's length, the singular one by arc length / sqrt(its
 //               least distance) or 2 sqrt((pi + 2) arc length), whichever is smaller (the
 //               bound of speed_error_bound.hpp, within one arc); over the integral.  It shows
-//               what a sharper V would buy, at 8 square roots per arc where the plan's lane
-//               takes 12 in all;
+//               what a sharper V would buy, at 8 square roots per arc or more (4 distances, 4
+//               products, and the singular terms' own) where the plan's lane takes 12 in all;
 // and per curve the estimate / true error (the calibration table's ratio) and the part of the
 // estimate that is the rounding bound.  Prints medians and the 10th and 90th percentiles.
 // Usage: arcbench_bound_slack [reference-cache-file]
@@ -68,6 +69,26 @@ void print(const char* name, double tol, const std::vector<double>& v) {
     std::printf("%g,%s,%zu,%.3g,%.3g,%.3g\n", tol, name, v.size(), q.p10, q.median, q.p90);
 }
 
+// The zeros of P as a list: each z_k and its conjugate, with its certified radius.
+struct zero_list {
+    std::array<std::complex<long double>, 4> zeta{};
+    std::array<long double, 4> radius{};
+    int count = 0;
+};
+
+zero_list zeros_of(const speed_zeros<double>& z) {
+    zero_list l;
+    for (int k = 0; k < z.count; ++k) {
+        l.zeta[std::size_t(2 * k)] = {z.re[std::size_t(k)], z.im[std::size_t(k)]};
+        l.zeta[std::size_t(2 * k + 1)] = {z.re[std::size_t(k)], -z.im[std::size_t(k)]};
+        l.radius[std::size_t(2 * k)] = l.radius[std::size_t(2 * k + 1)] = z.radius[std::size_t(k)];
+    }
+    l.count = 2 * z.count;
+    return l;
+}
+
+constexpr long double pi = std::numbers::pi_v<long double>;
+
 // The integral of |f'| along E_rho of [a, b] (f = sqrt(P), |f'| = |P'| / (2 |P|^(1/2))), and its
 // bound by the zeros' distances (the file comment, "V by zeros").
 struct variation_integrals {
@@ -78,11 +99,8 @@ variation_integrals variation_along(const speed_function<double, 3>& f, double a
     using cplx = std::complex<long double>;
     constexpr int points = 1 << 16;
     const long double c = (static_cast<long double>(a) + b) / 2, h = (static_cast<long double>(b) - a) / 2, r = rho;
-    const auto& z = f.zeros;
-    std::array<cplx, 4> zeta{};
-    for (int k = 0; k < z.count; ++k) zeta[std::size_t(2 * k)] = {z.re[k], z.im[k]}, zeta[std::size_t(2 * k + 1)] = {z.re[k], -z.im[k]};
-    const int zeros = 2 * z.count;
-    const long double pi = 3.14159265358979323846264338327950288L, step = 2 * pi / points;
+    const zero_list z = zeros_of(f.zeros);
+    const long double step = 2 * pi / points;
     variation_integrals v;
     for (int k = 0; k < points; ++k) {
         const cplx e = std::polar(1.0L, step * (k + 0.5L));
@@ -98,13 +116,13 @@ variation_integrals variation_along(const speed_function<double, 3>& f, double a
         }
         v.exact += std::abs(dP) / (2 * std::sqrt(std::abs(P))) * ds;
         long double sum = 0;
-        for (int j = 0; j < zeros; ++j) {
+        for (int j = 0; j < z.count; ++j) {
             long double product = 1;
-            for (int i = 0; i < zeros; ++i)
-                if (i != j) product *= std::sqrt(std::abs(u - zeta[std::size_t(i)]));
-            sum += product / std::sqrt(std::abs(u - zeta[std::size_t(j)]));
+            for (int i = 0; i < z.count; ++i)
+                if (i != j) product *= std::sqrt(std::abs(u - z.zeta[std::size_t(i)]));
+            sum += product / std::sqrt(std::abs(u - z.zeta[std::size_t(j)]));
         }
-        v.by_zeros += z.scale / 2.0L * sum * ds;
+        v.by_zeros += f.zeros.scale / 2.0L * sum * ds;
     }
     return v;
 }
@@ -112,17 +130,9 @@ variation_integrals variation_along(const speed_function<double, 3>& f, double a
 // "V by arcs" of the file comment, with `arcs` arcs on the upper half of E_rho.
 long double variation_by_arcs(const speed_function<double, 3>& f, double a, double b, double rho, int arcs) {
     using cplx = std::complex<long double>;
-    const long double pi = 3.14159265358979323846264338327950288L;
     const long double c = (static_cast<long double>(a) + b) / 2, h = (static_cast<long double>(b) - a) / 2;
     const long double A = (rho + 1.0L / rho) / 2, B = (rho - 1.0L / rho) / 2, step = pi / arcs;
-    const auto& z = f.zeros;
-    std::array<cplx, 4> zeta{};
-    std::array<long double, 4> radius{};
-    for (int k = 0; k < z.count; ++k) {
-        zeta[std::size_t(2 * k)] = {z.re[k], z.im[k]}, zeta[std::size_t(2 * k + 1)] = {z.re[k], -z.im[k]};
-        radius[std::size_t(2 * k)] = radius[std::size_t(2 * k + 1)] = z.radius[std::size_t(k)];
-    }
-    const int zeros = 2 * z.count;
+    const zero_list z = zeros_of(f.zeros);
     long double sum = 0;
     for (int m = 0; m < arcs; ++m) {
         const long double t0 = m * step, t1 = t0 + step, mid = t0 + step / 2;
@@ -132,20 +142,20 @@ long double variation_by_arcs(const speed_function<double, 3>& f, double a, doub
         const long double length = step * h * std::sqrt(A * A * sin_max * sin_max + B * B * cos_max * cos_max), reach = length / 2;
         const cplx um = c + h * cplx(A * std::cos(mid), B * std::sin(mid));
         std::array<long double, 4> far{}, near{};
-        for (int i = 0; i < zeros; ++i) {
-            const long double d = std::abs(um - zeta[std::size_t(i)]);
-            far[std::size_t(i)] = d + radius[std::size_t(i)] + reach, near[std::size_t(i)] = d - radius[std::size_t(i)] - reach;
+        for (int i = 0; i < z.count; ++i) {
+            const long double d = std::abs(um - z.zeta[std::size_t(i)]);
+            far[std::size_t(i)] = d + z.radius[std::size_t(i)] + reach, near[std::size_t(i)] = d - z.radius[std::size_t(i)] - reach;
         }
-        for (int j = 0; j < zeros; ++j) {
+        for (int j = 0; j < z.count; ++j) {
             long double product = 1;
-            for (int i = 0; i < zeros; ++i)
+            for (int i = 0; i < z.count; ++i)
                 if (i != j) product *= far[std::size_t(i)];
             long double singular = 2 * std::sqrt((pi + 2) * length);
             if (near[std::size_t(j)] > 0) singular = std::min(singular, length / std::sqrt(near[std::size_t(j)]));
             sum += std::sqrt(product) * singular;
         }
     }
-    return 2 * z.scale / 2.0L * sum;  // both halves
+    return 2 * f.zeros.scale / 2.0L * sum;  // both halves
 }
 
 }  // namespace

@@ -274,8 +274,8 @@ private:
         gauss_legendre_panel<Real> panel;
     };
     // A panel appended field by field: built on the stack and copied, each wide load of the copy
-    // waited on the narrow stores that had just written it (in `perf`, 58% of the decisions'
-    // samples, about a tenth of the plan's).
+    // waited on the narrow stores that had just written it (in `perf` of the random2d row,
+    // docs/performance.md: 58% of the decisions' samples, about a tenth of the plan's).
     static void waiting(std::vector<node>& v, const Real& a, const Real& b, std::uint32_t curve, int depth) {
         node& x = v.emplace_back();
         x.a = a, x.b = b, x.curve = curve, x.depth = depth;

@@ -60,8 +60,8 @@ namespace detail {
 template <class Real>
 struct planned_curve {
     // Built where it lies in the block's vector: a copy of a whole one, just written by smaller
-    // stores, made each wide load of the copy wait on them (in `perf`, about a tenth of the
-    // batch's own samples).
+    // stores, made each wide load of the copy wait on them (in `perf` of the random2d row,
+    // docs/performance.md: about a tenth of the batch's own samples).
     planned_curve(const scaled_segment<Real, 3>& scaled, const tolerance<Real>& t)
         : f(scaled.s, speed_function<Real, 3>::unfactored), form(scaled), tol(scaled.scaled(t)) {}
     speed_function<Real, 3> f;
