@@ -197,8 +197,10 @@ REAL safeguarded_root(cubic c, REAL lo, REAL hi) {
         precise REAL width = hi - lo;
         if (width <= REAL(4) * eps * max(abs(lo), abs(hi))) break;
         precise REAL next = dfx > REAL(0) ? x - fx / dfx : lo;
+        if (dfx > REAL(0) && next == x) break;
         precise REAL newton_step = abs(next - x);
         bool newton = next > lo && next < hi && newton_step <= step_before / REAL(2);
+        if (!newton && last) break;
         if (!newton) next = (lo + hi) / REAL(2);
         step_before = step;
         step = abs(next - x);

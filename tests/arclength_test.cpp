@@ -2,8 +2,12 @@
 // hard set and on smooth curves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <random>
+#include <vector>
 
 #include "arcbench/arclength.hpp"
 #include "arcbench/kochanek_bartels.hpp"
@@ -252,6 +256,91 @@ TEST(arclength_test, float_results_against_the_reference) {
         EXPECT_LE(rel, 1e-5) << h.name;
     }
     std::printf("float gauss at 1e-5: worst relative error %.2e\n", worst);
+}
+
+// safeguarded_root on f(x) = x^3 + x - c, convex on (0, 1), from the bracket [0, 1]: the Newton
+// iterates approach the root r from above, and the last correction rounds away.  f computed in
+// double errs by at most about 3 eps (x^3 + x + c), so x is within 8 eps (r^3 + r + c) / f'(r)
+// of r (r from Newton's method in 50 digits).
+TEST(arclength_test, safeguarded_root_converging_from_one_side_returns_the_root) {
+    std::mt19937_64 rng(3);
+    double worst = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const double c = 0.5 + double(rng() >> 11) * 0x1.0p-53;
+        const double x =
+            safeguarded_root([&](double u) { return std::array<double, 2>{(u * u + 1) * u - c, 3 * u * u + 1}; }, 0.0, 1.0);
+        reference_real r = 0.5;
+        for (int k = 0; k < 12; ++k) r -= ((r * r + 1) * r - c) / (3 * r * r + 1);
+        const double rd = double(r), allowed = 8 * eps * (rd * rd * rd + rd + c) / (3 * rd * rd + 1);
+        const double off = double(abs(reference_real(x) - r));
+        worst = std::max(worst, off / allowed);
+        EXPECT_LE(off, allowed) << "c " << c << " root " << x << " true " << rd;
+    }
+    std::printf("safeguarded_root: at most %.3g of the allowed distance from the root\n", worst);
+}
+
+// speed_minima returns minima of |Q'|^2: g = Q'.Q'' changes sign from negative to positive
+// across each returned point, within the root's rounding (checked in 50 digits), and none is
+// missed that a 4096-point grid of g in 50 digits sees.  The rounding: g at u, computed in the
+// working precision, errs by a few eps S(u), S the product of Q' and Q'' with every term in
+// absolute value (the terms cancel near a cusp, the rounding does not), so the root moves by
+// about d, the least of e / |g'|, sqrt(2 e / |g''|) and cbrt(6 e / |g'''|) with e = 64 eps S
+// (the first term of g's Taylor series that is not negligible: a double or triple root of g is
+// located to the square or cube root of its rounding).  The margin is 4 d plus 8 ulps.  Random,
+// hard and near-cusp curves, on sub-intervals too, in double and in 50 digits.
+TEST(arclength_test, speed_minima_are_minima) {
+    std::vector<cubic<double, 3>> curves = random_beziers(4, 512);
+    for (const auto& h : test::hard_curves()) curves.push_back(h.curve.segments[0]);
+    for (double t0 : {0.1, 0.3, 1.0 / 3.0, 0.7123, 0.9})
+        for (double e : {0.0, 1e-12, 1e-9, 1e-6, 1e-3}) curves.push_back(test::near_cusp(t0, e));
+    using R = reference_real;
+    int checked = 0;
+    for (const auto& c0 : curves) {
+        const auto c = c0.times_power_of_two(-scale_exponent(c0));
+        const auto cr = c.cast<R>();
+        auto g = [&](const R& u) { return dot(cr.velocity(u), cr.acceleration(u)); };
+        // Whether g changes sign across m within the rounding of a root found in precision eps_m.
+        auto brackets = [&](const R& m, const R& eps_m, const R& ulp) {
+            const auto j = cr.evaluate(m, 3);
+            const R au = abs(m);
+            R terms = 0;
+            for (int d = 0; d < 3; ++d) {
+                const R first = abs(cr.p[1][d]) + 2 * abs(cr.p[2][d]) * au + 3 * abs(cr.p[3][d]) * au * au;
+                const R second = 2 * abs(cr.p[2][d]) + 6 * abs(cr.p[3][d]) * au;
+                terms += first * second;
+            }
+            const R e = 64 * eps_m * terms;
+            const R g1 = abs(dot(j.second, j.second) + dot(j.first, j.third)), g2 = abs(3 * dot(j.second, j.third)),
+                    g3 = abs(3 * dot(j.third, j.third));
+            R d = g1 > 0 ? R(e / g1) : R(1);
+            if (g2 > 0) d = std::min(d, R(sqrt(2 * e / g2)));
+            if (g3 > 0) d = std::min(d, R(cbrt(6 * e / g3)));
+            const R margin = 4 * d + 8 * ulp;
+            return g(m - margin) <= 0 && g(m + margin) >= 0;
+        };
+        for (auto [a, b] : {std::pair{0.0, 1.0}, {0.25, 0.875}}) {
+            int seen = 0;
+            R before = g(R(a));
+            for (int k = 1; k < 4096; ++k) {
+                const R here = g(R(a) + (R(b) - R(a)) * k / 4096);
+                seen += before < 0 && here >= 0;
+                before = here;
+            }
+            std::array<double, 2> m{};
+            const int n = speed_minima(c, a, b, m);
+            EXPECT_GE(n, seen) << "on [" << a << ", " << b << "]";
+            for (int i = 0; i < n; ++i, ++checked)
+                EXPECT_TRUE(brackets(R(m[i]), R(eps), R(std::nextafter(m[i], 2.0) - m[i])))
+                    << "minimum " << m[i] << " on [" << a << ", " << b << "]: g there " << double(g(R(m[i])));
+            std::array<R, 2> mr{};
+            const int nr = speed_minima(cr, R(a), R(b), mr);
+            EXPECT_GE(nr, seen);
+            const R eps_r = std::numeric_limits<R>::epsilon();
+            for (int i = 0; i < nr; ++i)
+                EXPECT_TRUE(brackets(mr[i], eps_r, eps_r)) << "50-digit minimum " << double(mr[i]) << " on [" << a << ", " << b << "]";
+        }
+    }
+    EXPECT_GT(checked, 500);
 }
 
 // speed_splits skips the search for minima that cannot pass the split test; what it returns is

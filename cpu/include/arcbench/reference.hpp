@@ -35,7 +35,7 @@ using reference_real = boost::multiprecision::cpp_bin_float_50;
 
 // The reference algorithm and its settings; results of another version are never reused.
 inline constexpr const char* reference_version =
-    "arcbench-reference 2: cpp_bin_float_50; split at the speed minima and near-real singularities; adaptive gauss_kronrod<61> "
+    "arcbench-reference 3: cpp_bin_float_50; split at the speed minima and near-real singularities; adaptive gauss_kronrod<61> "
     "(own driver, depth 60) and tanh_sinh, both to 1e-45; agreement >= 40 digits";
 
 // The two rules must agree to this many digits for a reference to score anything.

@@ -59,9 +59,11 @@ int quadratic_roots_in(const Real& a, const Real& b, const Real& c, const Real& 
 // at most half the step before the last one (the safeguard of rtsafe: Press, Teukolsky,
 // Vetterling and Flannery, Numerical Recipes, 3rd ed., 2007, section 9.4).  fdf(x) returns
 // {f(x), f'(x)}.  Newton converges quadratically, so once a Newton step is below sqrt(eps)
-// relative, the next one lands within roundoff of the root: it is taken and the loop ends.  It
-// also ends when the bracket is 4 ulps wide or after 200 iterations, and it terminates because
-// every step either bisects or is at most half of an earlier step.
+// relative, the next one lands within roundoff of the root: it is taken and the loop ends (x is
+// kept where that step would leave the bracket or not shrink, or rounds to x itself).  It also
+// ends when a Newton correction rounds to zero, when the bracket is 4 ulps wide or after 200
+// iterations, and it terminates because every step either bisects or is at most half of an
+// earlier step.
 //
 // stop(x_is_lo), if given, is asked after each bracket update (x became lo when x_is_lo); when it
 // returns true the search is abandoned and the result is NaN (speed_splits: the minimum in the
@@ -86,7 +88,14 @@ Real safeguarded_root(FdF&& fdf, Real lo, Real hi, Stop&& stop = Stop{}) {
         if (stop(fx < Real(0))) return std::numeric_limits<Real>::quiet_NaN();
         if (hi - lo <= Real(4) * eps * std::max(abs(lo), abs(hi))) break;
         Real next = dfx > Real(0) ? x - fx / dfx : lo;  // lo forces the bisection below
+        // A Newton correction that rounds away is below half an ulp of x: x is the root to
+        // working precision.  (x is now lo or hi, so that step would fail the test below and
+        // bisect away from the root.)
+        if (dfx > Real(0) && next == x) break;
         const bool newton = next > lo && next < hi && abs(next - x) <= step_before / Real(2);
+        // After the small step, x is within roundoff of the root: a step that is not Newton's
+        // would only move it away.
+        if (!newton && last) break;
         if (!newton) next = (lo + hi) / Real(2);
         step_before = step;
         step = abs(next - x);
