@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,45 @@ TEST(reference_test, rules_agree_on_hairpins) {
         EXPECT_GE(r.agreement_digits, minimum_agreement_digits) << "gap " << gap;
         EXPECT_NO_THROW(checked_reference_arclength(hairpin(gap)));
     }
+}
+
+// The two rules agree to 40 digits on cusps and near-cusps in random directions, where the
+// speed's minimum (about eps |E| at t0) is far below the terms that cancel in it and a pair of
+// zeros of |Q'|^2 sits next to the real axis: Q'(t) = (t - t0)(A t + B) + eps E with A, B, E
+// drawn from [-1, 1]^3 (every other curve planar), t0 from (0.05, 0.95) and eps from 0 and
+// 1e-12 to 1e-3; and on curves near a line with backtracking, whose control points lie on a
+// random line at random places plus noise of 1e-12 to 1e-3.  (With its speed minima located
+// wrongly, the reference split these away from the minimum, and its rules disagreed on 9 of
+// these 320 curves, to 7 to 25 digits.)
+TEST(reference_test, rules_agree_on_random_cusps_and_near_lines) {
+    std::mt19937_64 rng(17);
+    auto draw = [&](double lo, double hi) { return lo + (hi - lo) * double(rng() >> 11) * 0x1.0p-53; };
+    auto direction = [&](bool planar) { return vec<double, 3>{draw(-1, 1), draw(-1, 1), planar ? 0.0 : draw(-1, 1)}; };
+    const double sizes[] = {0, 1e-12, 1e-9, 1e-6, 1e-3};
+    int curves = 0;
+    for (int i = 0; i < 160; ++i) {
+        const bool planar = i % 2 == 1;
+        const double t0 = draw(0.05, 0.95), e = sizes[i % 5];
+        const auto a = direction(planar), b = direction(planar), n = direction(planar);
+        cubic<double, 3> cusp;  // Q' = A t^2 + (B - A t0) t + (e E - B t0)
+        for (int d = 0; d < 3; ++d) {
+            cusp.p[1][d] = e * n[d] - b[d] * t0;
+            cusp.p[2][d] = (b[d] - a[d] * t0) / 2;
+            cusp.p[3][d] = a[d] / 3;
+        }
+        std::array<vec<double, 3>, 4> p;
+        for (auto& q : p) {
+            const double t = draw(-1, 1);
+            for (int d = 0; d < 3; ++d) q[d] = a[d] * t + e * draw(-1, 1) * n[d];
+        }
+        const auto line = bezier(p[0], p[1], p[2], p[3]);
+        for (const auto& c : {cusp, line}) {
+            const auto r = reference_arclength(c);
+            EXPECT_GE(r.agreement_digits, minimum_agreement_digits) << (&c == &cusp ? "cusp" : "near line") << " " << i;
+            ++curves;
+        }
+    }
+    EXPECT_EQ(curves, 320);
 }
 
 // Every certified disk of find_speed_singularities contains a zero computed independently in
