@@ -205,6 +205,32 @@ TEST(inversion_test, ends_and_out_of_range) {
     }
 }
 
+// The chebyshev residual bounds the true distance error at the ends too: at s = L and above
+// (clamped to the computed length), U = n and the distance error is the length's own, which
+// its residual bounds (against the 50-digit length), at tolerances where that error is well
+// above rounding; at s = 0 and below, U = 0 is exact and the residual 0.
+TEST(inversion_test, chebyshev_residual_bounds_the_error_at_the_ends) {
+    for (const auto& h : test::hard_curves()) {
+        const auto& c = h.curve.segments[0];
+        const reference_real L = checked_reference_arclength(c);
+        for (double tol : {1e-3, 1e-6, 1e-9, 1e-12}) {
+            const arclength_inverse<double, 3> inv(h.curve, with(inversion_method::chebyshev, tol));
+            for (double s : {inv.length(), inv.length() * 2}) {
+                const auto r = inv(s);
+                EXPECT_EQ(r.U, 1.0) << h.name;
+                const double err = double(abs(L - reference_real(r.s)));
+                EXPECT_GE(r.residual, err) << h.name << " tol " << tol << " s " << s;
+                EXPECT_TRUE(!r.met_tolerance || err <= tol * double(L)) << h.name;
+            }
+            for (double s : {0.0, -1.0}) {
+                const auto r = inv(s);
+                EXPECT_EQ(r.U, 0.0);
+                EXPECT_EQ(r.residual, 0.0);
+            }
+        }
+    }
+}
+
 // A zero-length segment inside a spline (a repeated key with zero tangents around it) is
 // skipped: distances on either side invert into their own segments, and the key's distance
 // round-trips.

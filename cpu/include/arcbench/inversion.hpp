@@ -347,6 +347,12 @@ private:
         if (s <= Real(0)) return r;  // U = 0 exactly
         if (s >= length_) {
             r.U = Real(n);
+            // The interpolants' residual bounds the true distance error, here that of the
+            // computed length itself (the others report |s(U) - s| as computed: 0).
+            if (options_.method == inversion_method::chebyshev) {
+                r.residual = interpolant_bound_;
+                r.met_tolerance = r.residual <= tolerance_ && !interpolant_.capped;
+            }
             return r;
         }
         // The node interval holding s: nodes_[k] <= s < nodes_[k+1] (skips zero-length pieces).
