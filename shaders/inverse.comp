@@ -9,7 +9,8 @@
 //   RULE     the (7, 15) pair
 //   INFO     per curve: inverse_info (batch_contract.h's field list), all rescaled
 //   NODES    the node tables, back to back: s at u = j / M of each segment,
-//                        cumulative over the curve's segments (n M + 1 nodes)
+//                        cumulative over the curve's segments (n M + 1 nodes), then
+//                        each node's error bound (n M + 1 more)
 //   INDICES  uint curve index per query;  PARAMS: s per query
 //   PIECES   per segment: the rescaled segment of the piece integrals and
 //                        (minimum 0, minimum 1, count, e) and its factored speed
@@ -86,14 +87,16 @@ REAL interpolate(local_bracket b, REAL s) {
 }
 
 // arclength_inverse::solve_table
-solution solve_table(local_bracket b, REAL s, REAL T, REAL bound) {
-    return solution(interpolate(b, s), bound, 0u, bound <= T / REAL(2), true);
+solution solve_table(local_bracket b, REAL s, REAL T, REAL bound, REAL node_error) {
+    precise REAL used = bound + node_error;
+    return solution(interpolate(b, s), bound, 0u, bound <= T / REAL(2) && used <= T, true);
 }
 
 // arclength_inverse::solve_bisection
-solution solve_bisection(int g, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations) {
+solution solve_bisection(int g, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations, REAL node_error) {
     solution r = solution(REAL(0), REAL(0), 0u, true, true);
     const REAL target_width = T / REAL(2);
+    precise REAL piece_error = REAL(0);  // the pieces' error estimates
     int iterations = 0;
     while (b.s_hi - b.s_lo > target_width && iterations < max_iterations) {
         precise REAL mid = (b.lo + b.hi) / REAL(2);
@@ -102,6 +105,7 @@ solution solve_bisection(int g, local_bracket b, REAL s, REAL T, REAL piece_tol,
         quadrature_result piece = integrate(g, b.lo, mid, piece_tol);
         r.evaluations += piece.evaluations;
         r.complete = r.complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
+        piece_error += piece.error;
         precise REAL s_mid = b.s_lo + piece.value;
         if (s_mid < s) { b.lo = mid; b.s_lo = s_mid; }
         else { b.hi = mid; b.s_hi = s_mid; }
@@ -110,14 +114,16 @@ solution solve_bisection(int g, local_bracket b, REAL s, REAL T, REAL piece_tol,
     quadrature_result piece = integrate(g, b.lo, r.U, piece_tol);
     r.evaluations += piece.evaluations;
     r.complete = r.complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
+    piece_error += piece.error;
     precise REAL res = abs(b.s_lo + piece.value - s);
     r.residual = res;
-    r.met = r.residual <= target_width;
+    precise REAL used = r.residual + node_error + piece_error;
+    r.met = r.residual <= target_width && used <= T;
     return r;
 }
 
 // arclength_inverse::solve_newton: bracketed Newton, falling back to bisection.
-solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations) {
+solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations, REAL node_error) {
     solution r = solution(REAL(0), REAL(0), 0u, true, true);
     const REAL target = T / REAL(2);
     int iterations = 0;
@@ -125,6 +131,7 @@ solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piec
     quadrature_result first = integrate(g, b.lo, u, piece_tol);
     r.evaluations += first.evaluations;
     r.complete = r.complete && first.status != STATUS_DEVICE_LOOP_LIMIT;
+    precise REAL piece_error = first.error;  // the pieces' error estimates
     precise REAL su = b.s_lo + first.value;
     for (;;) {
         precise REAL f = su - s;
@@ -141,6 +148,7 @@ solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piec
         quadrature_result piece = next > u ? integrate(g, u, next, piece_tol) : integrate(g, next, u, piece_tol);
         r.evaluations += piece.evaluations;
         r.complete = r.complete && piece.status != STATUS_DEVICE_LOOP_LIMIT;
+        piece_error += piece.error;
         precise REAL nsu = next > u ? su + piece.value : su - piece.value;
         su = nsu;
         u = next;
@@ -148,7 +156,8 @@ solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piec
     r.U = u;
     precise REAL res = abs(su - s);
     r.residual = res;
-    r.met = r.residual <= target;
+    precise REAL used = r.residual + node_error + piece_error;
+    r.met = r.residual <= target && used <= T;
     return r;
 }
 
@@ -189,9 +198,10 @@ void main() {
             const int j = k - segment * M;
             const int g = first_segment + segment;  // the segment's global index
             local_bracket b = local_bracket(node_u(j, M), node_u(j + 1, M), nodes[first_node + k], nodes[first_node + k + 1]);
-            if (INVERSION == TABLE) r = solve_table(b, s, T, bound);
-            else if (INVERSION == BISECTION) r = solve_bisection(g, b, s, T, piece_tol, max_iterations);
-            else r = solve_newton(g, to_cubic(curves[g]), b, s, T, piece_tol, max_iterations);
+            const REAL node_error = nodes[first_node + segments * M + 1 + k + 1];
+            if (INVERSION == TABLE) r = solve_table(b, s, T, bound, node_error);
+            else if (INVERSION == BISECTION) r = solve_bisection(g, b, s, T, piece_tol, max_iterations, node_error);
+            else r = solve_newton(g, to_cubic(curves[g]), b, s, T, piece_tol, max_iterations, node_error);
             r.U = REAL(segment) + r.U;
             if (r.U > REAL(segments)) r.U = REAL(segments);
         }

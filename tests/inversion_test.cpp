@@ -89,7 +89,7 @@ TEST(inversion_test, itp_needs_fewer_iterations_than_bisection) {
         const arclength_inverse<double, 3> a(sp, with(inversion_method::itp, 1e-12)), b(sp, with(inversion_method::bisection, 1e-12));
         for (double f : fractions) {
             const auto ri = a(f * a.length()), rb = b(f * b.length());
-            EXPECT_TRUE(ri.met_tolerance);
+            EXPECT_LE(ri.residual, a.absolute_tolerance() / 2);  // converged: |F| <= T/2
             EXPECT_LE(ri.iterations, rb.iterations + 1);
             itp += ri.iterations, bisection += rb.iterations;
         }
@@ -203,6 +203,40 @@ TEST(inversion_test, ends_and_out_of_range) {
         EXPECT_THROW(inv2(-1e-300), std::domain_error);
         EXPECT_THROW(inv2(inv2.length() * (1 + 1e-15)), std::domain_error);
     }
+}
+
+// A curve that nearly retraces itself (a closed Bezier whose inner control points are 1e-5
+// apart: the speed nearly vanishes at the turn, where the power-basis terms cancel): at 1e-12
+// the set-up's node integrals near the turn cannot meet their shares, and their error estimates
+// (rounding bounds) exceed T.  No answer may claim the tolerance unless the estimates bound its
+// error within T; every answer that claims it is within T of the 50-digit distance, for Newton,
+// bisection and ITP (with the estimates ignored, 12 of these answers claimed 1e-12 with errors
+// of 2.2 T to 3.0 T).
+TEST(inversion_test, answers_claim_the_tolerance_only_within_their_estimates) {
+    cubic<double, 3> c;  // power basis: p0 + p1 u + p2 u^2 + p3 u^3, p1 + p2 + p3 about 0
+    c.p[0] = {-0.11333819461762085, -0.20991785801842577, -0.0085836250356265964};
+    c.p[1] = {1.8798610233923967, 2.3951274807015097, 1.9193697407400361};
+    c.p[2] = {-1.8798508500371418, -2.3951203828179288, -1.9193721084950401};
+    c.p[3] = {-1.0173355254883276e-05, -7.0978835811086327e-06, 2.3677550040623885e-06};
+    const spline<double, 3> sp{{c}};
+    const reference_real L = checked_reference_arclength(c);
+    int claimed = 0, refused = 0;
+    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::itp}) {
+        const arclength_inverse<double, 3> inv(sp, with(m, 1e-12));
+        for (double f : {0.1, 0.3, 0.49, 0.51, 0.7, 0.9, 0.999}) {
+            const double s = f * double(L);
+            const auto r = inv(s);
+            const double err = std::fabs(double(reference_distance(sp, r.U) - reference_real(r.s)));
+            if (r.met_tolerance) {
+                ++claimed;
+                EXPECT_LE(err, inv.absolute_tolerance()) << to_string(m) << " fraction " << f;
+            } else {
+                ++refused;
+            }
+        }
+    }
+    std::printf("nearly retraced curve at 1e-12: %d answers claim the tolerance, %d do not\n", claimed, refused);
+    EXPECT_GT(refused, 0);
 }
 
 // The chebyshev residual bounds the true distance error at the ends too: at s = L and above

@@ -58,6 +58,12 @@
 //   of the n M sub-intervals integrated to T / (8 n M);  the pieces that an iteration adds: at
 //   most T/8 in all, each integrated to T / (8 max_iterations);  the root: |F(U)| <= T/2 as
 //   computed.  So |s_true(U) - s| <= T, which inversion_test checks against the 50-digit inverse.
+//   Where an integral misses its share (near a cusp the rounding bound alone can exceed it), the
+//   error estimates themselves bound the error: met_tolerance also needs |F| plus the estimates
+//   of the node integrals up to the end of the answer's node interval plus those of its own
+//   pieces to be at most T, a bound on |s_true(U) - s| (the table: its interpolation bound plus
+//   the nodes').  Within their shares the estimates sum to at most T/8 and 65 T/512, so this
+//   rejects no answer the budget above admits.
 //
 // Termination: at most max_iterations (64 by default: more than the 53 halvings that take any
 // bracket in [0, 1] below the spacing of doubles); a bracket that cannot be split any more ends
@@ -240,9 +246,11 @@ public:
         nodes_.resize(n * M + 1);
         nodes_[0] = Real(0);
         compensated_sum<Real> running;
+        node_error_.assign(n * M + 1, Real(0));
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t j = 0; j < M; ++j) {
                 const auto r = integrate(i, node_u(j), node_u(j + 1), node_tol_);
+                node_error_[i * M + j + 1] = node_error_[i * M + j] + r.error_estimate;
                 running.add(r.value);
                 setup_evaluations_ += r.evaluations;
                 nodes_[i * M + j + 1] = running.value();
@@ -288,10 +296,11 @@ public:
         int table_size, max_iterations;
         bool out_of_range_is_error;
         const std::vector<piece_setup>& pieces;
+        const std::vector<Real>& node_errors;  // per node, a bound on its error (node_error_)
     };
     scaled_state scaled() const {
         return {curve_, scale_, tolerance_, piece_tol_.absolute, length_, interpolation_bound_, nodes_, table_size_,
-                options_.max_iterations, options_.out_of_range == out_of_range_policy::error, pieces_};
+                options_.max_iterations, options_.out_of_range == out_of_range_policy::error, pieces_, node_error_};
     }
 
     // Cumulative length at key i (0 <= i <= n).
@@ -369,16 +378,16 @@ private:
         local_bracket b{node_u(j, M), node_u(j + 1, M), nodes_[k], nodes_[k + 1]};
         if (options_.method == inversion_method::wang_table) b.lo = chord_u(j, M), b.hi = chord_u(j + 1, M);
         switch (method) {
-            case inversion_method::table: solve_table(b, s, r); break;
+            case inversion_method::table: solve_table(b, s, node_error_[k + 1], r); break;
             case inversion_method::wang_table:
                 r.U = interpolate(b, s);
                 r.residual = chord_deficit_[segment];
                 r.met_tolerance = !wang_capped_;
                 break;
-            case inversion_method::bisection: solve_bisection(segment, b, s, r); break;
-            case inversion_method::itp: solve_itp(segment, b, s, r); break;
+            case inversion_method::bisection: solve_bisection(segment, b, s, node_error_[k + 1], r); break;
+            case inversion_method::itp: solve_itp(segment, b, s, node_error_[k + 1], r); break;
             case inversion_method::chebyshev: solve_interpolant(k, s, r); break;
-            default: solve_newton(segment, b, s, r); break;
+            default: solve_newton(segment, b, s, node_error_[k + 1], r); break;
         }
         r.U = Real(segment) + r.U;
         if (r.U > Real(n)) r.U = Real(n);
@@ -600,20 +609,22 @@ private:
         return std::clamp(u, b.lo, b.hi);
     }
 
-    void solve_table(const local_bracket& b, const Real& s, inversion_result<Real>& r) const {
+    void solve_table(const local_bracket& b, const Real& s, const Real& node_error, inversion_result<Real>& r) const {
         r.U = interpolate(b, s);
         r.residual = interpolation_bound_;
-        r.met_tolerance = interpolation_bound_ <= tolerance_ / Real(2);
+        r.met_tolerance = interpolation_bound_ <= tolerance_ / Real(2) && interpolation_bound_ + node_error <= tolerance_;
     }
 
-    void solve_bisection(std::size_t c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
+    void solve_bisection(std::size_t c, local_bracket b, const Real& s, const Real& node_error, inversion_result<Real>& r) const {
         const Real target_width = tolerance_ / Real(2);
+        Real piece_error(0);  // the pieces' error estimates
         while (b.s_hi - b.s_lo > target_width && r.iterations < options_.max_iterations) {
             const Real mid = (b.lo + b.hi) / Real(2);
             if (!(mid > b.lo && mid < b.hi)) break;  // the bracket is two adjacent doubles
             ++r.iterations;
             const auto piece = integrate(c, b.lo, mid, piece_tol_);
             r.evaluations += piece.evaluations;
+            piece_error += piece.error_estimate;
             const Real s_mid = b.s_lo + piece.value;
             if (s_mid < s) {
                 b.lo = mid;
@@ -626,12 +637,13 @@ private:
         r.U = interpolate(b, s);
         const auto piece = integrate(c, b.lo, r.U, piece_tol_);
         r.evaluations += piece.evaluations;
+        piece_error += piece.error_estimate;
         using std::abs;
         r.residual = abs(b.s_lo + piece.value - s);
-        r.met_tolerance = r.residual <= target_width;
+        r.met_tolerance = r.residual <= target_width && r.residual + node_error + piece_error <= tolerance_;
     }
 
-    void solve_itp(std::size_t c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
+    void solve_itp(std::size_t c, local_bracket b, const Real& s, const Real& node_error, inversion_result<Real>& r) const {
         using std::abs;
         using std::ceil;
         using std::log2;
@@ -646,6 +658,7 @@ private:
         const int n_max = n_half + 1;
         Real u = b.lo, fu = fa;
         bool done = abs(fa) <= target;
+        Real piece_error(0);  // the pieces' error estimates
         for (int j = 0; !done && b.hi - b.lo > Real(2) * eps && r.iterations < options_.max_iterations; ++j) {
             const Real w = b.hi - b.lo, mid = (b.lo + b.hi) / Real(2);
             const Real radius = eps * std::ldexp(Real(1), n_max - j) - w / Real(2);
@@ -661,6 +674,7 @@ private:
             const bool from_lo = x - b.lo <= b.hi - x;
             const auto piece = from_lo ? integrate(c, b.lo, x, piece_tol_) : integrate(c, x, b.hi, piece_tol_);
             r.evaluations += piece.evaluations;
+            piece_error += piece.error_estimate;
             const Real sx = from_lo ? b.s_lo + piece.value : b.s_hi - piece.value;
             u = x, fu = sx - s;
             if (abs(fu) <= target) done = true;
@@ -672,19 +686,21 @@ private:
             u = interpolate(b, s);
             const auto piece = integrate(c, b.lo, u, piece_tol_);
             r.evaluations += piece.evaluations;
+            piece_error += piece.error_estimate;
             fu = b.s_lo + piece.value - s;
         }
         r.U = u;
         r.residual = abs(fu);
-        r.met_tolerance = r.residual <= target;
+        r.met_tolerance = r.residual <= target && r.residual + node_error + piece_error <= tolerance_;
     }
 
-    void solve_newton(std::size_t c, local_bracket b, const Real& s, inversion_result<Real>& r) const {
+    void solve_newton(std::size_t c, local_bracket b, const Real& s, const Real& node_error, inversion_result<Real>& r) const {
         using std::abs;
         const Real target = tolerance_ / Real(2);
         Real u = interpolate(b, s);
         auto first = integrate(c, b.lo, u, piece_tol_);
         r.evaluations += first.evaluations;
+        Real piece_error = first.error_estimate;  // the pieces' error estimates
         Real su = b.s_lo + first.value;
         for (;;) {
             const Real f = su - s;
@@ -705,12 +721,13 @@ private:
             ++r.iterations;
             const auto piece = next > u ? integrate(c, u, next, piece_tol_) : integrate(c, next, u, piece_tol_);
             r.evaluations += piece.evaluations;
+            piece_error += piece.error_estimate;
             su = next > u ? su + piece.value : su - piece.value;
             u = next;
         }
         r.U = u;
         r.residual = abs(su - s);
-        r.met_tolerance = r.residual <= target;
+        r.met_tolerance = r.residual <= target && r.residual + node_error + piece_error <= tolerance_;
     }
 
     spline<Real, Dim> original_, curve_;  // as given, and rescaled by 2^-scale_
@@ -726,6 +743,9 @@ private:
     tolerance<Real> node_tol_{}, piece_tol_{};
     int table_size_ = 1;
     std::size_t setup_evaluations_ = 0;
+    // Per node, the node integrals' error estimates summed from the start: a bound on how far
+    // the node may be from the true cumulative length (file comment, error budget).
+    std::vector<Real> node_error_;
     std::vector<piece_setup> pieces_;
     // chebyshev: every segment's panels in order (segment_first_ says where each segment's
     // start), and R of the file comment.
