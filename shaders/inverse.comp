@@ -184,6 +184,7 @@ void main() {
         solution r = solution(REAL(0), REAL(0), 0u, true, true);
         if (s >= L && s > REAL(0)) {
             r.U = REAL(segments);
+            r.met = nodes[first_node + 2 * segments * M + 1] <= T;  // the length's own error bound
         } else if (s > REAL(0)) {
             // arclength_inverse::find_node: upper_bound on nodes[first_node .. first_node + n M],
             // minus one.

@@ -210,8 +210,8 @@ TEST(inversion_test, ends_and_out_of_range) {
 // the set-up's node integrals near the turn cannot meet their shares, and their error estimates
 // (rounding bounds) exceed T.  No answer may claim the tolerance unless the estimates bound its
 // error within T; every answer that claims it is within T of the 50-digit distance, for Newton,
-// bisection and ITP (with the estimates ignored, 12 of these answers claimed 1e-12 with errors
-// of 2.2 T to 3.0 T).
+// bisection and ITP, clamped ones too (with the estimates ignored, 12 of the 21 unclamped
+// answers claimed 1e-12 with errors of 2.2 T to 3.0 T).
 TEST(inversion_test, answers_claim_the_tolerance_only_within_their_estimates) {
     cubic<double, 3> c;  // power basis: p0 + p1 u + p2 u^2 + p3 u^3, p1 + p2 + p3 about 0
     c.p[0] = {-0.11333819461762085, -0.20991785801842577, -0.0085836250356265964};
@@ -223,7 +223,8 @@ TEST(inversion_test, answers_claim_the_tolerance_only_within_their_estimates) {
     int claimed = 0, refused = 0;
     for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::itp}) {
         const arclength_inverse<double, 3> inv(sp, with(m, 1e-12));
-        for (double f : {0.1, 0.3, 0.49, 0.51, 0.7, 0.9, 0.999}) {
+        // (1 - 1e-9 and 1.5 of the length: clamped to the computed length, whose own error counts)
+        for (double f : {0.1, 0.3, 0.49, 0.51, 0.7, 0.9, 0.999, 1 - 1e-9, 1.5}) {
             const double s = f * double(L);
             const auto r = inv(s);
             const double err = std::fabs(double(reference_distance(sp, r.U) - reference_real(r.s)));

@@ -361,6 +361,8 @@ private:
             if (options_.method == inversion_method::chebyshev) {
                 r.residual = interpolant_bound_;
                 r.met_tolerance = r.residual <= tolerance_ && !interpolant_.capped;
+            } else if (!has_own_setup(options_.method)) {
+                r.met_tolerance = node_error_.back() <= tolerance_;  // the length's own error bound
             }
             return r;
         }
