@@ -10,7 +10,7 @@
 //   INFO     per curve: inverse_info (batch_contract.h's field list), all rescaled
 //   NODES    the node tables, back to back: s at u = j / M of each segment,
 //                        cumulative over the curve's segments (n M + 1 nodes), then
-//                        each node's error bound (n M + 1 more)
+//                        the bound on the nodes' errors at each segment end (n + 1 more)
 //   INDICES  uint curve index per query;  PARAMS: s per query
 //   PIECES   per segment: the rescaled segment of the piece integrals and
 //                        (minimum 0, minimum 1, count, e) and its factored speed
@@ -184,7 +184,7 @@ void main() {
         solution r = solution(REAL(0), REAL(0), 0u, true, true);
         if (s >= L && s > REAL(0)) {
             r.U = REAL(segments);
-            r.met = nodes[first_node + 2 * segments * M + 1] <= T;  // the length's own error bound
+            r.met = nodes[first_node + segments * M + 1 + segments] <= T;  // the length's own error bound
         } else if (s > REAL(0)) {
             // arclength_inverse::find_node: upper_bound on nodes[first_node .. first_node + n M],
             // minus one.
@@ -199,7 +199,7 @@ void main() {
             const int j = k - segment * M;
             const int g = first_segment + segment;  // the segment's global index
             local_bracket b = local_bracket(node_u(j, M), node_u(j + 1, M), nodes[first_node + k], nodes[first_node + k + 1]);
-            const REAL node_error = nodes[first_node + segments * M + 1 + k + 1];
+            const REAL node_error = nodes[first_node + segments * M + 1 + segment + 1];
             if (INVERSION == TABLE) r = solve_table(b, s, T, bound, node_error);
             else if (INVERSION == BISECTION) r = solve_bisection(g, b, s, T, piece_tol, max_iterations, node_error);
             else r = solve_newton(g, to_cubic(curves[g]), b, s, T, piece_tol, max_iterations, node_error);

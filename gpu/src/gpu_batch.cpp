@@ -417,15 +417,15 @@ gpu_timing gpu_batch::invert(std::span<const arclength_inverse<Real, 3>* const> 
         info.out_of_range_is_error = st.out_of_range_is_error ? 1 : 0;
         info.segments = std::int32_t(st.curve.size());
         info.first_segment = std::int32_t(curves.size());
-        if (nodes.size() + 2 * st.nodes.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+        if (nodes.size() + st.nodes.size() + st.segment_errors.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
                 throw gpu_error("the inversion tables are too large for one dispatch");
             for (const auto& seg : st.curve.segments) curves.push_back(curve_record<Real>::from(seg));
             for (const auto& p : st.pieces)
                 pieces.push_back({curve_record<Real>::from(p.form.s), {{p.minima[0], p.minima[1], Real(p.count), Real(p.form.e)}},
                                   speed_zeros_record<Real>::of(p.f.zeros)});
-            // The nodes, then each node's error bound (arclength_inverse::node_error_).
+            // The nodes, then the bound on their errors at each segment end (segment_error_).
             nodes.insert(nodes.end(), st.nodes.begin(), st.nodes.end());
-            nodes.insert(nodes.end(), st.node_errors.begin(), st.node_errors.end());
+            nodes.insert(nodes.end(), st.segment_errors.begin(), st.segment_errors.end());
             infos.push_back(info);
         }
         const auto& dev = context_.info();

@@ -60,9 +60,9 @@
 //   computed.  So |s_true(U) - s| <= T, which inversion_test checks against the 50-digit inverse.
 //   Where an integral misses its share (near a cusp the rounding bound alone can exceed it), the
 //   error estimates themselves bound the error: met_tolerance also needs |F| plus the estimates
-//   of the node integrals up to the end of the answer's node interval plus those of its own
-//   pieces to be at most T, a bound on |s_true(U) - s| (the table: its interpolation bound plus
-//   the nodes').  Within their shares the estimates sum to at most T/8 and 65 T/512, so this
+//   of the node integrals up to the end of the answer's segment plus those of its own pieces to
+//   be at most T, a bound on |s_true(U) - s| (the table: its interpolation bound plus the
+//   nodes'; at s = L, the nodes' alone).  Within their shares the estimates sum to at most T/8 and 65 T/512, so this
 //   rejects no answer the budget above admits.
 //
 // Termination: at most max_iterations (64 by default: more than the 53 halvings that take any
@@ -246,15 +246,18 @@ public:
         nodes_.resize(n * M + 1);
         nodes_[0] = Real(0);
         compensated_sum<Real> running;
-        node_error_.assign(n * M + 1, Real(0));
-        for (std::size_t i = 0; i < n; ++i)
+        segment_error_.assign(n + 1, Real(0));
+        Real node_error(0);
+        for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t j = 0; j < M; ++j) {
                 const auto r = integrate(i, node_u(j), node_u(j + 1), node_tol_);
-                node_error_[i * M + j + 1] = node_error_[i * M + j] + r.error_estimate;
+                node_error += r.error_estimate;
                 running.add(r.value);
                 setup_evaluations_ += r.evaluations;
                 nodes_[i * M + j + 1] = running.value();
             }
+            segment_error_[i + 1] = node_error;
+        }
         segment_first_.resize(n + 1);
         for (std::size_t i = 0; i <= n; ++i) segment_first_[i] = i * M;
         length_ = nodes_.back();
@@ -296,11 +299,11 @@ public:
         int table_size, max_iterations;
         bool out_of_range_is_error;
         const std::vector<piece_setup>& pieces;
-        const std::vector<Real>& node_errors;  // per node, a bound on its error (node_error_)
+        const std::vector<Real>& segment_errors;  // per segment end, a bound on the nodes' errors (segment_error_)
     };
     scaled_state scaled() const {
         return {curve_, scale_, tolerance_, piece_tol_.absolute, length_, interpolation_bound_, nodes_, table_size_,
-                options_.max_iterations, options_.out_of_range == out_of_range_policy::error, pieces_, node_error_};
+                options_.max_iterations, options_.out_of_range == out_of_range_policy::error, pieces_, segment_error_};
     }
 
     // Cumulative length at key i (0 <= i <= n).
@@ -362,7 +365,7 @@ private:
                 r.residual = interpolant_bound_;
                 r.met_tolerance = r.residual <= tolerance_ && !interpolant_.capped;
             } else if (!has_own_setup(options_.method)) {
-                r.met_tolerance = node_error_.back() <= tolerance_;  // the length's own error bound
+                r.met_tolerance = segment_error_.back() <= tolerance_;  // the length's own error bound
             }
             return r;
         }
@@ -380,16 +383,16 @@ private:
         local_bracket b{node_u(j, M), node_u(j + 1, M), nodes_[k], nodes_[k + 1]};
         if (options_.method == inversion_method::wang_table) b.lo = chord_u(j, M), b.hi = chord_u(j + 1, M);
         switch (method) {
-            case inversion_method::table: solve_table(b, s, node_error_[k + 1], r); break;
+            case inversion_method::table: solve_table(b, s, segment_error_[segment + 1], r); break;
             case inversion_method::wang_table:
                 r.U = interpolate(b, s);
                 r.residual = chord_deficit_[segment];
                 r.met_tolerance = !wang_capped_;
                 break;
-            case inversion_method::bisection: solve_bisection(segment, b, s, node_error_[k + 1], r); break;
-            case inversion_method::itp: solve_itp(segment, b, s, node_error_[k + 1], r); break;
+            case inversion_method::bisection: solve_bisection(segment, b, s, segment_error_[segment + 1], r); break;
+            case inversion_method::itp: solve_itp(segment, b, s, segment_error_[segment + 1], r); break;
             case inversion_method::chebyshev: solve_interpolant(k, s, r); break;
-            default: solve_newton(segment, b, s, node_error_[k + 1], r); break;
+            default: solve_newton(segment, b, s, segment_error_[segment + 1], r); break;
         }
         r.U = Real(segment) + r.U;
         if (r.U > Real(n)) r.U = Real(n);
@@ -745,9 +748,11 @@ private:
     tolerance<Real> node_tol_{}, piece_tol_{};
     int table_size_ = 1;
     std::size_t setup_evaluations_ = 0;
-    // Per node, the node integrals' error estimates summed from the start: a bound on how far
-    // the node may be from the true cumulative length (file comment, error budget).
-    std::vector<Real> node_error_;
+    // Per segment end, the node integrals' error estimates summed from the start: a bound on how
+    // far any node up to there may be from the true cumulative length (file comment, error
+    // budget).  Per segment rather than per node, so that the GPU twin uploads n + 1 numbers,
+    // not the table's n M + 1 again.
+    std::vector<Real> segment_error_;
     std::vector<piece_setup> pieces_;
     // chebyshev: every segment's panels in order (segment_first_ says where each segment's
     // start), and R of the file comment.
