@@ -62,8 +62,8 @@
 //   error estimates themselves bound the error: met_tolerance also needs |F| plus the estimates
 //   of the node integrals up to the end of the answer's segment plus those of its own pieces to
 //   be at most T, a bound on |s_true(U) - s| (the table: its interpolation bound plus the
-//   nodes'; at s = L, the nodes' alone).  Within their shares the estimates sum to at most T/8 and 65 T/512, so this
-//   rejects no answer the budget above admits.
+//   nodes'; at s = L, the nodes' alone).  Within their shares the estimates sum to at most T/8
+//   and 65 T/512, so this rejects no answer the budget above admits.
 //
 // Termination: at most max_iterations (64 by default: more than the 53 halvings that take any
 // bracket in [0, 1] below the spacing of doubles); a bracket that cannot be split any more ends
