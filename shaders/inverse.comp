@@ -75,8 +75,8 @@ quadrature_result integrate(int segment, REAL a, REAL b, REAL tol) {
 struct local_bracket { REAL lo, hi, s_lo, s_hi; };
 
 // What a solver gives back (arclength_inverse's inversion_result, in part): complete is false
-// when a piece hit the device's loop limit.
-struct solution { REAL U; REAL residual; uint evaluations; bool met; bool complete; };
+// when a piece hit the device's loop limit; piece_error sums the pieces' error estimates.
+struct solution { REAL U; REAL residual; uint evaluations; bool met; bool complete; REAL piece_error; };
 
 // arclength_inverse::interpolate: linear interpolation of u between the bracket's ends.
 REAL interpolate(local_bracket b, REAL s) {
@@ -87,16 +87,15 @@ REAL interpolate(local_bracket b, REAL s) {
 }
 
 // arclength_inverse::solve_table
-solution solve_table(local_bracket b, REAL s, REAL T, REAL bound, REAL node_error) {
-    precise REAL used = bound + node_error;
-    return solution(interpolate(b, s), bound, 0u, bound <= T / REAL(2) && used <= T, true);
+solution solve_table(local_bracket b, REAL s, REAL T, REAL bound) {
+    return solution(interpolate(b, s), bound, 0u, bound <= T / REAL(2), true, REAL(0));
 }
 
 // arclength_inverse::solve_bisection
-solution solve_bisection(int g, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations, REAL node_error) {
-    solution r = solution(REAL(0), REAL(0), 0u, true, true);
+solution solve_bisection(int g, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations) {
+    solution r = solution(REAL(0), REAL(0), 0u, true, true, REAL(0));
     const REAL target_width = T / REAL(2);
-    precise REAL piece_error = REAL(0);  // the pieces' error estimates
+    precise REAL piece_error = REAL(0);
     int iterations = 0;
     while (b.s_hi - b.s_lo > target_width && iterations < max_iterations) {
         precise REAL mid = (b.lo + b.hi) / REAL(2);
@@ -117,21 +116,21 @@ solution solve_bisection(int g, local_bracket b, REAL s, REAL T, REAL piece_tol,
     piece_error += piece.error;
     precise REAL res = abs(b.s_lo + piece.value - s);
     r.residual = res;
-    precise REAL used = r.residual + node_error + piece_error;
-    r.met = r.residual <= target_width && used <= T;
+    r.met = r.residual <= target_width;
+    r.piece_error = piece_error;
     return r;
 }
 
 // arclength_inverse::solve_newton: bracketed Newton, falling back to bisection.
-solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations, REAL node_error) {
-    solution r = solution(REAL(0), REAL(0), 0u, true, true);
+solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piece_tol, int max_iterations) {
+    solution r = solution(REAL(0), REAL(0), 0u, true, true, REAL(0));
     const REAL target = T / REAL(2);
     int iterations = 0;
     REAL u = interpolate(b, s);
     quadrature_result first = integrate(g, b.lo, u, piece_tol);
     r.evaluations += first.evaluations;
     r.complete = r.complete && first.status != STATUS_DEVICE_LOOP_LIMIT;
-    precise REAL piece_error = first.error;  // the pieces' error estimates
+    precise REAL piece_error = first.error;
     precise REAL su = b.s_lo + first.value;
     for (;;) {
         precise REAL f = su - s;
@@ -156,8 +155,8 @@ solution solve_newton(int g, cubic c, local_bracket b, REAL s, REAL T, REAL piec
     r.U = u;
     precise REAL res = abs(su - s);
     r.residual = res;
-    precise REAL used = r.residual + node_error + piece_error;
-    r.met = r.residual <= target && used <= T;
+    r.met = r.residual <= target;
+    r.piece_error = piece_error;
     return r;
 }
 
@@ -181,7 +180,7 @@ void main() {
             clamped = true;
             s = s < REAL(0) ? REAL(0) : L;
         }
-        solution r = solution(REAL(0), REAL(0), 0u, true, true);
+        solution r = solution(REAL(0), REAL(0), 0u, true, true, REAL(0));
         if (s >= L && s > REAL(0)) {
             r.U = REAL(segments);
             r.met = nodes[first_node + segments * M + 1 + segments] <= T;  // the length's own error bound
@@ -199,10 +198,14 @@ void main() {
             const int j = k - segment * M;
             const int g = first_segment + segment;  // the segment's global index
             local_bracket b = local_bracket(node_u(j, M), node_u(j + 1, M), nodes[first_node + k], nodes[first_node + k + 1]);
-            const REAL node_error = nodes[first_node + segments * M + 1 + segment + 1];
-            if (INVERSION == TABLE) r = solve_table(b, s, T, bound, node_error);
-            else if (INVERSION == BISECTION) r = solve_bisection(g, b, s, T, piece_tol, max_iterations, node_error);
-            else r = solve_newton(g, to_cubic(curves[g]), b, s, T, piece_tol, max_iterations, node_error);
+            if (INVERSION == TABLE) r = solve_table(b, s, T, bound);
+            else if (INVERSION == BISECTION) r = solve_bisection(g, b, s, T, piece_tol, max_iterations);
+            else r = solve_newton(g, to_cubic(curves[g]), b, s, T, piece_tol, max_iterations);
+            // The claim rests on the estimates too: |F| plus the nodes' bound up to this
+            // segment's end plus the pieces'.  (Additions alone, so nothing to contract: not
+            // precise, which makes this glslangValidator crash when it reads the solution.)
+            const REAL used = r.residual + nodes[first_node + segments * M + 1 + segment + 1] + r.piece_error;
+            r.met = r.met && used <= T;
             r.U = REAL(segment) + r.U;
             if (r.U > REAL(segments)) r.U = REAL(segments);
         }

@@ -382,18 +382,23 @@ private:
         const std::size_t M = segment_first_[segment + 1] - segment_first_[segment];
         local_bracket b{node_u(j, M), node_u(j + 1, M), nodes_[k], nodes_[k + 1]};
         if (options_.method == inversion_method::wang_table) b.lo = chord_u(j, M), b.hi = chord_u(j + 1, M);
+        Real piece_error(0);  // the error estimates of the pieces the answer integrated
         switch (method) {
-            case inversion_method::table: solve_table(b, s, segment_error_[segment + 1], r); break;
+            case inversion_method::table: solve_table(b, s, r); break;
             case inversion_method::wang_table:
                 r.U = interpolate(b, s);
                 r.residual = chord_deficit_[segment];
                 r.met_tolerance = !wang_capped_;
                 break;
-            case inversion_method::bisection: solve_bisection(segment, b, s, segment_error_[segment + 1], r); break;
-            case inversion_method::itp: solve_itp(segment, b, s, segment_error_[segment + 1], r); break;
+            case inversion_method::bisection: solve_bisection(segment, b, s, piece_error, r); break;
+            case inversion_method::itp: solve_itp(segment, b, s, piece_error, r); break;
             case inversion_method::chebyshev: solve_interpolant(k, s, r); break;
-            default: solve_newton(segment, b, s, segment_error_[segment + 1], r); break;
+            default: solve_newton(segment, b, s, piece_error, r); break;
         }
+        // The claim rests on the estimates too (file comment, error budget): |F| (the table: its
+        // interpolation bound) plus the nodes' bound up to this segment's end plus the pieces'.
+        if (!has_own_setup(options_.method) && !(r.residual + segment_error_[segment + 1] + piece_error <= tolerance_))
+            r.met_tolerance = false;
         r.U = Real(segment) + r.U;
         if (r.U > Real(n)) r.U = Real(n);
         return r;
@@ -614,15 +619,15 @@ private:
         return std::clamp(u, b.lo, b.hi);
     }
 
-    void solve_table(const local_bracket& b, const Real& s, const Real& node_error, inversion_result<Real>& r) const {
+    void solve_table(const local_bracket& b, const Real& s, inversion_result<Real>& r) const {
         r.U = interpolate(b, s);
         r.residual = interpolation_bound_;
-        r.met_tolerance = interpolation_bound_ <= tolerance_ / Real(2) && interpolation_bound_ + node_error <= tolerance_;
+        r.met_tolerance = interpolation_bound_ <= tolerance_ / Real(2);
     }
 
-    void solve_bisection(std::size_t c, local_bracket b, const Real& s, const Real& node_error, inversion_result<Real>& r) const {
+    // piece_error: the pieces' error estimates, summed (invert_scaled checks the claim with them).
+    void solve_bisection(std::size_t c, local_bracket b, const Real& s, Real& piece_error, inversion_result<Real>& r) const {
         const Real target_width = tolerance_ / Real(2);
-        Real piece_error(0);  // the pieces' error estimates
         while (b.s_hi - b.s_lo > target_width && r.iterations < options_.max_iterations) {
             const Real mid = (b.lo + b.hi) / Real(2);
             if (!(mid > b.lo && mid < b.hi)) break;  // the bracket is two adjacent doubles
@@ -645,10 +650,11 @@ private:
         piece_error += piece.error_estimate;
         using std::abs;
         r.residual = abs(b.s_lo + piece.value - s);
-        r.met_tolerance = r.residual <= target_width && r.residual + node_error + piece_error <= tolerance_;
+        r.met_tolerance = r.residual <= target_width;
     }
 
-    void solve_itp(std::size_t c, local_bracket b, const Real& s, const Real& node_error, inversion_result<Real>& r) const {
+    // piece_error: the pieces' error estimates, summed (invert_scaled checks the claim with them).
+    void solve_itp(std::size_t c, local_bracket b, const Real& s, Real& piece_error, inversion_result<Real>& r) const {
         using std::abs;
         using std::ceil;
         using std::log2;
@@ -663,7 +669,6 @@ private:
         const int n_max = n_half + 1;
         Real u = b.lo, fu = fa;
         bool done = abs(fa) <= target;
-        Real piece_error(0);  // the pieces' error estimates
         for (int j = 0; !done && b.hi - b.lo > Real(2) * eps && r.iterations < options_.max_iterations; ++j) {
             const Real w = b.hi - b.lo, mid = (b.lo + b.hi) / Real(2);
             const Real radius = eps * std::ldexp(Real(1), n_max - j) - w / Real(2);
@@ -696,16 +701,17 @@ private:
         }
         r.U = u;
         r.residual = abs(fu);
-        r.met_tolerance = r.residual <= target && r.residual + node_error + piece_error <= tolerance_;
+        r.met_tolerance = r.residual <= target;
     }
 
-    void solve_newton(std::size_t c, local_bracket b, const Real& s, const Real& node_error, inversion_result<Real>& r) const {
+    // piece_error: the pieces' error estimates, summed (invert_scaled checks the claim with them).
+    void solve_newton(std::size_t c, local_bracket b, const Real& s, Real& piece_error, inversion_result<Real>& r) const {
         using std::abs;
         const Real target = tolerance_ / Real(2);
         Real u = interpolate(b, s);
         auto first = integrate(c, b.lo, u, piece_tol_);
         r.evaluations += first.evaluations;
-        Real piece_error = first.error_estimate;  // the pieces' error estimates
+        piece_error += first.error_estimate;
         Real su = b.s_lo + first.value;
         for (;;) {
             const Real f = su - s;
@@ -732,7 +738,7 @@ private:
         }
         r.U = u;
         r.residual = abs(su - s);
-        r.met_tolerance = r.residual <= target && r.residual + node_error + piece_error <= tolerance_;
+        r.met_tolerance = r.residual <= target;
     }
 
     spline<Real, Dim> original_, curve_;  // as given, and rescaled by 2^-scale_
