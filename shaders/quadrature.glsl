@@ -18,6 +18,9 @@
 //   speed_minima           speed_minima.hpp speed_minima
 //   power_of, rho_cap      speed_error_bound.hpp power_of, rho_cap
 //   ellipse_bound          speed_error_bound.hpp ellipse_bound
+//   zero_distance_and_axis, variation_lane, first_nonzero_chebyshev_error,
+//   symmetric_rule_variation_bound
+//                          speed_error_bound.hpp, the same names
 //   speed_error_bound      speed_error_bound.hpp speed_error_bound
 //   speed_rounding_bound   speed_error_bound.hpp speed_rounding_bound
 //   two_sum                adaptive_gauss_kronrod.hpp two_sum
@@ -264,6 +267,88 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
     return v;
 }
 
+// speed_error_bound.hpp's variation_lane, for one panel: rho and coef of its variation bound,
+// false where no disk separates from the panel.  A radius below 0 is one not known (the CPU's
+// infinity).  The same operations as the CPU's, where the CPU selects between arms.
+#ifdef ARCBENCH_DOUBLE
+#define PI packDouble2x32(uvec2(0x54442d18u, 0x400921fbu))      // double(pi)
+#define PERIOD packDouble2x32(uvec2(0xb60924deu, 0x405b8030u))  // double(10.488230217162351^2)
+#else
+#define PI uintBitsToFloat(0x40490fdbu)
+#define PERIOD uintBitsToFloat(0x42dc0186u)
+#endif
+void zero_distance_and_axis(REAL c, REAL h, REAL x, REAL y, out REAL dist, out REAL axis) {
+    precise REAL d = sqrt((c - x) * (c - x) + y * y);
+    precise REAL wx = (x - c) / h, wy = y / h;
+    precise REAL ax = (sqrt((wx - REAL(1)) * (wx - REAL(1)) + wy * wy) + sqrt((wx + REAL(1)) * (wx + REAL(1)) + wy * wy)) / REAL(2);
+    dist = d;
+    axis = ax;
+}
+
+bool variation_lane(REAL c, REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL x1, REAL y1, REAL r1, REAL cap_axis,
+                    out REAL rho_out, out REAL coef_out) {
+    const bool two = count == 2;
+    if (count < 1 || r0 < REAL(0) || (two && r1 < REAL(0))) return false;
+    REAL dist0, axis0, dist1, axis1;
+    zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
+    zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
+    precise REAL inv_h = REAL(1) / h;
+    precise REAL a0 = axis0 * (REAL(1) - REAL(8) * EPSILON) - r0 * inv_h, a1 = axis1 * (REAL(1) - REAL(8) * EPSILON) - r1 * inv_h;
+    precise REAL A = a0 < cap_axis ? a0 : cap_axis;
+    if (two && a1 < A) A = a1;
+    if (!(a0 == a0) || (two && !(a1 == a1)) || !(A > REAL(1))) return false;
+    precise REAL B = sqrt((A - REAL(1)) * (A + REAL(1)));
+    precise REAL rho = A + B;
+    precise REAL hA = h * A;
+    precise REAL L = PI * h * sqrt(REAL(2) * (A * A + B * B));
+    precise REAL Jl = REAL(4) * (PI + REAL(2)) * L, Jp = PERIOD * A * A * h / (REAL(2) * B);
+    precise REAL J = Jp < Jl ? Jp : Jl;
+    precise REAL D0 = dist0 + r0 + hA, D1 = dist1 + r1 + hA;
+    precise REAL gap0 = dist0 - r0 - hA, gap1 = dist1 - r1 - hA;
+    precise REAL L2 = L * L;
+    precise REAL J0 = J, J1 = J;
+    if (gap0 > REAL(0) && L2 < J * gap0) J0 = L2 / gap0;
+    if (gap1 > REAL(0) && L2 < J * gap1) J1 = L2 / gap1;
+    precise REAL dx = x0 - x1, r = r0 + r1;
+    precise REAL near = dx * dx + (y0 - y1) * (y0 - y1), far = dx * dx + (y0 + y1) * (y0 + y1);
+    const bool meet = two && !(near > r * r && far > r * r);
+    precise REAL e0 = y0 + r0, e1 = y1 + r1;
+    precise REAL eta0 = e0, eta1 = e1;
+    if (meet) {
+        precise REAL Dm = D0 > D1 ? D0 : D1, Jm = J0 > J1 ? J0 : J1, em = e0 > e1 ? e0 : e1;
+        D0 = Dm;
+        D1 = Dm;
+        J0 = Jm;
+        J1 = Jm;
+        eta0 = em;
+        eta1 = em;
+    }
+    precise REAL q0 = sqrt(J0 * D0), p0 = L + sqrt(REAL(2) * eta0 * J0);
+    precise REAL T0 = q0 < p0 ? q0 : p0;
+    precise REAL V = scale * T0;
+    if (two) {
+        precise REAL q1 = sqrt(J1 * D1), p1 = L + sqrt(REAL(2) * eta1 * J1);
+        precise REAL T1 = q1 < p1 ? q1 : p1;
+        V = scale * (D1 * T0 + D0 * T1);
+    }
+    precise REAL lead = h * V / PI * (REAL(1) + REAL(128) * EPSILON);
+    precise REAL coef = lead * (rho * rho) / (rho * rho - REAL(1));
+    rho_out = rho;
+    coef_out = coef;
+    return true;
+}
+
+// speed_error_bound.hpp's first_nonzero_chebyshev_error and symmetric_rule_variation_bound.
+int first_nonzero_chebyshev_error(int degree) { return 2 * (degree / 2 + 1); }
+
+REAL symmetric_rule_variation_bound(REAL rho, REAL coef, int j) {
+    precise REAL power = power_of(rho * (REAL(1) - REAL(4) * EPSILON), j);
+    if (!(power < POSITIVE_INFINITY)) return POSITIVE_INFINITY;
+    precise REAL factor = (REAL(2) + REAL(2) / (REAL(j) * REAL(j) - REAL(1))) / REAL(j);
+    precise REAL v = coef / power * factor * (REAL(1) + REAL(16) * EPSILON);
+    return v;
+}
+
 // speed_error_bound, for the rescaled segment c.
 REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL cap, out REAL irreducible) {
     precise REAL cc = (a + b) / REAL(2), h = (b - a) / REAL(2);
@@ -277,7 +362,7 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
     const REAL scale = z.m.x;
     const REAL re[2] = REAL[2](z.z.x, z.z.z), im[2] = REAL[2](z.z.y, z.z.w);
     REAL dist[2], sup[2], axis[2];
-    bool projectable[2];
+    REAL inside[2];
     precise REAL sup_f0 = scale, min_f0 = scale;
     for (int k = 0; k < count; ++k) {
         const REAL x = re[k], y = im[k];
@@ -288,7 +373,8 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
         precise REAL wx = (x - cc) / h, wy = y / h;
         precise REAL ax = (sqrt((wx - REAL(1)) * (wx - REAL(1)) + wy * wy) + sqrt((wx + REAL(1)) * (wx + REAL(1)) + wy * wy)) / REAL(2);
         axis[k] = ax;
-        projectable[k] = !(x > a && x < b);
+        precise REAL ins = x > a && x < b ? (x - a < b - x ? x - a : b - x) : REAL(0);
+        inside[k] = ins;
         precise REAL gap = x < a ? a - x : (x > b ? x - b : REAL(0));
         precise REAL low = sqrt(gap * gap + y * y);
         sup_f0 = sup_f0 * sk;
@@ -305,19 +391,16 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
     residual = residual + REAL(2) * EPSILON * sup_f0;
     for (int keep = 0; keep < (1 << count); ++keep) {
         precise REAL projection = REAL(0), A = cap_axis;
-        bool usable = true;
         for (int k = 0; k < count; ++k) {
             if ((keep & (1 << k)) != 0) {
                 A = axis[k] < A ? axis[k] : A;
             } else {
-                usable = usable && projectable[k];
                 precise REAL others = scale;
                 for (int j = 0; j < count; ++j)
                     if (j != k) others = others * sup[j];
-                projection = projection + others * im[k];
+                projection = projection + others * (im[k] + REAL(2) * inside[k]);
             }
         }
-        if (!usable) continue;
         precise REAL analytic = REAL(0);
         if (keep != 0) {
             if (!(A > REAL(1))) continue;
@@ -338,6 +421,17 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
     }
     precise REAL floor_part = REAL(4) * h * residual;
     irreducible = floor_part < bound ? floor_part : bound;
+    const int j = first_nonzero_chebyshev_error(degree);
+    precise REAL variation_cap = rho_cap(j);
+    precise REAL rho, coef;
+    if (variation_lane(cc, h, count, scale, re[0], im[0], z.q.x, re[1], im[1], z.q.y, (variation_cap + REAL(1) / variation_cap) / REAL(2),
+                       rho, coef)) {
+        precise REAL candidate = symmetric_rule_variation_bound(rho, coef, j);
+        if (candidate < bound) {
+            bound = candidate;
+            irreducible = REAL(0);
+        }
+    }
     return bound;
 }
 

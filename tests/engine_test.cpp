@@ -116,10 +116,9 @@ TEST(engine_test, segment_sum_keeps_the_worst_status) {
 // partial_arclength passes on the status of its pieces: on a spline whose segments cannot meet
 // the tolerance within the depth allowed, a partial length is not `converged`.
 TEST(engine_test, partial_lengths_pass_the_status_on) {
-    spline<double, 3> sp;
-    for (const auto& h : hard_curves())
-        if (h.name == "hairpin") sp.segments = {h.curve.segments[0], h.curve.segments[0], h.curve.segments[0]};
-    ASSERT_EQ(sp.size(), 3u);
+    // A hairpin with legs 1e-4 apart, which one halving cannot resolve to 1e-12.
+    const auto hairpin = bezier({0, 0, 0}, {1, 0, 0}, {1, 1e-4, 0}, {0, 1e-4, 0});
+    const spline<double, 3> sp{{hairpin, hairpin, hairpin}};
     arclength_options<double> o;
     o.tol = {1e-12, 0};
     o.max_depth = 1;

@@ -239,15 +239,16 @@ TEST(inversion_test, answers_claim_the_tolerance_only_within_their_estimates) {
     std::printf("nearly retraced curve at 1e-12: %d answers claim the tolerance, %d do not\n", claimed, refused);
     EXPECT_GT(refused, 0);
     // The price on the random benchmark set (256 curves, the four distances of the other tests):
-    // the answers whose estimates are above T (adaptive Gauss's rounding bound on a node
-    // integral, far above its true error), at most 1 in 100.
+    // the answers whose estimates are above T, at most 1 in 1000.  (The node integrals' own
+    // bounds decide it: a bound carrying the factorization's residual, which does not halve with
+    // the panel, stops at that floor, far above the true error; the variation bound has none.)
     int random_refused = 0, random_answers = 0;
     for (const auto& rc : random_beziers(1, 256)) {
         const arclength_inverse<double, 3> inv(spline<double, 3>{{rc}}, with(inversion_method::newton, 1e-12));
         for (double f : fractions) random_refused += !inv(f * inv.length()).met_tolerance, ++random_answers;
     }
     std::printf("random set at 1e-12: %d of %d newton answers do not claim the tolerance\n", random_refused, random_answers);
-    EXPECT_LE(random_refused * 100, random_answers);
+    EXPECT_LE(random_refused * 1000, random_answers);
 }
 
 // The chebyshev residual bounds the true distance error at the ends too: at s = L and above

@@ -123,3 +123,41 @@ TEST(speed_error_bound_test, hairpin_converges_only_within_its_tolerance) {
         EXPECT_GE(r.error_estimate, err) << tol;
     }
 }
+
+// What the variation bound of the Kronrod rules assumes (symmetric_rule_variation_bound): each
+// pair's Kronrod rule on [-1, 1] integrates T_i exactly for every i below
+// first_nonzero_chebyshev_error(3m + 1), and its weights are positive and sum to 2.  In 50 digits
+// from Boost.Math's tables, so an error of 1e-40 is the tables' rounding; the first even i at or
+// above it is not integrated exactly (so the degree the bound assumes is the rule's, not less).
+template <int Points>
+void check_kronrod_exactness() {
+    using R = reference_real;
+    using boost::math::constants::pi;
+    const auto& x = boost::math::quadrature::gauss_kronrod<R, Points>::abscissa();
+    const auto& w = boost::math::quadrature::gauss_kronrod<R, Points>::weights();
+    const int m = (Points - 1) / 2, j = detail::first_nonzero_chebyshev_error(3 * m + 1);
+    const auto error = [&](int i) {
+        R q = w[0] * cos(R(i) * pi<R>() / 2);  // the centre, x = 0
+        R sum_w = w[0];
+        for (std::size_t k = 1; k < x.size(); ++k) {
+            const R t = acos(x[k]);
+            q += w[k] * (cos(R(i) * t) + cos(R(i) * (pi<R>() - t)));  // +x and -x
+            sum_w += 2 * w[k];
+            EXPECT_GT(w[k], 0) << Points;
+        }
+        EXPECT_LT(abs(sum_w - 2), R(1e-40)) << Points;
+        const R exact = i % 2 == 1 ? R(0) : R(2) / (1 - R(i) * R(i));
+        return abs(exact - q);
+    };
+    for (int i = 0; i < j; ++i) EXPECT_LT(error(i), R(1e-40)) << Points << "-point rule, T_" << i;
+    EXPECT_GT(error(j), R(1e-6)) << Points << "-point rule, T_" << j;
+}
+
+TEST(speed_error_bound_test, kronrod_rules_are_exact_below_their_first_chebyshev_error) {
+    check_kronrod_exactness<15>();
+    check_kronrod_exactness<21>();
+    check_kronrod_exactness<31>();
+    check_kronrod_exactness<41>();
+    check_kronrod_exactness<51>();
+    check_kronrod_exactness<61>();
+}

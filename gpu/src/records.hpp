@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -31,17 +32,21 @@ struct alignas(4 * sizeof(Real)) inverse_info {
 static_assert(sizeof(inverse_info<double>) == 64 && sizeof(inverse_info<float>) == 48, "std430 inverse_info");
 
 // The `speed_zeros` of shaders/quadrature.glsl (std430): the factored speed of
-// speed_error_bound.hpp as (x0, y0, x1, y1), (scale, count, squared, residual 4), (residual 0..3).
+// speed_error_bound.hpp as (x0, y0, x1, y1), (scale, count, squared, residual 4), (residual 0..3),
+// (radius 0, radius 1, 0, 0), with -1 for a radius that is not finite (so that no shader depends on
+// a device's infinities).
 template <class Real>
 struct alignas(4 * sizeof(Real)) speed_zeros_record {
     ARCBENCH_SPEED_ZEROS(lanes4<Real>)
     static speed_zeros_record of(const speed_zeros<Real>& f) {
+        const auto radius = [](const Real& r) { return r < std::numeric_limits<Real>::infinity() ? r : Real(-1); };
         return {{{f.re[0], f.im[0], f.re[1], f.im[1]}},
                 {{f.scale, Real(f.count), Real(f.squared ? 1 : 0), f.residual[4]}},
-                {{f.residual[0], f.residual[1], f.residual[2], f.residual[3]}}};
+                {{f.residual[0], f.residual[1], f.residual[2], f.residual[3]}},
+                {{radius(f.radius[0]), radius(f.radius[1]), Real(0), Real(0)}}};
     }
 };
-static_assert(sizeof(speed_zeros_record<double>) == 96 && sizeof(speed_zeros_record<float>) == 48, "std430 speed_zeros");
+static_assert(sizeof(speed_zeros_record<double>) == 128 && sizeof(speed_zeros_record<float>) == 64, "std430 speed_zeros");
 
 // What segment_arclength integrates for a record: its form rescaled by 2^-e with p0 dropped, and
 // that form's factored speed (none for a record that is not finite, which the shader flags).
@@ -60,7 +65,7 @@ template <class Real>
 struct alignas(4 * sizeof(Real)) piece_info {
     ARCBENCH_PIECE_INFO(curve_record<Real>, lanes4<Real>, speed_zeros_record<Real>)
 };
-static_assert(sizeof(piece_info<double>) == 256 && sizeof(piece_info<float>) == 128, "std430 piece_info");
+static_assert(sizeof(piece_info<double>) == 288 && sizeof(piece_info<float>) == 144, "std430 piece_info");
 
 // The Gauss-Kronrod pair as quadrature.glsl reads it: offsets, Kronrod weights, Gauss weights.
 template <class Real, int Points>

@@ -8,9 +8,10 @@
 //
 // Error of one interval.  For the speed of a cubic (speed_function), a bound, not an estimate:
 //   error = truncation + floor,
-//   truncation = the a-priori bound of speed_error_bound.hpp for K, whose weights are positive
-//                (checked when the tables are built) and which integrates polynomials of degree
-//                3m + 1 exactly (Kronrod 1965; 3m + 2 for odd m, so 3m + 1 is safe);
+//   truncation = the a-priori bound of speed_error_bound.hpp for K, which is symmetric, whose
+//                weights are positive (checked when the tables are built) and which integrates
+//                polynomials of degree 3m + 1 exactly (Kronrod 1965; 3m + 2 for odd m, so
+//                3m + 1 is safe);
 //   floor      = the bound on the rounding of the computed K (speed_rounding_bound, same file),
 //                which includes the rounding of each speed evaluation;
 // and the interval is at its floor, where halving cannot help, when the truncation bound is at

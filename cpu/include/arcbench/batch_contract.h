@@ -102,11 +102,13 @@
 //   curve_record: a cubic's power-basis coefficients, p[k] = (x, y, z, 0) of u^k
 #define ARCBENCH_CURVE_RECORD(VEC4_T) VEC4_T p[4];
 //   speed_zeros: the factored speed (speed_error_bound.hpp): z = (x0, y0, x1, y1), m = (scale,
-//   count, squared, residual 4), r = (residual 0..3)
+//   count, squared, residual 4), r = (residual 0..3), q = (radius 0, radius 1, 0, 0), a radius
+//   that is not finite (no disk known) as -1
 #define ARCBENCH_SPEED_ZEROS(VEC4_T) \
     VEC4_T z;                        \
     VEC4_T m;                        \
-    VEC4_T r;
+    VEC4_T r;                        \
+    VEC4_T q;
 //   piece_info: one segment of an inversion batch: its rescaled form s, (minimum 0, minimum 1,
 //   count, e), its factored speed
 #define ARCBENCH_PIECE_INFO(CURVE_T, VEC4_T, ZEROS_T) \

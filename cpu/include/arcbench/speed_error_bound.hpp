@@ -34,8 +34,11 @@
 // since the Chebyshev truncation p_n has ||g - p_n|| <= 2 M rho^-n / (rho - 1) (L. N. Trefethen,
 // "Approximation Theory and Approximation Practice", SIAM 2013, Theorem 8.2) and both I and Q
 // of g - p_n are at most 2 h ||g - p_n|| in size.  The g tried, the smallest bound taken:
-//   f0 itself, or f0 with some factors |u - z_k| replaced by |u - x_k| (x_k = Re z_k; a
-//     polynomial on the panel when x_k is not inside it, within Im z_k of |u - z_k|): g is
+//   f0 itself, or f0 with some factors |u - z_k| replaced by s (u - x_k) (x_k = Re z_k, s = +-1
+//     the sign of u - x_k on the larger side of x_k in the panel; a polynomial, within
+//     Im z_k + 2 d_k of |u - z_k| on the panel, d_k the distance from x_k to the panel's nearer
+//     end when x_k is inside it and 0 otherwise: so a real zero that the rounding of a split
+//     leaves an ulp inside the panel costs an ulp, not the whole candidate): g is
 //     analytic wherever the kept factors' zeros z_k, conj z_k are not, so rho is that of the
 //     nearest kept zero (A = its (|w - 1| + |w + 1|) / 2, w = (z_k - c) / h, the exact ellipse
 //     through it); |u - z| continues as sqrt((u - z)(u - conj z)), at most |c - z| + h A on
@@ -48,7 +51,9 @@
 //   and, whatever the singularities: f >= 0, so I and Q both lie in [0, 2 h sup f]:
 //     |I - Q| <= 2 h sup f,  sup f <= |Q'(c)| + h |Q''(c)| + h^2 |d3|.
 //
-// The variation bound (variation_term; speed_bound_terms, so bounded and fixed Gauss-Legendre).
+// The variation bound (variation_term; speed_bound_terms, so bounded and fixed Gauss-Legendre,
+// and speed_error_bound, so the Kronrod rules of adaptive Gauss, with the general |E(T_j)| below;
+// symmetric_rule_variation_bound).
 // For the Gauss-Legendre rules, on the speed f itself, no residual: f is analytic in the open
 // Bernstein ellipse E_rho through the nearest certified disk (every zero of P lies in the disks
 // of radius `radius` about z_k, conj z_k: B. T. Smith's theorem, as in speed_singularities.hpp),
@@ -422,7 +427,7 @@ template <class Real>
 struct panel_geometry {
     Real c, h, flat;  // flat: 2 h sup f
     Real dist[2], sup[2], axis[2];
-    bool projectable[2];
+    Real inside[2];  // the distance from Re z_k to the panel's nearer end, if inside it; else 0
     Real residual;
 };
 
@@ -475,7 +480,7 @@ panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], c
     for (int k = 0; k < z.count; ++k) {
         const Real x = z.re[k], y = z.im[k];
         g.sup[k] = g.dist[k] + h;
-        g.projectable[k] = !(x > a && x < b);
+        g.inside[k] = x > a && x < b ? (x - a < b - x ? x - a : b - x) : Real(0);
         const Real gap = x < a ? a - x : (x > b ? x - b : Real(0));
         low[k] = sqrt(gap * gap + y * y);
         sup_f0 *= g.sup[k];
@@ -503,19 +508,16 @@ bool kept_factors(const panel_geometry<Real>& g, const speed_zeros<Real>& z, int
     using std::abs;
     Real projection(0);
     A = cap_axis;
-    bool usable = true;
     for (int k = 0; k < z.count; ++k) {
         if (keep & (1 << k)) {
             A = g.axis[k] < A ? g.axis[k] : A;
         } else {
-            usable = usable && g.projectable[k];
             Real others = z.scale;
             for (int j = 0; j < z.count; ++j)
                 if (j != k) others *= g.sup[j];
-            projection += others * z.im[k];
+            projection += others * (z.im[k] + Real(2) * g.inside[k]);
         }
     }
-    if (!usable) return false;
     fixed = Real(4) * g.h * (g.residual + projection);
     if (keep == 0) return true;
     if (!(A > Real(1))) return false;
@@ -658,12 +660,35 @@ Real variation_bound(const Real& rho, const Real& coef, const Real& lead, int de
     return variation_sum(lead, coef, r, power_of(r, n), e.first, e.second, e.middle, e.tail) / power;
 }
 
+// The least even j above `degree`: the first Chebyshev polynomial on which a symmetric rule exact
+// to that degree can err.
+constexpr int first_nonzero_chebyshev_error(int degree) { return 2 * (degree / 2 + 1); }
+
+// The variation bound for any symmetric rule with positive weights summing to 2, exact to degree
+// j - 1, j even (a Kronrod rule; the file comment): E(T_i) is 0 below j and for odd i, and at most
+// 2 + 2 / (i^2 - 1) for the others, so
+//   |I - Q| <= (h V / pi) sum over even i >= j of (2 + 2 / (i^2 - 1)) rho^-i / i
+//           <= coef (2 + 2 / (j^2 - 1)) / (j rho^j),
+// coef = h V / (pi (1 - rho^-2)) (variation_term).  rho is lowered by 4 eps for its own rounding
+// (a smaller rho only loosens the bound) and the result raised by 16 eps for the power's (at most
+// 2 log2 j products) and the factor's; infinite where rho^j would overflow.
+template <class Real>
+Real symmetric_rule_variation_bound(const Real& rho, const Real& coef, int j) {
+    const Real eps = std::numeric_limits<Real>::epsilon();
+    const Real power = power_of(rho * (Real(1) - Real(4) * eps), j);
+    if (!(power < std::numeric_limits<Real>::infinity())) return std::numeric_limits<Real>::infinity();
+    const Real factor = (Real(2) + Real(2) / (Real(j) * Real(j) - Real(1))) / Real(j);
+    return coef / power * factor * (Real(1) + Real(16) * eps);
+}
+
 }  // namespace detail
 
-// The bound of the file comment, for a rule with positive weights exact to degree `degree`, on
-// [a, b], for the speed with derivative coefficients d1, d2, d3 and factored speed z;
-// cap = rho_cap(degree).  `irreducible` receives the part of the bound that halving the panel
-// cannot reduce (4 h ||f - f0||, proportional to the width, as the rounding bound is).
+// The bound of the file comment, for a symmetric rule with positive weights exact to degree
+// `degree`, on [a, b], for the speed with derivative coefficients d1, d2, d3 and factored speed z;
+// cap = rho_cap(degree) (the variation bound's ellipse is capped at rho_cap of its own power).
+// `irreducible` receives the part of the bound that halving the panel cannot reduce (4 h
+// ||f - f0||, proportional to the width, as the rounding bound is; 0 where the variation bound,
+// which has no residual, is the least).
 template <class Real, int Dim>
 Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
                        const Real& a, const Real& b, int degree, const Real& cap, Real& irreducible) {
@@ -682,6 +707,14 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
     }
     const Real floor_part = Real(4) * g.h * g.residual;
     irreducible = floor_part < bound ? floor_part : bound;
+    // The variation bound, which has no residual: halving reduces all of it.
+    const int j = detail::first_nonzero_chebyshev_error(degree);
+    const Real variation_cap = rho_cap<Real>(j);
+    Real rho, coef, lead;
+    if (detail::variation_term(g, z, (variation_cap + Real(1) / variation_cap) / Real(2), rho, coef, lead)) {
+        const Real candidate = detail::symmetric_rule_variation_bound(rho, coef, j);
+        if (candidate < bound) bound = candidate, irreducible = Real(0);
+    }
     return bound;
 }
 
