@@ -18,8 +18,7 @@
 //   speed_minima           speed_minima.hpp speed_minima
 //   power_of, rho_cap      speed_error_bound.hpp power_of, rho_cap
 //   ellipse_bound          speed_error_bound.hpp ellipse_bound
-//   zero_distance_and_axis, variation_lane, first_nonzero_chebyshev_error,
-//   symmetric_rule_variation_bound
+//   variation_of_geometry, first_nonzero_chebyshev_error, symmetric_rule_variation_bound
 //                          speed_error_bound.hpp, the same names
 //   speed_error_bound      speed_error_bound.hpp speed_error_bound
 //   speed_rounding_bound   speed_error_bound.hpp speed_rounding_bound
@@ -267,9 +266,9 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
     return v;
 }
 
-// speed_error_bound.hpp's variation_lane, for one panel: rho and coef of its variation bound,
-// false where no disk separates from the panel.  A radius below 0 is one not known (the CPU's
-// infinity).  The same operations as the CPU's, where the CPU selects between arms.
+// speed_error_bound.hpp's variation_of_geometry, for one panel: rho and coef of its variation
+// bound, false where no disk separates from the panel.  A radius below 0 is one not known (the
+// CPU's infinity).  The same operations as the CPU's, with branches where the CPU selects.
 #ifdef ARCBENCH_DOUBLE
 #define PI packDouble2x32(uvec2(0x54442d18u, 0x400921fbu))      // double(pi)
 #define PERIOD packDouble2x32(uvec2(0xb60924deu, 0x405b8030u))  // double(10.488230217162351^2)
@@ -277,21 +276,10 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
 #define PI uintBitsToFloat(0x40490fdbu)
 #define PERIOD uintBitsToFloat(0x42dc0186u)
 #endif
-void zero_distance_and_axis(REAL c, REAL h, REAL x, REAL y, out REAL dist, out REAL axis) {
-    precise REAL d = sqrt((c - x) * (c - x) + y * y);
-    precise REAL wx = (x - c) / h, wy = y / h;
-    precise REAL ax = (sqrt((wx - REAL(1)) * (wx - REAL(1)) + wy * wy) + sqrt((wx + REAL(1)) * (wx + REAL(1)) + wy * wy)) / REAL(2);
-    dist = d;
-    axis = ax;
-}
-
-bool variation_lane(REAL c, REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL x1, REAL y1, REAL r1, REAL cap_axis,
-                    out REAL rho_out, out REAL coef_out) {
+bool variation_of_geometry(REAL c, REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL dist0, REAL axis0, REAL x1, REAL y1,
+                           REAL r1, REAL dist1, REAL axis1, REAL cap_axis, out REAL rho_out, out REAL coef_out) {
     const bool two = count == 2;
     if (count < 1 || r0 < REAL(0) || (two && r1 < REAL(0))) return false;
-    REAL dist0, axis0, dist1, axis1;
-    zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
-    zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
     precise REAL inv_h = REAL(1) / h;
     precise REAL a0 = axis0 * (REAL(1) - REAL(8) * EPSILON) - r0 * inv_h, a1 = axis1 * (REAL(1) - REAL(8) * EPSILON) - r1 * inv_h;
     precise REAL A = a0 < cap_axis ? a0 : cap_axis;
@@ -389,7 +377,16 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
         if (min_f0 > REAL(0) && q < residual) residual = q;
     }
     residual = residual + REAL(2) * EPSILON * sup_f0;
+    // The variation bound first; where it applies, no kept factor's sup-norm bound.
+    const int first = first_nonzero_chebyshev_error(degree);
+    precise REAL variation_cap = rho_cap(first);
+    precise REAL rho, coef;
+    const bool variation = variation_of_geometry(cc, h, count, scale, re[0], im[0], z.q.x, count > 0 ? dist[0] : REAL(0),
+                                                 count > 0 ? axis[0] : REAL(0), re[1], im[1], z.q.y, count > 1 ? dist[1] : REAL(0),
+                                                 count > 1 ? axis[1] : REAL(0), (variation_cap + REAL(1) / variation_cap) / REAL(2), rho, coef);
+    precise REAL by_variation = variation ? symmetric_rule_variation_bound(rho, coef, first) : POSITIVE_INFINITY;
     for (int keep = 0; keep < (1 << count); ++keep) {
+        if (keep != 0 && variation) continue;
         precise REAL projection = REAL(0), A = cap_axis;
         for (int k = 0; k < count; ++k) {
             if ((keep & (1 << k)) != 0) {
@@ -419,19 +416,12 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
         precise REAL candidate = REAL(4) * h * (residual + scale * (dx * dx + dy * dy));
         bound = candidate < bound ? candidate : bound;
     }
+    if (by_variation <= bound) {
+        irreducible = REAL(0);
+        return by_variation;
+    }
     precise REAL floor_part = REAL(4) * h * residual;
     irreducible = floor_part < bound ? floor_part : bound;
-    const int j = first_nonzero_chebyshev_error(degree);
-    precise REAL variation_cap = rho_cap(j);
-    precise REAL rho, coef;
-    if (variation_lane(cc, h, count, scale, re[0], im[0], z.q.x, re[1], im[1], z.q.y, (variation_cap + REAL(1) / variation_cap) / REAL(2),
-                       rho, coef)) {
-        precise REAL candidate = symmetric_rule_variation_bound(rho, coef, j);
-        if (candidate < bound) {
-            bound = candidate;
-            irreducible = REAL(0);
-        }
-    }
     return bound;
 }
 

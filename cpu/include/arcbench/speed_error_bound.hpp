@@ -52,8 +52,8 @@
 //     |I - Q| <= 2 h sup f,  sup f <= |Q'(c)| + h |Q''(c)| + h^2 |d3|.
 //
 // The variation bound (variation_term; speed_bound_terms, so bounded and fixed Gauss-Legendre,
-// and speed_error_bound, so the Kronrod rules of adaptive Gauss, with the general |E(T_j)| below;
-// symmetric_rule_variation_bound).
+// and speed_error_bound, so the Kronrod rules of adaptive Gauss, with the general |E(T_j)| below,
+// symmetric_rule_variation_bound, where it applies in place of the kept factors' bounds above).
 // For the Gauss-Legendre rules, on the speed f itself, no residual: f is analytic in the open
 // Bernstein ellipse E_rho through the nearest certified disk (every zero of P lies in the disks
 // of radius `radius` about z_k, conj z_k: B. T. Smith's theorem, as in speed_singularities.hpp),
@@ -572,21 +572,20 @@ int kept_candidates(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
 // errs by at most variation_sum / rho^2n (variation_bound).  False when no disk
 // separates from the panel (a zero on it, or a double zero, whose radius is infinite).
 //
-// Branch-free on the panel [c - h, c + h] and the zeros (x_k, y_k), radius r_k, k < count, so
-// that a plan evaluates it one SIMD lane per panel (gauss_legendre.hpp); it also returns each
-// zero's semi-major axis (zero_geometry's), which a plan's split needs.
+// Branch-free on the panel [c - h, c + h] and the zeros (x_k, y_k), radius r_k, k < count, with
+// each zero's distance from c and semi-major axis (zero_distance_and_axis's; any value for a
+// zero past count), so that a plan evaluates it one SIMD lane per panel (gauss_legendre.hpp,
+// through variation_lane).
 template <class Real>
-[[gnu::always_inline]] inline bool variation_lane(const Real& c, const Real& h, int count, const Real& scale, const Real& x0, const Real& y0, const Real& r0,
-                           const Real& x1, const Real& y1, const Real& r1, const Real& cap_axis, Real& axis0, Real& axis1, Real& rho,
-                           Real& coef, Real& lead) {
+[[gnu::always_inline]] inline bool variation_of_geometry(const Real& c, const Real& h, int count, const Real& scale, const Real& x0,
+                                                         const Real& y0, const Real& r0, const Real& dist0, const Real& axis0,
+                                                         const Real& x1, const Real& y1, const Real& r1, const Real& dist1,
+                                                         const Real& axis1, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
     using std::sqrt;
     constexpr Real pi = Real(3.14159265358979323846264338327950288L);
     constexpr Real period = Real(10.488230217162351L * 10.488230217162351L);  // (the integral of |sin(t / 2)|^(-1/2))^2
     const Real eps = std::numeric_limits<Real>::epsilon();
     const bool two = count == 2;
-    Real dist0, dist1;
-    zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
-    zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
     // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
     // 8 eps covers the axis's own rounding.  NaN: no disk known.
     const Real inv_h = Real(1) / h;
@@ -631,11 +630,25 @@ template <class Real>
     return ok;
 }
 
+// variation_of_geometry from the zeros alone; it also returns each zero's semi-major axis
+// (zero_geometry's), which a plan's split needs.
+template <class Real>
+[[gnu::always_inline]] inline bool variation_lane(const Real& c, const Real& h, int count, const Real& scale, const Real& x0, const Real& y0, const Real& r0,
+                           const Real& x1, const Real& y1, const Real& r1, const Real& cap_axis, Real& axis0, Real& axis1, Real& rho,
+                           Real& coef, Real& lead) {
+    Real dist0, dist1;
+    zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
+    zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
+    return variation_of_geometry(c, h, count, scale, x0, y0, r0, dist0, axis0, x1, y1, r1, dist1, axis1, cap_axis, rho, coef, lead);
+}
+
+// The same for a panel whose geometry is known (zero_geometry's distances and axes).
 template <class Real>
 bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
-    Real axis0, axis1;
-    return variation_lane(g.c, g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.re[1], z.im[1], z.radius[1], cap_axis, axis0, axis1,
-                          rho, coef, lead);
+    const bool two = z.count == 2;
+    return variation_of_geometry(g.c, g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.count > 0 ? g.dist[0] : Real(0),
+                                 z.count > 0 ? g.axis[0] : Real(0), z.re[1], z.im[1], z.radius[1], two ? g.dist[1] : Real(0),
+                                 two ? g.axis[1] : Real(0), cap_axis, rho, coef, lead);
 }
 
 // The n-point rule's variation bound times rho^2n, lead (first + second r) + coef (middle r^2 +
@@ -694,8 +707,19 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
                        const Real& a, const Real& b, int degree, const Real& cap, Real& irreducible) {
     const detail::panel_geometry<Real> g = detail::geometry_of<Real, Dim>(d1, d2, d3, z, a, b);
     const Real cap_axis = (cap + Real(1) / cap) / Real(2);
+    // The variation bound first.  Where it applies it is the least of the analytic candidates on
+    // nearly every panel (a kept factor's sup-norm bound is smaller on 5 of the 130,048 dyadic
+    // panels to 1/64 of the random 3D and planar sets at the (7, 15) and (30, 61) rules' degrees,
+    // and on 8 of the hard set's 3,556), so those candidates, a power and a square root each, are
+    // computed only where it does not; the degree-free ones always.
+    const int j = detail::first_nonzero_chebyshev_error(degree);
+    const Real variation_cap = rho_cap<Real>(j);
+    Real rho, coef, lead;
+    const bool variation = detail::variation_term(g, z, (variation_cap + Real(1) / variation_cap) / Real(2), rho, coef, lead);
+    const Real by_variation = variation ? detail::symmetric_rule_variation_bound(rho, coef, j) : std::numeric_limits<Real>::infinity();
     Real bound = g.flat;
     for (int keep = 0; keep < (1 << z.count); ++keep) {
+        if (keep != 0 && variation) continue;
         Real fixed(0), A(0), M(0);
         if (!detail::kept_factors(g, z, keep, cap_axis, fixed, A, M)) continue;
         const Real candidate = fixed + (keep != 0 ? detail::ellipse_bound(A, M, g.h, degree) : Real(0));
@@ -705,16 +729,13 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
         const Real candidate = detail::double_pair_bound(g, z);
         bound = candidate < bound ? candidate : bound;
     }
+    // The variation bound has no residual: halving reduces all of it.
+    if (by_variation <= bound) {
+        irreducible = Real(0);
+        return by_variation;
+    }
     const Real floor_part = Real(4) * g.h * g.residual;
     irreducible = floor_part < bound ? floor_part : bound;
-    // The variation bound, which has no residual: halving reduces all of it.
-    const int j = detail::first_nonzero_chebyshev_error(degree);
-    const Real variation_cap = rho_cap<Real>(j);
-    Real rho, coef, lead;
-    if (detail::variation_term(g, z, (variation_cap + Real(1) / variation_cap) / Real(2), rho, coef, lead)) {
-        const Real candidate = detail::symmetric_rule_variation_bound(rho, coef, j);
-        if (candidate < bound) bound = candidate, irreducible = Real(0);
-    }
     return bound;
 }
 
