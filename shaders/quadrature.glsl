@@ -276,7 +276,7 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
 #define PI uintBitsToFloat(0x40490fdbu)
 #define PERIOD uintBitsToFloat(0x42dc0186u)
 #endif
-bool variation_of_geometry(REAL c, REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL dist0, REAL axis0, REAL x1, REAL y1,
+bool variation_of_geometry(REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL dist0, REAL axis0, REAL x1, REAL y1,
                            REAL r1, REAL dist1, REAL axis1, REAL cap_axis, out REAL rho_out, out REAL coef_out) {
     const bool two = count == 2;
     if (count < 1 || r0 < REAL(0) || (two && r1 < REAL(0))) return false;
@@ -381,7 +381,7 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
     const int first = first_nonzero_chebyshev_error(degree);
     precise REAL variation_cap = rho_cap(first);
     precise REAL rho, coef;
-    const bool variation = variation_of_geometry(cc, h, count, scale, re[0], im[0], z.q.x, count > 0 ? dist[0] : REAL(0),
+    const bool variation = variation_of_geometry(h, count, scale, re[0], im[0], z.q.x, count > 0 ? dist[0] : REAL(0),
                                                  count > 0 ? axis[0] : REAL(0), re[1], im[1], z.q.y, count > 1 ? dist[1] : REAL(0),
                                                  count > 1 ? axis[1] : REAL(0), (variation_cap + REAL(1) / variation_cap) / REAL(2), rho, coef);
     precise REAL by_variation = variation ? symmetric_rule_variation_bound(rho, coef, first) : POSITIVE_INFINITY;

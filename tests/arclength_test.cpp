@@ -85,6 +85,25 @@ TEST(arclength_test, gauss_stops_at_the_roundoff_floor) {
     EXPECT_GE(r.error_estimate, std::fabs(r.value - ref));
 }
 
+// A curve along a line that turns back twice (x' = 30 u^2 - 30 u + 6, zeros at irrational u): the
+// splits at the speed minima land within an ulp of the zeros, so each zero may sit an ulp inside
+// a panel.  Such a kink costs an ulp of the bound (the projected factor's distance to the end),
+// not a bisection down to the ulp: one application of the pair per piece, for every pair, and
+// the tolerance met against the reference.
+TEST(arclength_test, gauss_splits_at_real_zeros_cost_no_subdivision) {
+    const auto c = bezier({0, 0, 0}, {2, 0, 0}, {-1, 0, 0}, {1, 0, 0});
+    const double ref = reference(c);
+    for (int points : {15, 31, 61}) {
+        arclength_options<double> o = with(arclength_method::gauss, 0, 1e-12);
+        o.rule_points = points;
+        const auto r = segment_arclength(c, o);
+        EXPECT_EQ(r.status, quadrature_status::converged) << points;
+        EXPECT_EQ(r.evaluations, 3u * unsigned(points)) << points << "-point pair: three pieces, none subdivided";
+        EXPECT_LE(std::fabs(r.value - ref), 1e-12 * ref) << points;
+        EXPECT_GE(r.error_estimate, std::fabs(r.value - ref)) << points;
+    }
+}
+
 // The Pythagorean-hodograph family: length 1/3 + d^2 (up to the rounding of the control points,
 // which the reference sees too); the reference agrees with the closed form to about 1e-16 and
 // Gauss with the reference to its tolerance, for every d down to 0.

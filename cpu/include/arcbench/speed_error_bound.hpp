@@ -572,12 +572,12 @@ int kept_candidates(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
 // errs by at most variation_sum / rho^2n (variation_bound).  False when no disk
 // separates from the panel (a zero on it, or a double zero, whose radius is infinite).
 //
-// Branch-free on the panel [c - h, c + h] and the zeros (x_k, y_k), radius r_k, k < count, with
-// each zero's distance from c and semi-major axis (zero_distance_and_axis's; any value for a
+// Branch-free on the panel [c - h, c + h] (its half-width h) and the zeros (x_k, y_k), radius r_k,
+// k < count, with each zero's distance from c and semi-major axis (zero_distance_and_axis's; any value for a
 // zero past count), so that a plan evaluates it one SIMD lane per panel (gauss_legendre.hpp,
 // through variation_lane).
 template <class Real>
-[[gnu::always_inline]] inline bool variation_of_geometry(const Real& c, const Real& h, int count, const Real& scale, const Real& x0,
+[[gnu::always_inline]] inline bool variation_of_geometry(const Real& h, int count, const Real& scale, const Real& x0,
                                                          const Real& y0, const Real& r0, const Real& dist0, const Real& axis0,
                                                          const Real& x1, const Real& y1, const Real& r1, const Real& dist1,
                                                          const Real& axis1, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
@@ -639,14 +639,14 @@ template <class Real>
     Real dist0, dist1;
     zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
     zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
-    return variation_of_geometry(c, h, count, scale, x0, y0, r0, dist0, axis0, x1, y1, r1, dist1, axis1, cap_axis, rho, coef, lead);
+    return variation_of_geometry(h, count, scale, x0, y0, r0, dist0, axis0, x1, y1, r1, dist1, axis1, cap_axis, rho, coef, lead);
 }
 
 // The same for a panel whose geometry is known (zero_geometry's distances and axes).
 template <class Real>
 bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
     const bool two = z.count == 2;
-    return variation_of_geometry(g.c, g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.count > 0 ? g.dist[0] : Real(0),
+    return variation_of_geometry(g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.count > 0 ? g.dist[0] : Real(0),
                                  z.count > 0 ? g.axis[0] : Real(0), z.re[1], z.im[1], z.radius[1], two ? g.dist[1] : Real(0),
                                  two ? g.axis[1] : Real(0), cap_axis, rho, coef, lead);
 }
