@@ -349,7 +349,7 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
     const int count = int(z.m.y);
     const REAL scale = z.m.x;
     const REAL re[2] = REAL[2](z.z.x, z.z.z), im[2] = REAL[2](z.z.y, z.z.w);
-    REAL dist[2], sup[2], axis[2];
+    REAL dist[2] = REAL[2](REAL(0), REAL(0)), sup[2], axis[2] = REAL[2](REAL(0), REAL(0));
     REAL inside[2];
     precise REAL sup_f0 = scale, min_f0 = scale;
     for (int k = 0; k < count; ++k) {
@@ -381,9 +381,8 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
     const int first = first_nonzero_chebyshev_error(degree);
     precise REAL variation_cap = rho_cap(first);
     precise REAL rho, coef;
-    const bool variation = variation_of_geometry(h, count, scale, re[0], im[0], z.q.x, count > 0 ? dist[0] : REAL(0),
-                                                 count > 0 ? axis[0] : REAL(0), re[1], im[1], z.q.y, count > 1 ? dist[1] : REAL(0),
-                                                 count > 1 ? axis[1] : REAL(0), (variation_cap + REAL(1) / variation_cap) / REAL(2), rho, coef);
+    const bool variation = variation_of_geometry(h, count, scale, re[0], im[0], z.q.x, dist[0], axis[0], re[1], im[1], z.q.y, dist[1],
+                                                 axis[1], (variation_cap + REAL(1) / variation_cap) / REAL(2), rho, coef);
     precise REAL by_variation = variation ? symmetric_rule_variation_bound(rho, coef, first) : POSITIVE_INFINITY;
     for (int keep = 0; keep < (1 << count); ++keep) {
         if (keep != 0 && variation) continue;

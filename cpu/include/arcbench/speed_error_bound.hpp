@@ -442,11 +442,12 @@ template <class Real>
     axis = (sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy)) / Real(2);
 }
 
-// What every bound needs of the zeros: c, h, and per zero dist and axis.
+// What every bound needs of the zeros: c, h, and per zero dist and axis (0 past z.count).
 template <class Real>
 void zero_geometry(const speed_zeros<Real>& z, const Real& a, const Real& b, panel_geometry<Real>& g) {
     const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
     g.c = c, g.h = h;
+    g.dist[0] = g.dist[1] = g.axis[0] = g.axis[1] = Real(0);
     for (int k = 0; k < z.count; ++k) zero_distance_and_axis(c, h, z.re[k], z.im[k], g.dist[k], g.axis[k]);
 }
 
@@ -645,10 +646,8 @@ template <class Real>
 // The same for a panel whose geometry is known (zero_geometry's distances and axes).
 template <class Real>
 bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
-    const bool two = z.count == 2;
-    return variation_of_geometry(g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.count > 0 ? g.dist[0] : Real(0),
-                                 z.count > 0 ? g.axis[0] : Real(0), z.re[1], z.im[1], z.radius[1], two ? g.dist[1] : Real(0),
-                                 two ? g.axis[1] : Real(0), cap_axis, rho, coef, lead);
+    return variation_of_geometry(g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], g.dist[0], g.axis[0], z.re[1], z.im[1],
+                                 z.radius[1], g.dist[1], g.axis[1], cap_axis, rho, coef, lead);
 }
 
 // The n-point rule's variation bound times rho^2n, lead (first + second r) + coef (middle r^2 +
@@ -707,11 +706,10 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
                        const Real& a, const Real& b, int degree, const Real& cap, Real& irreducible) {
     const detail::panel_geometry<Real> g = detail::geometry_of<Real, Dim>(d1, d2, d3, z, a, b);
     const Real cap_axis = (cap + Real(1) / cap) / Real(2);
-    // The variation bound first.  Where it applies it is the least of the analytic candidates on
-    // nearly every panel (a kept factor's sup-norm bound is smaller on 5 of the 130,048 dyadic
-    // panels to 1/64 of the random 3D and planar sets at the (7, 15) and (30, 61) rules' degrees,
-    // and on 8 of the hard set's 3,556), so those candidates, a power and a square root each, are
-    // computed only where it does not; the degree-free ones always.
+    // The variation bound first.  Where it applies it carries the 1 / j and no residual that the
+    // kept factors' sup-norm bounds lack, so those candidates, a power and a square root each,
+    // are computed only where it does not (a choice of work, not of validity: any candidate left
+    // out only loosens the bound); the degree-free ones always.
     const int j = detail::first_nonzero_chebyshev_error(degree);
     const Real variation_cap = rho_cap<Real>(j);
     Real rho, coef, lead;
