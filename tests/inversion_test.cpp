@@ -240,8 +240,9 @@ TEST(inversion_test, answers_claim_the_tolerance_only_within_their_estimates) {
     EXPECT_GT(refused, 0);
     // The price on the random benchmark set (256 curves, the four distances of the other tests):
     // the answers whose estimates are above T, at most 1 in 1000.  (The node integrals' own
-    // bounds decide it: a bound carrying the factorization's residual, which does not halve with
-    // the panel, stops at that floor, far above the true error; the variation bound has none.)
+    // bounds decide it: a bound carrying the factorization's residual, which is proportional to
+    // the panel's width as its share is, stops at that floor, far above the true error; the
+    // variation bound has none.)
     int random_refused = 0, random_answers = 0;
     for (const auto& rc : random_beziers(1, 256)) {
         const arclength_inverse<double, 3> inv(spline<double, 3>{{rc}}, with(inversion_method::newton, 1e-12));
