@@ -137,33 +137,41 @@ std::string configuration::key() const {
 
 std::vector<configuration> experiment::configurations() const {
     std::vector<configuration> out;
+    // One configuration per value of the operation's parameter (n or tol), or one without.
+    const auto emit = [&](const operation_spec& op, configuration c) {
+        const bool by_n = op.kind == operation_kind::arclength && !takes_tolerance(c.length_method);
+        const bool by_tol = (op.kind == operation_kind::arclength && takes_tolerance(c.length_method)) || op.kind == operation_kind::inversion;
+        if (by_n) {
+            for (long long n : op.n) {
+                c.parameter = double(n), c.parameter_name = parameter_kind::n;
+                out.push_back(c);
+            }
+        } else if (by_tol) {
+            for (double t : op.tol) {
+                c.parameter = t, c.parameter_name = parameter_kind::tol;
+                out.push_back(c);
+            }
+        } else {
+            out.push_back(c);
+        }
+    };
     for (const auto& cs : curve_sets)
         for (const auto& op : operations)
             for (const auto& m : op.methods)
-                for (const auto prec : op.precisions)
-                    for (const auto be : op.backends) {
-                        configuration c;
-                        c.curve_set = cs.name, c.operation = op.kind, c.method = m, c.precision = prec, c.where = be;
-                        c.queries = op.queries;
-                        if (op.kind == operation_kind::arclength) c.length_method = parse_arclength_method(m);
-                        if (op.kind == operation_kind::inversion) c.inverse_method = parse_inversion_method(m);
-                        const bool by_n = op.kind == operation_kind::arclength && !takes_tolerance(c.length_method);
-                        const bool by_tol = (op.kind == operation_kind::arclength && takes_tolerance(c.length_method)) ||
-                                            op.kind == operation_kind::inversion;
-                        if (by_n) {
-                            for (long long n : op.n) {
-                                c.parameter = double(n), c.parameter_name = parameter_kind::n;
-                                out.push_back(c);
+                for (const auto quadrature : op.quadratures)
+                    for (const auto prec : op.precisions)
+                        for (const auto be : op.backends) {
+                            configuration c;
+                            c.curve_set = cs.name, c.operation = op.kind, c.method = m, c.precision = prec, c.where = be;
+                            c.queries = op.queries;
+                            if (op.kind == operation_kind::arclength) c.length_method = parse_arclength_method(m);
+                            if (op.kind == operation_kind::inversion) {
+                                c.inverse_method = parse_inversion_method(m);
+                                c.quadrature = quadrature;
+                                if (quadrature != arclength_method::gauss) c.method = m + "/" + std::string(to_string(quadrature));
                             }
-                        } else if (by_tol) {
-                            for (double t : op.tol) {
-                                c.parameter = t, c.parameter_name = parameter_kind::tol;
-                                out.push_back(c);
-                            }
-                        } else {
-                            out.push_back(c);
+                            emit(op, c);
                         }
-                    }
     std::sort(out.begin(), out.end(), [](const configuration& a, const configuration& b) { return a.key() < b.key(); });
     return out;
 }
@@ -227,7 +235,7 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
     for (auto&& node : *ops->as_array()) {
         const auto& t = *node.as_table();
         const std::string sec = "[[operation]]";
-        r.only(t, sec, {"kind", "methods", "n", "tol", "queries", "precisions", "backends"});
+        r.only(t, sec, {"kind", "methods", "n", "tol", "quadratures", "queries", "precisions", "backends"});
         operation_spec op;
         const std::string kind = r.string(t, "kind", sec);
         std::vector<std::string> methods;
@@ -252,6 +260,25 @@ experiment parse_experiment_text(const std::string& text, const std::string& pat
                                             : evaluation || has_gpu_twin(parse_inversion_method(m));
                 if (!twin) r.fail(t.get("backends"), sec + ".backends: " + m + " has no GPU twin (it runs on the cpu backend only)");
             }
+        if (const toml::node* q = t.get("quadratures")) {
+            if (op.kind != operation_kind::inversion)
+                r.fail(q, sec + ".quadratures: only an inversion takes quadratures (an arclength's method is its quadrature)");
+            op.quadratures.clear();
+            for (const auto& name : r.strings(t, "quadratures", sec, {"gauss", "gauss-legendre-bounded"}, {})) {
+                const arclength_method m = parse_arclength_method(name);
+                if (std::find(op.quadratures.begin(), op.quadratures.end(), m) != op.quadratures.end())
+                    r.fail(q, sec + ".quadratures: " + name + " is named twice");
+                op.quadratures.push_back(m);
+            }
+            const bool only_gauss = op.quadratures == std::vector<arclength_method>{arclength_method::gauss};
+            for (const auto& m : op.methods)
+                if (!only_gauss && !takes_quadrature(parse_inversion_method(m)))
+                    r.fail(q, sec + ".quadratures: " + m + " integrates nothing by quadrature (quadratures apply to bisection, newton, " +
+                                  "table and itp)");
+            if (!only_gauss && std::find(op.backends.begin(), op.backends.end(), backend::gpu) != op.backends.end())
+                r.fail(q, sec + ".quadratures: the gpu backend integrates inversion pieces by gauss only (gauss-legendre-bounded " +
+                              "runs on the cpu backend only)");
+        }
         long long most_curves = 1;
         for (const auto& cs : ex.curve_sets) most_curves = std::max(most_curves, cs.count);
         op.queries = r.size(t, "queries", sec, 16, 1, queries_per_curve_limit, double(most_curves));

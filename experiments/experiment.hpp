@@ -10,9 +10,13 @@
 //   kind = "arclength" | "inversion" | "evaluation"
 //   methods = ["simpson", "gauss", ...]  # arclength: simpson, simpson-quartic, gauss,
 //                                        # gauss-legendre-bounded, chord, chord-richardson;
-//                                        # inversion: bisection, newton, table
+//                                        # inversion: bisection, newton, table, itp, ...
 //   n = [8, 16, 64]                      # Simpson and chord sums: intervals per segment
 //   tol = [1e-6, 1e-12]                  # gauss, gauss-legendre-bounded, inversion: relative tolerance
+//   quadratures = ["gauss", "gauss-legendre-bounded"]  # inversion: what integrates the pieces
+//                                        # (bisection, newton, itp, table; default gauss; the gpu
+//                                        # backend: gauss only); a method on another quadrature
+//                                        # than gauss is named METHOD/QUADRATURE in the results
 //   queries = 16                         # inversion: distances per curve;  evaluation: points per curve
 //   precisions = ["float", "double"]; backends = ["cpu"]
 //
@@ -56,6 +60,7 @@ struct operation_spec {
     std::vector<std::string> methods;  // names, valid for the kind
     std::vector<long long> n;
     std::vector<double> tol;
+    std::vector<arclength_method> quadratures{arclength_method::gauss};  // inversion
     long long queries = 16;
     std::vector<precision_kind> precisions{precision_kind::float64};
     std::vector<backend> backends{backend::cpu};
@@ -67,6 +72,7 @@ struct configuration {
     std::string method;                                  // its name, as the results show it
     arclength_method length_method = arclength_method::gauss;  // for operation arclength
     inversion_method inverse_method = inversion_method::newton;  // for operation inversion
+    arclength_method quadrature = arclength_method::gauss;       // for operation inversion
     precision_kind precision = precision_kind::float64;
     backend where = backend::cpu;
     double parameter = 0;  // n or tol

@@ -150,6 +150,7 @@ template <class Real>
 json run_inversion(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads, measurement& m) {
     inversion_options<Real> o;
     o.method = c.inverse_method;
+    o.quadrature = c.quadrature;
     o.tol = {Real(c.parameter), Real(0)};
     std::vector<arclength_inverse<Real, 3>> inv;
     std::vector<spline<double, 3>> widened;

@@ -49,6 +49,16 @@ const std::map<std::string, std::string>& origins() {
                        "formula for a flatness, then binary search and linear interpolation on the cumulative chord "
                        "lengths; no quadrature. The tolerance is the flatness, not the distance's error."},
         {"table", "A table of (u, s) per segment with binary search and linear interpolation, its size from an a-priori bound."},
+        {"bisection/gauss-legendre-bounded", "bisection with its lengths and pieces integrated on bounded Gauss-Legendre "
+                                             "panels: each segment's plan is its node table, and a piece inherits its "
+                                             "panel's zero-free ellipse, so its order follows from the panel's bound."},
+        {"newton/gauss-legendre-bounded", "newton on bounded Gauss-Legendre panels: the node table is each segment's plan, "
+                                          "the guess comes from the panel's partial lengths (no evaluations), each piece "
+                                          "inherits its panel's zero-free ellipse, and a step whose Taylor remainder bound "
+                                          "meets T/2 takes no piece."},
+        {"table/gauss-legendre-bounded", "table with its (u, s) lengths integrated by bounded Gauss-Legendre."},
+        {"itp/gauss-legendre-bounded", "itp with its lengths and pieces integrated on bounded Gauss-Legendre panels, as "
+                                       "bisection's."},
         {"horner", "Evaluation of the power basis by Horner's rule."},
     };
     return origin;

@@ -92,7 +92,8 @@ namespace {
 const std::vector<std::string>& known_methods() {
     static const std::vector<std::string> m = {
         "simpson", "simpson-quartic", "chord", "chord-richardson", "gauss", "gauss-legendre-bounded", "gauss-legendre",
-        "gauss-legendre-estimated", "romberg", "chord-wang", "bisection", "newton", "table", "itp", "wang-table", "horner"};
+        "gauss-legendre-estimated", "romberg", "chord-wang", "bisection", "newton", "table", "itp", "wang-table", "horner", "bisection/gauss-legendre-bounded",
+        "newton/gauss-legendre-bounded", "table/gauss-legendre-bounded", "itp/gauss-legendre-bounded"};
     return m;
 }
 }  // namespace
@@ -127,8 +128,9 @@ int style_of(const std::string& method, const std::vector<std::string>& ordered)
 namespace {
 // Okabe and Ito's colour-blind-safe palette, then Tol's muted scheme, then greys.
 const char* const colors[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#882255", "#117733",
-                              "#332288", "#999933", "#AA4499", "#44AA99", "#CC6677", "#DDAA33", "#666666", "#BBBBBB", "#444444"};
-const int points[] = {7, 5, 9, 11, 13, 6, 4, 8, 10, 12, 1, 2, 3, 7, 5, 9, 11, 13};
+                              "#332288", "#999933", "#AA4499", "#44AA99", "#CC6677", "#DDAA33", "#666666", "#BBBBBB", "#444444",
+                              "#88CCEE", "#DDCC77"};
+const int points[] = {7, 5, 9, 11, 13, 6, 4, 8, 10, 12, 1, 2, 3, 7, 5, 9, 11, 13, 4, 6};
 }  // namespace
 
 std::string color_of(int style) { return colors[(style - 1) % int(std::size(colors))]; }

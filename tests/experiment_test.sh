@@ -178,11 +178,12 @@ for line in open(sys.argv[1]):
 assert seen == len(rows) > 0, (seen, len(rows))
 PY
     n=$(wc -l < "$work/full/results.jsonl")
-    # 60 CPU configurations (2 sets x (12 fixed-rule + 8 gauss and bounded Gauss-Legendre + 2
-    # field strategies by tolerance + 4 inversion + 2 field inversions + 2 evaluation)), and 28
-    # GPU twins of the adaptive, inversion and evaluation ones when there is a device.
-    expected=60
-    grep -q '"gpu"' "$experiment" && expected=88
+    # 64 CPU configurations (2 sets x (12 fixed-rule + 8 gauss and bounded Gauss-Legendre + 2
+    # field strategies by tolerance + 4 inversion + 2 field inversions + 2 inversions on bounded
+    # panels + 2 evaluation)), and 28 GPU twins of the adaptive, inversion and evaluation ones
+    # when there is a device.
+    expected=64
+    grep -q '"gpu"' "$experiment" && expected=92
     [ "$n" -eq "$expected" ] || fail "expected $expected configurations, found $n"
     grep -q '"git_revision"' "$work/full/run.json" || fail "run.json lacks the git revision"
     # Running again without --resume refuses to touch the results.

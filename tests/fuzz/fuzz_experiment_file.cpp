@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const auto ex = arcbench::parse_experiment_text(text, "fuzz.toml");
         std::size_t sweep = 1;
-        for (const auto& op : ex.operations) sweep += op.methods.size() * (op.n.size() + op.tol.size() + 1);
+        for (const auto& op : ex.operations) sweep += op.methods.size() * op.quadratures.size() * (op.n.size() + op.tol.size() + 1);
         if (sweep < 100000) (void)ex.configurations();
     } catch (const arcbench::input_error&) {
     }

@@ -137,6 +137,10 @@ inline bool has_gpu_twin(inversion_method m) {
 // Whether the method answers only from a set-up of its own (the others share theirs).
 inline bool has_own_setup(inversion_method m) { return m == inversion_method::wang_table || m == inversion_method::chebyshev; }
 
+// Whether inversion_options::quadrature decides how the method integrates (its set-up's lengths
+// and its pieces); wang-table and chebyshev integrate nothing by quadrature.
+inline bool takes_quadrature(inversion_method m) { return !has_own_setup(m); }
+
 inline inversion_method parse_inversion_method(std::string_view s) {
     for (auto m : inversion_methods)
         if (s == to_string(m)) return m;
