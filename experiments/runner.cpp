@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <tuple>
 #include <set>
 #include <sstream>
@@ -145,40 +146,52 @@ std::vector<Real> query_distances(const reference_real& L, long long q) {
 }
 
 // Each answer U to the distance s_j is scored by its true distance error |s_ref(U_ref, U)|
-// (s_ref(0, U_ref) = s_j to 45 digits) and its parameter error (error_tally, scoring.hpp).
+// (s_ref(0, U_ref) = s_j to 45 digits) and its parameter error (error_tally, scoring.hpp).  What a
+// user pays for the answers is counted in full: the timed work is every curve's set-up (in
+// parallel over the run's threads, as the queries are) and then the queries, so items per second
+// are queries per second with the set-up amortized over the configuration's queries per curve;
+// the set-up's and the queries' own rates are recorded beside it.  Evaluations per item include
+// the set-up's, likewise amortized.
 template <class Real>
 json run_inversion(const configuration& c, const std::vector<spline<double, 3>>& curves, long long reps, int threads, measurement& m) {
     inversion_options<Real> o;
     o.method = c.inverse_method;
     o.quadrature = c.quadrature;
     o.tol = {Real(c.parameter), Real(0)};
-    std::vector<arclength_inverse<Real, 3>> inv;
+    std::vector<spline<Real, 3>> cast;
     std::vector<spline<double, 3>> widened;
     std::vector<reference_real> lengths;  // L_ref of each curve as this precision holds it
     for (const auto& s : curves) {
-        inv.emplace_back(s.template cast<Real>(), o);
-        widened.push_back(s.template cast<Real>().template cast<double>());
+        cast.push_back(s.template cast<Real>());
+        widened.push_back(cast.back().template cast<double>());
         lengths.push_back(reference_spline_length(widened.back()));
     }
     const long long q = c.queries;
     std::vector<inversion_result<Real>> out(curves.size() * std::size_t(q));
-    // Either engine answers the same queries from the same set-up; the Vulkan engine counts no
-    // iterations (-1), so iterations_per_item is 0 for gpu configurations.
-    std::vector<const arclength_inverse<Real, 3>*> views;
     std::vector<std::uint32_t> index;
     std::vector<Real> distances;
-    for (std::size_t i = 0; i < curves.size(); ++i) {
-        views.push_back(&inv[i]);
+    for (std::size_t i = 0; i < curves.size(); ++i)
         for (Real s : query_distances<Real>(lengths[i], q)) {
             index.push_back(std::uint32_t(i));
             distances.push_back(s);
         }
-    }
+    std::vector<std::optional<arclength_inverse<Real, 3>>> inv(curves.size());
+    std::vector<const arclength_inverse<Real, 3>*> views(curves.size());
+    const int team = batch_threads(threads);
+    auto setup = [&] {
+#pragma omp parallel for num_threads(team) schedule(dynamic)
+        for (std::size_t i = 0; i < curves.size(); ++i) inv[i].emplace(cast[i], o);
+        for (std::size_t i = 0; i < curves.size(); ++i) views[i] = &*inv[i];
+    };
+    // Either engine answers the same queries from the same set-up; the Vulkan engine counts no
+    // iterations (-1), so iterations_per_item is 0 for gpu configurations.
     engine& device = engine_of(c.where, threads);
-    auto body = [&] { device.invert(std::span<const arclength_inverse<Real, 3>* const>(views), index, distances, o.method, out); };
-    body();
+    auto answer = [&] { device.invert(std::span<const arclength_inverse<Real, 3>* const>(views), index, distances, o.method, out); };
+    setup();
+    answer();
     for (std::size_t i = 0; i < curves.size(); ++i) {
         const reference_real& L = lengths[i];
+        m.evaluations += double(inv[i]->setup_evaluations());
         for (long long j = 0; j < q; ++j) {
             const std::size_t k = i * std::size_t(q) + std::size_t(j);
             const auto& r = out[k];
@@ -189,7 +202,26 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
         }
     }
     m.items = (long long)out.size();
-    return time_it(body, reps, m.items);
+    std::vector<double> setup_rates, query_rates;
+    const auto seconds = [](auto&& body) {
+        const auto t0 = std::chrono::steady_clock::now();
+        body();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    json timing = time_it(
+        [&] {
+            const double a = seconds(setup), b = seconds(answer);
+            setup_rates.push_back(a > 0 ? double(curves.size()) / a : 0.0);
+            query_rates.push_back(b > 0 ? double(m.items) / b : 0.0);
+        },
+        reps, m.items);
+    const auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[(v.size() - 1) / 2];
+    };
+    timing["setup_curves_per_second"] = median(setup_rates);
+    timing["queries_alone_per_second"] = median(query_rates);
+    return timing;
 }
 
 template <class Real>

@@ -129,7 +129,8 @@ std::vector<report_entry> write_tables(const fs::path& out, const std::vector<js
     table all{{{"curve set"}, {"operation"}, {"method"}, {"parameter"}, {"precision"}, {"backend"}, {"max rel. error"},
                {"median rel. error"}, {"p99 rel. error"}, {"max ulps"}, {"max |U - U_ref|"}, {"not converged"}, {"evaluations/item"}},
               {}};
-    table speed{{{"curve set"}, {"operation"}, {"method"}, {"parameter"}, {"precision"}, {"backend"}, {"items/s (median)"}, {"min"}, {"max"}}, {}};
+    table speed{{{"curve set"}, {"operation"}, {"method"}, {"parameter"}, {"precision"}, {"backend"}, {"items/s (median)"}, {"min"}, {"max"},
+                 {"set-up curves/s (median)"}, {"queries alone/s (median)"}}, {}};
     for (const auto& k : keys)
         for (const json* p : grouped.at(k)) {
             const json& r = *p;
@@ -140,7 +141,9 @@ std::vector<report_entry> write_tables(const fs::path& out, const std::vector<js
                                 (r.contains("not_converged") && r["not_converged"].is_number() ? std::to_string(r["not_converged"].get<long long>()) : std::string("-")), fixed3(num(r["work"]["evaluations_per_item"]))});
             const auto& t = r["throughput"];
             speed.rows.push_back({k.set, k.operation, k.method, setting(r), k.precision, k.backend, sci(num(t["items_per_second"])),
-                                  sci(num(t["min"])), sci(num(t["max"]))});
+                                  sci(num(t["min"])), sci(num(t["max"])),
+                                  t.contains("setup_curves_per_second") ? sci(num(t["setup_curves_per_second"])) : std::string("-"),
+                                  t.contains("queries_alone_per_second") ? sci(num(t["queries_alone_per_second"])) : std::string("-")});
         }
     all.write_csv(out / "error_by_configuration.csv");
     speed.write_csv(out / "throughput.csv");
@@ -204,12 +207,14 @@ std::vector<report_entry> write_tables(const fs::path& out, const std::vector<js
                 "Relative error against the 50-digit reference, " + what + ", each method at its recommended setting: the fastest "
                 "configuration whose max relative error meets " + sci(target) +
                 (missed ? " (* : never met; its most accurate configuration)" : "") +
-                ". Setting: n = points or intervals, or the tolerance. Inversion: the true distance error |s_ref(U) - s| / L. " + source;
+                ". Setting: n = points or intervals, or the tolerance. Inversion: the true distance error |s_ref(U) - s| / L, and "
+                "evaluations and time per query with the set-up's amortized over the run's queries per curve. " + source;
             err.write_markdown(out / ("error_by_method-" + stem + ".md"), err_caption);
             err.write_latex(out / ("error_by_method-" + stem + ".tex"), err_caption, "tab:error-" + stem);
             index.push_back({"error_by_method-" + stem + ".md", "Error of every method at its recommended setting, " + what + "."});
             const std::string cost_caption = "Cost at accuracy, " + what + ": per method and backend, the fastest setting whose max "
-                                             "relative error meets each target (n = points or intervals, or the tolerance), and its median time per item (ns). " + source;
+                                             "relative error meets each target (n = points or intervals, or the tolerance), and its median time per item (ns; an "
+                                             "inversion's with its set-up amortized over the run's queries per curve). " + source;
             c.write_markdown(out / ("cost_at_accuracy-" + stem + ".md"), cost_caption);
             c.write_latex(out / ("cost_at_accuracy-" + stem + ".tex"), cost_caption, "tab:cost-" + stem);
             index.push_back({"cost_at_accuracy-" + stem + ".md", "The fastest setting of each method at three target accuracies, " + what + "."});

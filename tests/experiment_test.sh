@@ -44,7 +44,7 @@ case "$case" in
     done
     # The full data, CSV only.
     head -1 "$r/error_by_configuration.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,max rel. error,median rel. error,p99 rel. error,max ulps,max |U - U_ref|,not converged,evaluations/item' || fail "error_by_configuration columns: $(head -1 "$r/error_by_configuration.csv")"
-    head -1 "$r/throughput.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,items/s (median),min,max' || fail "throughput columns"
+    head -1 "$r/throughput.csv" | grep -qx 'curve set,operation,method,parameter,precision,backend,items/s (median),min,max,set-up curves/s (median),queries alone/s (median)' || fail "throughput columns"
     head -1 "$r/cost_at_accuracy.csv" | grep -q '^curve set,operation,method,precision,backend,1e-3: setting,1e-3: evals/item,1e-3: ns/item,1e-6: setting' || fail "cost columns"
     head -1 "$r/error_by_method.csv" | grep -qx 'curve set,operation,method,precision,backend,setting,meets target,max rel. error,median rel. error,p99 rel. error,evaluations/item,ns/item' || fail "error_by_method columns"
     # The GPU rows (lavapipe here) have the same errors as the CPU rows of the same configuration:
@@ -228,6 +228,16 @@ for line in open(sys.argv[1]):
     err, tol = r["error"]["relative"]["max"], r["parameter"]
     print(f'{r["key"]}: max rel. error {err:.3g}, tolerance {tol:g}, not converged {r["not_converged"]}')
     if not err <= tol or r["not_converged"] != 0:
+        bad = 1
+    # The timed work is the set-up and then the queries, every repetition: its rate is below the
+    # queries' alone in each, so in their medians too.
+    t = r["throughput"]
+    if not 0 < t["items_per_second"] < t["queries_alone_per_second"] or not t["setup_curves_per_second"] > 0:
+        print("  the set-up is not in the timed work:", t)
+        bad = 1
+    # Methods that answer from their set-up alone count its evaluations, amortized per query.
+    if r["method"] in ("table", "chebyshev") and not r["work"]["evaluations_per_item"] > 0:
+        print("  the set-up's evaluations are not counted:", r["work"])
         bad = 1
 sys.exit(bad)
 PY
