@@ -82,13 +82,16 @@ TEST(batch_test, arclength_equals_scalar_exactly) {
     batch_arclength<double>(std::span<const curve_record<double>>{}, arclength_options<double>{}, none, 2);
 }
 
-// Inversion: the same as the scalar inverse, identical with 1 and 2 threads.
+// Inversion: the same as the scalar inverse, identical with 1 and 2 threads, with either
+// quadrature (on bounded panels the batch plans the first passes of 16 curves together).
 TEST(batch_test, inversion_equals_scalar_exactly) {
     const auto curves = curve_set(64);
     const auto records = to_records(curves);
-    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table}) {
+    for (auto q : {arclength_method::gauss, arclength_method::gauss_legendre_bounded})
+    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::table, inversion_method::itp}) {
         inversion_options<double> o;
         o.method = m;
+        o.quadrature = q;
         o.tol = {1e-10, 0};
         const batch_inverse<double> one_thread(records, o, 1), two_threads(records, o, 2);
         const std::size_t n = 333;
@@ -104,7 +107,15 @@ TEST(batch_test, inversion_equals_scalar_exactly) {
         EXPECT_TRUE(bitwise_equal(a, b)) << to_string(m);
         std::vector<arclength_inverse<double, 3>> scalar;
         for (const auto& c : curves) scalar.emplace_back(spline<double, 3>{{c}}, o);
-        for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(a[i].value, scalar[index[i]](s[i]).U) << i;
+        for (std::size_t c = 0; c < curves.size(); ++c) {
+            EXPECT_EQ(one_thread.curve(c).length(), scalar[c].length()) << c;
+            EXPECT_EQ(one_thread.curve(c).setup_evaluations(), scalar[c].setup_evaluations()) << c;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto r = scalar[index[i]](s[i]);
+            EXPECT_EQ(a[i].value, r.U) << to_string(m) << " " << to_string(q) << " " << i;
+            EXPECT_EQ(a[i].error_estimate, r.residual) << to_string(m) << " " << to_string(q) << " " << i;
+        }
     }
 }
 

@@ -18,6 +18,7 @@
 
 #include <omp.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -290,11 +291,18 @@ public:
         // naming the curve.
         std::vector<std::string> failures(curves.size());
         // Blocks of 16 curves: their speeds factored together, eight to a SIMD loop
-        // (find_speed_zeros_of: the same bits as one curve at a time).
+        // (find_speed_zeros_of: the same bits as one curve at a time), and on bounded panels
+        // their first plans made together (gauss_legendre_planner: the same plans as one segment
+        // at a time).
         constexpr std::ptrdiff_t block = 16;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(batch_threads(threads_))
         for (std::ptrdiff_t first = 0; first < n; first += block) {
             const std::ptrdiff_t last = std::min(n, first + block);
+            thread_local gauss_legendre_planner<Real, 3> planner;
+            thread_local std::vector<gauss_legendre_plan_request<Real, 3>> requests;
+            thread_local std::vector<gauss_legendre_panel<Real>> panels;
+            std::array<gauss_legendre_plan_span, block> spans;
+            std::array<int, block> planned;  // the request of each curve's one segment, or -1
             std::vector<speed_function<Real, 3>*> speeds;
             for (std::ptrdiff_t i = first; i < last; ++i) {
                 try {
@@ -305,10 +313,27 @@ public:
                 }
             }
             find_speed_zeros_of<Real, 3>(speeds.size(), [&](std::size_t k) -> speed_function<Real, 3>& { return *speeds[k]; });
+            requests.clear();
+            for (std::ptrdiff_t i = first; i < last; ++i) {
+                gauss_legendre_plan_request<Real, 3> q;
+                const bool plan = failures[i].empty() && inverses_[i].inverse->segment_count() == 1 &&
+                                  inverses_[i].inverse->first_plan_request(0, q);
+                planned[std::size_t(i - first)] = plan ? int(requests.size()) : -1;
+                if (plan) requests.push_back(q);
+            }
+            panels.clear();
+            planner.plan(requests, panels, std::span(spans).first(requests.size()));
             for (std::ptrdiff_t i = first; i < last; ++i) {
                 if (!failures[i].empty()) continue;
                 try {
-                    inverses_[i].inverse->complete();
+                    const int k = planned[std::size_t(i - first)];
+                    if (k >= 0) {
+                        const auto& span = spans[std::size_t(k)];
+                        const gauss_legendre_first_pass<Real> pass{{panels.data() + span.first, span.count}, span.outcome};
+                        inverses_[i].inverse->complete({&pass, 1});
+                    } else {
+                        inverses_[i].inverse->complete();
+                    }
                 } catch (const std::exception& e) {
                     failures[i] = e.what()[0] ? e.what() : "failed";
                 }

@@ -623,13 +623,22 @@ quadrature_result<Real> fixed_gauss_legendre(const speed_function<Real, Dim>& f,
     return r;
 }
 
+// A first pass planned elsewhere, for the allowance gauss_legendre_allowance gives: by a batch's
+// planner, which plans each segment as plan_gauss_legendre does (the same panels, bit for bit).
+template <class Real>
+struct gauss_legendre_first_pass {
+    std::span<const gauss_legendre_panel<Real>> panels;
+    plan_outcome outcome = plan_outcome::met;
+};
+
 // The length of the speed f over [a, b] to max(tol.absolute, tol.relative |I|) (file comment),
 // with the plan's panels, their sums and (where `values` is given) the speed at every panel's
-// nodes, panel after panel, left in the vectors.
+// nodes, panel after panel, left in the vectors; the first pass is `first`'s where given.
 template <class Real, int Dim>
 quadrature_result<Real> bounded_gauss_legendre(const speed_function<Real, Dim>& f, const Real& a, const Real& b,
                                                const tolerance<Real>& tol, std::vector<gauss_legendre_panel<Real>>& panels,
-                                               std::vector<gauss_legendre_sum<Real>>& sums, std::vector<Real>* values = nullptr) {
+                                               std::vector<gauss_legendre_sum<Real>>& sums, std::vector<Real>* values = nullptr,
+                                               const gauss_legendre_first_pass<Real>* first = nullptr) {
     quadrature_result<Real> r;
     r.status = quadrature_status::converged;
     panels.clear();
@@ -639,7 +648,13 @@ quadrature_result<Real> bounded_gauss_legendre(const speed_function<Real, Dim>& 
     Real allowed = gauss_legendre_allowance(f, a, b, tol);
     r.evaluations = 1;
     for (int pass = 0;; ++pass) {
-        const plan_outcome outcome = plan_gauss_legendre(f, a, b, allowed, panels);
+        plan_outcome outcome;
+        if (pass == 0 && first) {
+            panels.assign(first->panels.begin(), first->panels.end());
+            outcome = first->outcome;
+        } else {
+            outcome = plan_gauss_legendre(f, a, b, allowed, panels);
+        }
         sums.clear();
         if (values) values->clear();
         for (const auto& p : panels) {

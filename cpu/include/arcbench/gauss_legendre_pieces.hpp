@@ -49,7 +49,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "arcbench/gauss_legendre.hpp"
@@ -271,12 +273,30 @@ Real hermite_step(const Real& sigma, const Real& m0, const Real& m1) {
 namespace detail {
 
 // Per ladder order and node: the node value's weights in the partial integrals (in units of the
-// half-width) and in the values at the steps, j = 0 .. steps (by node, so that the steps' sums
-// run side by side: by step, each sum was a serial chain of n products).
+// half-width) at the inner steps j = 1 .. steps - 1 (those at the ends are 0 and the panel's
+// computed length), then in the values at j = 0 .. steps: 2 steps numbers per node, so that one
+// node's terms are two full AVX-512 vectors of doubles (by step, each sum was a serial chain of n
+// products; by node with the ends' integrals too, 18 numbers, GCC left the loop scalar).
+inline constexpr std::size_t panel_partial_terms = 2 * panel_partial_steps;
+
+// A node's terms as `count` vectors of GCC's vector extension, 64 bytes each (one AVX-512
+// register: a wider vector was kept in memory, each sum waiting on the store of the last).
+template <class Real>
+struct partial_terms;
+template <>
+struct partial_terms<double> {
+    typedef double type __attribute__((vector_size(64)));
+    static constexpr std::size_t count = panel_partial_terms * sizeof(double) / 64;
+};
+template <>
+struct partial_terms<float> {
+    typedef float type __attribute__((vector_size(64)));
+    static constexpr std::size_t count = panel_partial_terms * sizeof(float) / 64;
+};
+
 template <class Real>
 struct partial_weights {
-    std::array<std::array<std::array<Real, panel_partial_steps + 1>, gauss_legendre_max_order>, gauss_legendre_orders.size()> integral{},
-        value{};
+    std::array<std::array<std::array<Real, panel_partial_terms>, gauss_legendre_max_order>, gauss_legendre_orders.size()> w{};
 };
 
 template <class Real>
@@ -303,8 +323,9 @@ const partial_weights<Real>& panel_partial_weights() {
                         const long double next = ((2 * k + 1) * x * pk - k * pkm1) / (k + 1);
                         pkm1 = pk, pk = next;
                     }
-                    t.integral[o][std::size_t(i)][std::size_t(j)] = Real(rule.w[i] * integral);
-                    t.value[o][std::size_t(i)][std::size_t(j)] = Real(rule.w[i] * value);
+                    auto& w = t.w[o][std::size_t(i)];
+                    if (j > 0 && j < panel_partial_steps) w[std::size_t(j - 1)] = Real(rule.w[i] * integral);
+                    w[std::size_t(panel_partial_steps - 1 + j)] = Real(rule.w[i] * value);
                 }
             }
         }
@@ -323,19 +344,33 @@ panel_partials<Real> panel_partials_of(const gauss_legendre_panel<Real>& p, cons
     const std::size_t o = std::size_t(p.rule);
     const int n = gauss_legendre_orders[o];
     const Real h = (p.b - p.a) / Real(2);
-    std::array<Real, panel_partial_steps + 1> integral{}, value{};
-    for (int i = 0; i < n; ++i)
-        for (std::size_t j = 0; j <= std::size_t(panel_partial_steps); ++j) {
-            integral[j] += t.integral[o][std::size_t(i)][j] * values[i];
-            value[j] += t.value[o][std::size_t(i)][j] * values[i];
-        }
-    panel_partials<Real> out;
-    for (std::size_t j = 0; j <= std::size_t(panel_partial_steps); ++j) {
-        out.partial[j] = std::clamp(h * integral[j], Real(0), length);
-        out.speed[j] = value[j] > Real(0) ? value[j] : Real(0);
+    std::array<Real, detail::panel_partial_terms> sum{};  // the inner integrals, then the values
+    if constexpr (std::is_same_v<Real, double> || std::is_same_v<Real, float>) {
+        // The node's terms in vectors (GCC's vector extension: element by element the scalar
+        // loop's products and sums; left to itself, GCC vectorized over the nodes instead, with
+        // a transposition that cost more than the sums).
+        using terms = detail::partial_terms<Real>;
+        constexpr std::size_t lanes = 64 / sizeof(Real);
+        typename terms::type acc[terms::count]{};
+        for (int i = 0; i < n; ++i)
+            for (std::size_t c = 0; c < terms::count; ++c) {
+                typename terms::type w;
+                std::memcpy(&w, t.w[o][std::size_t(i)].data() + c * lanes, sizeof w);
+                acc[c] += w * values[i];
+            }
+        std::memcpy(sum.data(), acc, sizeof acc);
+    } else {
+        for (int i = 0; i < n; ++i)
+            for (std::size_t k = 0; k < detail::panel_partial_terms; ++k) sum[k] += t.w[o][std::size_t(i)][k] * values[i];
     }
+    panel_partials<Real> out;
     out.partial[0] = Real(0);
+    for (std::size_t j = 1; j < std::size_t(panel_partial_steps); ++j) out.partial[j] = std::clamp(h * sum[j - 1], Real(0), length);
     out.partial[panel_partial_steps] = length;
+    for (std::size_t j = 0; j <= std::size_t(panel_partial_steps); ++j) {
+        const Real v = sum[std::size_t(panel_partial_steps) - 1 + j];
+        out.speed[j] = v > Real(0) ? v : Real(0);
+    }
     for (int j = 1; j <= panel_partial_steps; ++j)  // nondecreasing, as the length is
         out.partial[std::size_t(j)] = std::max(out.partial[std::size_t(j)], out.partial[std::size_t(j - 1)]);
     for (int j = 0; j <= panel_partial_steps; ++j)

@@ -94,6 +94,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -245,8 +246,20 @@ public:
     std::size_t segment_count() const { return pieces_.size(); }
     speed_function<Real, Dim>& unfactored_speed(std::size_t i) { return pieces_[i].f; }
 
-    // The set-up, once every segment's speed is factored.
-    void complete() {
+    // On bounded panels, once segment i's speed is factored: the request for its first plan
+    // (what build_panels would plan), so that a batch plans many segments together; false where
+    // the set-up plans nothing for it.
+    bool first_plan_request(std::size_t i, gauss_legendre_plan_request<Real, Dim>& q) const {
+        const piece_setup& p = pieces_[i];
+        if (!on_panels_ || p.point) return false;
+        const tolerance<Real> t = p.form.scaled(panel_tolerance());
+        q = {&p.f, Real(0), Real(1), gauss_legendre_allowance(p.f, Real(0), Real(1), t)};
+        return true;
+    }
+
+    // The set-up, once every segment's speed is factored; on bounded panels, first_plans[i]
+    // (where given) is segment i's first plan, made for first_plan_request(i).
+    void complete(std::span<const gauss_legendre_first_pass<Real>> first_plans = {}) {
         const std::size_t n = curve_.size();
         if (options_.method == inversion_method::wang_table) {
             build_wang_table();
@@ -257,7 +270,7 @@ public:
             return;
         }
         if (on_panels_) {
-            build_panels();
+            build_panels(first_plans);
             return;
         }
         // First pass: the lengths, to turn a relative tolerance into T.
@@ -589,13 +602,20 @@ private:
         return x0 + w * std::clamp(X, Real(0), Real(1));
     }
 
-    // The bounded panels' set-up (file comment): every segment's length by bounded
-    // Gauss-Legendre to max(abs / 8n, rel / 8 of its length), its panels the node table, and
-    // per panel its ellipse (gauss_legendre_pieces.hpp) and the partial lengths for a guess.
-    void build_panels() {
-        const std::size_t n = curve_.size();
-        tolerance<Real> t{options_.tol.relative / Real(8), options_.tol.absolute / Real(8 * n)};
+    // The tolerance of every segment's length on bounded panels: max(abs / 8n, rel / 8 of its
+    // length).
+    tolerance<Real> panel_tolerance() const {
+        tolerance<Real> t{options_.tol.relative / Real(8), options_.tol.absolute / Real(8 * curve_.size())};
         if (t.relative == Real(0) && t.absolute == Real(0)) t.relative = std::numeric_limits<Real>::epsilon();
+        return t;
+    }
+
+    // The bounded panels' set-up (file comment): every segment's length by bounded
+    // Gauss-Legendre to panel_tolerance(), its panels the node table, and per panel its ellipse
+    // (gauss_legendre_pieces.hpp) and the partial lengths for a guess.
+    void build_panels(std::span<const gauss_legendre_first_pass<Real>> first) {
+        const std::size_t n = curve_.size();
+        const tolerance<Real> t = panel_tolerance();
         thread_local std::vector<gauss_legendre_panel<Real>> plan;
         thread_local std::vector<gauss_legendre_sum<Real>> sums;
         thread_local std::vector<Real> values;
@@ -609,7 +629,8 @@ private:
             const piece_setup& p = pieces_[i];
             segment_first_[i] = panels_.size();
             if (!p.point) {
-                const auto r = bounded_gauss_legendre(p.f, Real(0), Real(1), p.form.scaled(t), plan, sums, &values);
+                const auto r = bounded_gauss_legendre(p.f, Real(0), Real(1), p.form.scaled(t), plan, sums, &values,
+                                                      i < first.size() ? &first[i] : nullptr);
                 setup_evaluations_ += r.evaluations;
                 error += times_two_to(r.error_estimate, p.form.e);
                 const Real* v = values.data();
