@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -178,9 +179,20 @@ json run_inversion(const configuration& c, const std::vector<spline<double, 3>>&
     std::vector<std::optional<arclength_inverse<Real, 3>>> inv(curves.size());
     std::vector<const arclength_inverse<Real, 3>*> views(curves.size());
     const int team = batch_threads(threads);
+    // (an exception must not leave the OpenMP region, which would end the program: the first
+    // curve's that failed is rethrown after it)
+    std::vector<std::exception_ptr> failed(curves.size());
     auto setup = [&] {
 #pragma omp parallel for num_threads(team) schedule(dynamic)
-        for (std::size_t i = 0; i < curves.size(); ++i) inv[i].emplace(cast[i], o);
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            try {
+                inv[i].emplace(cast[i], o);
+            } catch (...) {
+                failed[i] = std::current_exception();
+            }
+        }
+        for (const auto& e : failed)
+            if (e) std::rethrow_exception(e);
         for (std::size_t i = 0; i < curves.size(); ++i) views[i] = &*inv[i];
     };
     // Either engine answers the same queries from the same set-up; the Vulkan engine counts no
