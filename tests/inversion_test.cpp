@@ -220,6 +220,49 @@ TEST(inversion_test, bounded_panels_need_fewer_evaluations) {
     }
 }
 
+// The set-up in two steps with the first plans made elsewhere (as batch_inverse makes them, a
+// block's segments planned together): on a spline whose segments include a point and a cusp,
+// every segment's first plan planned in one batch gives the set-up and the answers of the
+// one-step constructor, bit for bit.
+TEST(inversion_test, first_plans_made_together_give_the_same_set_up) {
+    auto path = catmull_rom_spline(std::vector<vec<double, 3>>{{0, 0, 0}, {1, 2, 0}, {3, 3, 1}, {4, 1, 2}, {4, 1, 2}, {6, 0, 0}});
+    cubic<double, 3> point;  // a segment of length 0, which plans nothing
+    point.p[0] = path.segments.back().position(1.0);
+    path.segments.push_back(point);
+    path.segments.push_back(test::hard_curves()[0].curve.segments[0]);
+    for (auto m : {inversion_method::newton, inversion_method::bisection}) {
+        const auto o = with(m, 1e-11, 0, arclength_method::gauss_legendre_bounded);
+        const arclength_inverse<double, 3> one(path, o);
+        arclength_inverse<double, 3> two(path, o, arclength_inverse<double, 3>::unfactored);
+        for (std::size_t i = 0; i < two.segment_count(); ++i) {
+            auto& f = two.unfactored_speed(i);
+            f.zeros = find_speed_zeros<double, 3>(f.d1, f.d2, f.d3);
+        }
+        std::vector<gauss_legendre_plan_request<double, 3>> requests;
+        std::vector<std::size_t> owner;
+        for (std::size_t i = 0; i < two.segment_count(); ++i) {
+            gauss_legendre_plan_request<double, 3> q;
+            if (two.first_plan_request(i, q)) requests.push_back(q), owner.push_back(i);
+        }
+        EXPECT_EQ(requests.size() + 1, two.segment_count());  // all but the point
+        gauss_legendre_planner<double, 3> planner;
+        std::vector<gauss_legendre_panel<double>> panels;
+        std::vector<gauss_legendre_plan_span> spans(requests.size());
+        planner.plan(requests, panels, spans);
+        std::vector<gauss_legendre_first_pass<double>> first(two.segment_count());
+        for (std::size_t k = 0; k < requests.size(); ++k)
+            first[owner[k]] = {{panels.data() + spans[k].first, spans[k].count}, spans[k].outcome};
+        two.complete(first);
+        EXPECT_EQ(one.length(), two.length());
+        EXPECT_EQ(one.setup_evaluations(), two.setup_evaluations());
+        for (double f : fractions) {
+            const auto a = one(f * one.length()), b = two(f * two.length());
+            EXPECT_EQ(a.U, b.U) << to_string(m) << " " << f;
+            EXPECT_EQ(a.residual, b.residual) << to_string(m) << " " << f;
+        }
+    }
+}
+
 // Edge cases: s = 0 and s = L give U = 0 and U = n exactly; outside [0, L] is clamped and
 // flagged, or an error by option; NaN is an error.
 TEST(inversion_test, ends_and_out_of_range) {
