@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <set>
 
@@ -93,7 +94,7 @@ const std::vector<std::string>& known_methods() {
     static const std::vector<std::string> m = {
         "simpson", "simpson-quartic", "chord", "chord-richardson", "gauss", "gauss-legendre-bounded", "gauss-legendre",
         "gauss-legendre-estimated", "romberg", "chord-wang", "bisection", "newton", "table", "itp", "wang-table", "horner", "bisection/gauss-legendre-bounded",
-        "newton/gauss-legendre-bounded", "table/gauss-legendre-bounded", "itp/gauss-legendre-bounded"};
+        "newton/gauss-legendre-bounded", "table/gauss-legendre-bounded", "itp/gauss-legendre-bounded", "chebyshev"};
     return m;
 }
 }  // namespace
@@ -126,11 +127,13 @@ int style_of(const std::string& method, const std::vector<std::string>& ordered)
 }
 
 namespace {
-// Okabe and Ito's colour-blind-safe palette, then Tol's muted scheme, then greys.
+// Okabe and Ito's colour-blind-safe palette, then Tol's muted scheme, then greys, then one of
+// Tol's vibrant scheme: one per known method (report_data_test).
 const char* const colors[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#882255", "#117733",
                               "#332288", "#999933", "#AA4499", "#44AA99", "#CC6677", "#DDAA33", "#666666", "#BBBBBB", "#444444",
-                              "#88CCEE", "#DDCC77"};
-const int points[] = {7, 5, 9, 11, 13, 6, 4, 8, 10, 12, 1, 2, 3, 7, 5, 9, 11, 13, 4, 6};
+                              "#88CCEE", "#DDCC77", "#EE3377"};
+const int points[] = {7, 5, 9, 11, 13, 6, 4, 8, 10, 12, 1, 2, 3, 7, 5, 9, 11, 13, 4, 6, 8};
+static_assert(std::size(colors) == std::size(points));
 }  // namespace
 
 std::string color_of(int style) { return colors[(style - 1) % int(std::size(colors))]; }

@@ -44,8 +44,9 @@ const json* cheapest_meeting(const std::vector<const json*>& configs, double tar
 // The recommended configuration (file comment); `meets` says whether it meets the target.
 const json* recommended(const std::vector<const json*>& configs, const std::string& precision, bool& meets);
 
-// Names in a fixed order: arcbench's and the field's methods first (in the order of
-// docs/numerics.md), any other name (a scored program) after them, alphabetically.
+// Names in a fixed order: arcbench's and the field's methods first (a method added later goes
+// last, so that the others keep their colors), any other name (a scored program) after them,
+// alphabetically.
 std::vector<std::string> ordered_methods(const std::vector<json>& results);
 // The same index in every figure: 1-based gnuplot linetype of a method.
 int style_of(const std::string& method, const std::vector<std::string>& ordered);

@@ -1,5 +1,6 @@
 # GoogleTest suites (one per concept), the bad-input corpus and the installed-package consumer.
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 function(arcbench_test name)
@@ -29,6 +30,9 @@ arcbench_test(gpu_test)
 target_link_libraries(gpu_test PRIVATE arcbench::gpu)
 arcbench_test(engine_test)
 target_link_libraries(engine_test PRIVATE arcbench::gpu)
+arcbench_test(report_data_test)
+target_link_libraries(report_data_test PRIVATE arcbench::reports nlohmann_json::nlohmann_json)
+target_include_directories(report_data_test PRIVATE ${PROJECT_SOURCE_DIR}/reports)
 
 # Bad-input corpus: each file under bad_input/ with its expected message in NAME.expect; the
 # program must exit with code 2 and print that message.
