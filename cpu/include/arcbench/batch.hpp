@@ -293,7 +293,11 @@ public:
         // Blocks of 16 curves: their speeds factored together, eight to a SIMD loop
         // (find_speed_zeros_of: the same bits as one curve at a time), and on bounded panels
         // their first plans made together (gauss_legendre_planner: the same plans as one segment
-        // at a time).
+        // at a time).  Blocks of 8, 16 and 32, three alternated rounds (`arcbench_benchmarks
+        // --benchmark_filter='invert_setup/method:newton/quadrature:gauss-legendre-bounded/tol:1e-12/set:(random|hard)$'
+        // --benchmark_min_time=0.2`, k curves/s): 1067-1145, 1157-1181 and 1165-1184 on the
+        // random set, 935-982, 967-980 and 949-963 on the hard set; 16 is within the noise of 32
+        // and ahead of 8.
         constexpr std::ptrdiff_t block = 16;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(batch_threads(threads_))
         for (std::ptrdiff_t first = 0; first < n; first += block) {
