@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -300,10 +301,20 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
             }
             if (any) {
                 const int n = int(precs.size());
-                figure f{"throughput-" + set, 4.2 + 3.2 * n, 4.2, [&, n](bool latex) {
+                // Room below the plots for the longest method label, rotated by 50 degrees at 8
+                // points (about 0.06 in a character, in every terminal), so that none is cut off:
+                // the plots keep their height and the figure grows.
+                std::size_t longest = 0;
+                for (const auto& [p, t] : tics)
+                    for (const auto& l : t) longest = std::max(longest, l.size());
+                const double plots = 2.27, above = 0.67, below = 0.35 + 0.06 * 0.766 * double(longest);
+                const double height = std::max(4.2, plots + above + below);
+                char margins[64];
+                std::snprintf(margins, sizeof margins, "0.07,0.84,%.3f,%.3f", below / height, 1 - above / height);
+                figure f{"throughput-" + set, 4.2 + 3.2 * n, height, [&, n, margins = std::string(margins)](bool latex) {
                              std::string s = "set logscale y\nset grid ytics lc rgb '#dddddd'\n" + decades("y", latex) +
                                              "set boxwidth 0.38 absolute\nset style fill solid 0.75 noborder\nset bmargin 8\n";
-                             s += "set multiplot layout 1," + std::to_string(n) + " margins 0.07,0.84,0.30,0.84 spacing 0.06,0 title '" +
+                             s += "set multiplot layout 1," + std::to_string(n) + " margins " + margins + " spacing 0.06,0 title '" +
                                   label("Throughput at each method's recommended setting, set " + set) + "'\n";
                              for (int i = 0; i < n; ++i) {
                                  const auto& t = tics[precs[i]];
