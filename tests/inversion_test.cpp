@@ -78,6 +78,38 @@ TEST(inversion_test, bounded_pieces_meet_the_tolerance_on_adversarial_curves) {
                  std::invalid_argument);
 }
 
+// Newton on bounded panels ends, where it can, on a step taken without a piece, whose bound is
+// then the answer's residual: the first-order step's Taylor remainder, or the second-order
+// (Halley) step's.  On random and adversarial curves at 1e-4 to 1e-12 every answer meets
+// |s_ref(U) - s| <= T and lies within its residual plus the tables' and the pieces' shares of T
+// (T/8 + T/16), so a residual that understated the step's error would show; and on the random
+// curves at 1e-12 most queries end on the first step (the second-order one: the first-order
+// remainder needs a guess within about 1e-6, the second-order one within about 1e-4).
+TEST(inversion_test, steps_without_a_piece_bound_their_answers) {
+    std::vector<test::named_cubic> curves = test::adversarial_curves(405);
+    for (const auto& c : random_beziers(53, 48)) curves.push_back({"random", c});
+    int checked = 0, first_step = 0, random_queries = 0;
+    for (const auto& nc : curves) {
+        const spline<double, 3> sp{{nc.c}};
+        for (double tol : {1e-4, 1e-8, 1e-12}) {
+            const arclength_inverse<double, 3> inv(sp, with(inversion_method::newton, tol, 0, arclength_method::gauss_legendre_bounded));
+            const double L = inv.length(), T = inv.absolute_tolerance();
+            for (int k = 0; k < 8; ++k) {
+                const double s = L * (k + 0.5) / 8;
+                const auto r = inv(s);
+                const double err = std::fabs(double(reference_distance(sp, r.U) - reference_real(s)));
+                EXPECT_TRUE(r.met_tolerance) << nc.name << " tol " << tol << " s " << s;
+                EXPECT_LE(err, T) << nc.name << " tol " << tol << " s " << s;
+                EXPECT_LE(err, r.residual + T * (3.0 / 16)) << nc.name << " tol " << tol << " s " << s;
+                ++checked;
+                if (nc.name == "random" && tol == 1e-12) ++random_queries, first_step += r.iterations == 1;
+            }
+        }
+    }
+    std::printf("%d answers checked; %d of %d random queries at 1e-12 ended on the first step\n", checked, first_step, random_queries);
+    EXPECT_GT(first_step, random_queries / 2);
+}
+
 // ITP keeps bisection's worst case and beats its average: on the hard and random curves at 1e-12
 // it needs at most bisection's iterations per query plus n0 = 1, and on average under half.
 TEST(inversion_test, itp_needs_fewer_iterations_than_bisection) {

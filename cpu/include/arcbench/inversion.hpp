@@ -62,7 +62,15 @@
 // Taylor remainder bound is within T/2 is taken without a piece:
 //   |s(u + D) - s| <= |F(u) + f(u) D| + sup |Q''| D^2 / 2,
 // f being Lipschitz with constant sup |Q''|, plus the rounding of the computed speed, of F + f D
-// and of D; that bound is then the answer's residual.
+// and of D; that bound is then the answer's residual.  Where it is not within T/2, the
+// second-order step D = D1 - f' D1^2 / (2 f) (D1 = -F / f, f' = Q'.Q'' / f at the same point:
+// Halley's correction of Newton's step) is taken without a piece where
+//   |s(u + D) - s| <= |F(u) + f(u) D + f'(u) D^2 / 2| + sup |f''| |D|^3 / 6,
+//   |f''| = |(|Q''|^2 - f'^2 + Q'.Q''') / f| <= |Q''|^2 / f + |Q'''|,
+// with f bounded below on the step by f(u) - sup |Q''| |D| (the step is refused where that is not
+// positive), plus the rounding of the speed, of f' and of the model, is within T/2; that bound is
+// then the residual.  The guess from the partials is seldom close enough for the first, and
+// usually close enough for the second, which saves a piece and an iteration.
 //
 // Splines: the segment is found by binary search on the cumulative table at the keys, the
 // inversion is local, and the result is the global U = segment + u.
@@ -925,6 +933,14 @@ private:
                     stepped = bound;
                     break;
                 }
+                // Else the second-order step (file comment), where its remainder bound meets T/2.
+                Real bound2;
+                const Real next2 = second_order_step(c, u, f, speed, s, b, z, bound2);
+                if (bound2 <= target) {
+                    u = next2;
+                    stepped = bound2;
+                    break;
+                }
             }
             const auto piece = next > u ? piece_of(u, next) : piece_of(next, u);
             r.evaluations += piece.evaluations;
@@ -935,6 +951,43 @@ private:
         r.U = u;
         r.residual = stepped >= Real(0) ? stepped : abs(su - s);
         r.met_tolerance = r.residual <= target;
+    }
+
+    // The second-order step from u (file comment): with F = s(u) - s as computed, the computed
+    // speed and f' = Q'.Q'' / f, the step D = D1 - f' D1^2 / (2 f) from Newton's D1 = -F / f, and
+    // the bound on |s(u + D) - s| it returns in `bound` (infinite where it does not apply: the
+    // step leaves the bracket, or the speed may vanish on it).  z: |d1|, |d2|, |d3| (Q' = d1 + d2 t
+    // + d3 t^2) in the curve's scale.
+    Real second_order_step(std::size_t c, const Real& u, const Real& F, const Real& speed, const Real& s, const local_bracket& b,
+                           const Real (&z)[3], Real& bound) const {
+        using std::abs;
+        const Real eps = std::numeric_limits<Real>::epsilon();
+        bound = std::numeric_limits<Real>::infinity();
+        const auto& seg = curve_.segments[c];
+        const Real g = dot(seg.velocity(u), seg.acceleration(u)) / speed;
+        const Real D1 = -F / speed;
+        const Real next = u + (D1 - g * D1 * D1 / (Real(2) * speed));
+        if (!(next > b.lo && next < b.hi)) return next;
+        const Real D = next - u, aD = abs(D), t = std::max(abs(u), abs(next));
+        const Real sizes = z[0] + t * (z[1] + t * z[2]);  // >= |Q'| and the sizes of its terms
+        const Real A = z[1] + Real(2) * t * z[2];         // >= |Q''| and the sizes of its terms
+        const Real speed_error = Real(4) * eps * sizes + Real(2) * eps * speed;
+        // The speed stays above `low` on the step (Lipschitz with constant sup |Q''| <= A).
+        const Real low = (speed - speed_error - A * aD) * (Real(1) - Real(4) * eps);
+        if (!(low > Real(0))) return next;
+        // |f' - g|: the velocity and the acceleration off by 4 eps of their terms' sizes, the dot
+        // product by 4 eps of the sizes' product, the speed by speed_error, the division by eps.
+        const Real ev = Real(4) * eps * sizes, ea = Real(4) * eps * A;
+        const Real g_error = (ev * A + (speed + Real(2) * ev) * ea + Real(4) * eps * (speed + ev) * A * (Real(1) + Real(4) * eps) + A * speed_error) / speed +
+                             eps * abs(g);
+        // The quadratic model at the computed step, its rounding (and that of F and of D), the
+        // errors of the speed and of g, and the remainder: |f''| <= |Q''|^2 / f + |Q'''| with
+        // |Q'''| = 2 |d3|, times |D|^3 / 6.
+        const Real model = abs(F + speed * D + g * D * D / Real(2));
+        const Real rounding = Real(4) * eps * (abs(F) + speed * aD + abs(g) * D * D + abs(s)) + (speed_error + eps * speed) * aD + (g_error / Real(2) + eps * abs(g)) * D * D;
+        const Real remainder = (A * A / low + Real(2) * z[2]) * aD * aD * aD / Real(6);
+        bound = (model + rounding + remainder) * (Real(1) + Real(8) * eps);
+        return next;
     }
 
     spline<Real, Dim> original_, curve_;  // as given, and rescaled by 2^-scale_
