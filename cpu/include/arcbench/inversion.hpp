@@ -972,8 +972,9 @@ private:
         const Real sizes = z[0] + t * (z[1] + t * z[2]);  // >= |Q'| and the sizes of its terms
         const Real A = z[1] + Real(2) * t * z[2];         // >= |Q''| and the sizes of its terms
         const Real speed_error = Real(4) * eps * sizes + Real(2) * eps * speed;
-        // The speed stays above `low` on the step (Lipschitz with constant sup |Q''| <= A).
-        const Real low = (speed - speed_error - A * aD) * (Real(1) - Real(4) * eps);
+        // The speed stays above `low` on the step (Lipschitz with constant sup |Q''| <= A); the
+        // difference may cancel, so its rounding is taken off in absolute terms.
+        const Real low = speed - speed_error - A * aD * (Real(1) + eps) - Real(4) * eps * (speed + speed_error + A * aD);
         if (!(low > Real(0))) return next;
         // |f' - g|: the velocity and the acceleration off by 4 eps of their terms' sizes, the dot
         // product by 4 eps of the sizes' product, the speed by speed_error, the division by eps.
