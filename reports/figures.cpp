@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -301,13 +302,14 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
             }
             if (any) {
                 const int n = int(precs.size());
-                // Room below the plots for the longest method label, rotated by 50 degrees at 8
-                // points (about 0.06 in a character, in every terminal), so that none is cut off:
+                // Room below the plots for the longest method label, rotated by `angle` degrees at
+                // 8 points (about 0.06 in a character, in every terminal), so that none is cut off:
                 // the plots keep their height and the figure grows.
+                constexpr int angle = 50;
                 std::size_t longest = 0;
                 for (const auto& [p, t] : tics)
                     for (const auto& l : t) longest = std::max(longest, l.size());
-                const double plots = 2.27, above = 0.67, below = 0.35 + 0.06 * 0.766 * double(longest);
+                const double plots = 2.27, above = 0.67, below = 0.35 + 0.06 * std::sin(angle * std::numbers::pi / 180) * double(longest);
                 const double height = std::max(4.2, plots + above + below);
                 char margins[64];
                 std::snprintf(margins, sizeof margins, "0.07,0.84,%.3f,%.3f", below / height, 1 - above / height);
@@ -321,7 +323,7 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
                                  std::string xt = "set xtics (";
                                  for (std::size_t k = 0; k < t.size(); ++k)
                                      xt += std::string(k ? ", " : "") + "'" + label(t[k]) + "' " + std::to_string(k);
-                                 s += xt + ") rotate by 50 right font ',8'\n";
+                                 s += xt + ") rotate by " + std::to_string(angle) + " right font ',8'\n";
                                  s += "set xrange [-0.7:" + std::to_string(double(t.size()) - 0.3) + "]\n";
                                  s += "set title '" + precs[i] + "'\n" +
                                       (i == 0 ? "set ylabel 'items per second (curves or queries)'\n" : "unset ylabel\n");

@@ -83,8 +83,9 @@ TEST(inversion_test, bounded_pieces_meet_the_tolerance_on_adversarial_curves) {
 // (Halley) step's.  On random and adversarial curves at 1e-4 to 1e-12 every answer meets
 // |s_ref(U) - s| <= T and lies within its residual plus the tables' and the pieces' shares of T
 // (T/8 + T/16), so a residual that understated the step's error would show; and on the random
-// curves at 1e-12 most queries end on the first step (the second-order one: the first-order
-// remainder needs a guess within about 1e-6, the second-order one within about 1e-4).
+// curves at 1e-12 most queries end on the first step (the second-order one: for a curve of unit
+// size, the first-order remainder needs a guess within about 1e-6, the second-order one within
+// about 1e-4).
 TEST(inversion_test, steps_without_a_piece_bound_their_answers) {
     std::vector<test::named_cubic> curves = test::adversarial_curves(405);
     for (const auto& c : random_beziers(53, 48)) curves.push_back({"random", c});

@@ -69,8 +69,11 @@
 //   |f''| = |(|Q''|^2 - f'^2 + Q'.Q''') / f| <= |Q''|^2 / f + |Q'''|,
 // with f bounded below on the step by f(u) - sup |Q''| |D| (the step is refused where that is not
 // positive), plus the rounding of the speed, of f' and of the model, is within T/2; that bound is
-// then the residual.  The guess from the partials is seldom close enough for the first, and
-// usually close enough for the second, which saves a piece and an iteration.
+// then the residual.  For 1e-12 of a curve of unit size the first needs the guess within about
+// 1e-6 (sup |Q''| D^2 / 2 <= T/2), the second within about 1e-4 (|D|^3 / 6 times |f''| <= T/2);
+// the partials' guess is usually within the second, so that most queries end on their first
+// step (inversion_test.steps_without_a_piece_bound_their_answers counts them), saving a piece
+// and an iteration.
 //
 // Splines: the segment is found by binary search on the cumulative table at the keys, the
 // inversion is local, and the result is the global U = segment + u.
@@ -907,7 +910,9 @@ private:
                 b.s_hi = su;
             }
             if (r.iterations >= options_.max_iterations) break;
-            const Real speed = curve_.segments[c].speed(u);
+            // (cubic::speed's operations: the velocity is kept for the second-order step)
+            const auto velocity = curve_.segments[c].velocity(u);
+            const Real speed = norm(velocity);
             ++r.evaluations;
             Real next = speed > Real(0) ? u - f / speed : b.lo;  // b.lo forces bisection below
             if (!(next > b.lo && next < b.hi)) next = (b.lo + b.hi) / Real(2);
@@ -925,9 +930,9 @@ private:
                 const Real z[3] = {times_two_to(p.f.norms[0], p.form.e), times_two_to(p.f.norms[1], p.form.e),
                                    times_two_to(p.f.norms[2], p.form.e)};
                 const Real D = next - u, t = std::max(abs(u), abs(next));
-                const Real speed_error = Real(4) * eps * (z[0] + t * (z[1] + t * z[2])) + Real(2) * eps * speed;
+                const Real speed_error = computed_speed_error(z, t, speed);
                 const Real linear = abs(f + speed * D) + Real(2) * eps * (abs(f) + speed * abs(D) + abs(s)) + (speed_error + eps * speed) * abs(D);
-                const Real bound = (linear + (z[1] + Real(2) * t * z[2]) * D * D / Real(2)) * (Real(1) + Real(8) * eps);
+                const Real bound = (linear + acceleration_bound(z, t) * D * D / Real(2)) * (Real(1) + Real(8) * eps);
                 if (bound <= target) {
                     u = next;
                     stepped = bound;
@@ -935,7 +940,7 @@ private:
                 }
                 // Else the second-order step (file comment), where its remainder bound meets T/2.
                 Real bound2;
-                const Real next2 = second_order_step(c, u, f, speed, s, b, z, bound2);
+                const Real next2 = second_order_step(c, u, velocity, f, speed, s, b, z, bound2);
                 if (bound2 <= target) {
                     u = next2;
                     stepped = bound2;
@@ -953,25 +958,33 @@ private:
         r.met_tolerance = r.residual <= target;
     }
 
+    // With z = |d1|, |d2|, |d3| (Q' = d1 + d2 t + d3 t^2) in the curve's scale and |u| <= t: the
+    // sizes of Q''s terms (>= |Q'|), the bound on the computed speed's error (4 eps of those sizes,
+    // 2 eps of the speed), and |d2| + 2 t |d3| >= |Q''| and the sizes of its terms.
+    static Real velocity_sizes(const Real (&z)[3], const Real& t) { return z[0] + t * (z[1] + t * z[2]); }
+    static Real computed_speed_error(const Real (&z)[3], const Real& t, const Real& speed) {
+        const Real eps = std::numeric_limits<Real>::epsilon();
+        return Real(4) * eps * velocity_sizes(z, t) + Real(2) * eps * speed;
+    }
+    static Real acceleration_bound(const Real (&z)[3], const Real& t) { return z[1] + Real(2) * t * z[2]; }
+
     // The second-order step from u (file comment): with F = s(u) - s as computed, the computed
-    // speed and f' = Q'.Q'' / f, the step D = D1 - f' D1^2 / (2 f) from Newton's D1 = -F / f, and
-    // the bound on |s(u + D) - s| it returns in `bound` (infinite where it does not apply: the
-    // step leaves the bracket, or the speed may vanish on it).  z: |d1|, |d2|, |d3| (Q' = d1 + d2 t
-    // + d3 t^2) in the curve's scale.
-    Real second_order_step(std::size_t c, const Real& u, const Real& F, const Real& speed, const Real& s, const local_bracket& b,
-                           const Real (&z)[3], Real& bound) const {
+    // velocity Q'(u) and speed, and f' = Q'.Q'' / f, the step D = D1 - f' D1^2 / (2 f) from
+    // Newton's D1 = -F / f, and the bound on |s(u + D) - s| it returns in `bound` (infinite where it
+    // does not apply: the step leaves the bracket, or the speed may vanish on it).  z as for
+    // computed_speed_error.
+    Real second_order_step(std::size_t c, const Real& u, const vec<Real, Dim>& velocity, const Real& F, const Real& speed, const Real& s,
+                           const local_bracket& b, const Real (&z)[3], Real& bound) const {
         using std::abs;
         const Real eps = std::numeric_limits<Real>::epsilon();
         bound = std::numeric_limits<Real>::infinity();
-        const auto& seg = curve_.segments[c];
-        const Real g = dot(seg.velocity(u), seg.acceleration(u)) / speed;
+        const Real g = dot(velocity, curve_.segments[c].acceleration(u)) / speed;
         const Real D1 = -F / speed;
         const Real next = u + (D1 - g * D1 * D1 / (Real(2) * speed));
         if (!(next > b.lo && next < b.hi)) return next;
         const Real D = next - u, aD = abs(D), t = std::max(abs(u), abs(next));
-        const Real sizes = z[0] + t * (z[1] + t * z[2]);  // >= |Q'| and the sizes of its terms
-        const Real A = z[1] + Real(2) * t * z[2];         // >= |Q''| and the sizes of its terms
-        const Real speed_error = Real(4) * eps * sizes + Real(2) * eps * speed;
+        const Real sizes = velocity_sizes(z, t), A = acceleration_bound(z, t);
+        const Real speed_error = computed_speed_error(z, t, speed);
         // The speed stays above `low` on the step (Lipschitz with constant sup |Q''| <= A); the
         // difference may cancel, so its rounding is taken off in absolute terms.
         const Real low = speed - speed_error - A * aD * (Real(1) + eps) - Real(4) * eps * (speed + speed_error + A * aD);
