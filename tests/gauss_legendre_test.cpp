@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,44 @@ TEST(gauss_legendre_test, estimate_bounds_the_true_error_in_float) {
         return o;
     });
     EXPECT_GT(converged, 0.5);
+}
+
+// Two zeros of the speed near the real axis inside one panel: curves that run nearly along a
+// line, stop twice and turn back (y' = (u - t1)(u - t2), x' and z' of random coefficients of size
+// eps, 1e-6 to 1e-1), on sub-intervals [a, b] that hold both stops, where the first splits can
+// leave a zero inside each half that bounds no better than the panel.  The plan must grade on
+// toward the zeros (their disks lie clear of the axis) instead of stopping at a floor: all 4000
+// converge at 1e-6 (59 did not when a split that bounded no better ended the plan), and on every
+// 50th, at 1e-6 and 1e-10, the 50-digit reference is within the estimate and the tolerance.
+TEST(gauss_legendre_test, panels_holding_two_near_zeros_grade_on) {
+    std::mt19937_64 rng(5);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    int unconverged = 0, checked = 0;
+    for (int k = 0; k < 4000; ++k) {
+        const double eps = std::pow(10.0, U(-6, -1)), t1 = U(0.1, 0.5), t2 = U(0.5, 0.9);
+        const vec<double, 3> d1{eps * U(-1, 1), t1 * t2, eps * U(-1, 1)}, d2{eps * U(-1, 1), -(t1 + t2), eps * U(-1, 1)},
+            d3{eps * U(-1, 1), 1.0, eps * U(-1, 1)};
+        cubic<double, 3> c;  // Q'(u) = d1 + d2 u + d3 u^2 = p1 + 2 p2 u + 3 p3 u^2
+        for (int i = 0; i < 3; ++i) c.p[1][i] = d1[i], c.p[2][i] = d2[i] / 2, c.p[3][i] = d3[i] / 3;
+        const double a = U(0, t1), b = U(t2, 1);
+        const auto r = segment_arclength(c, a, b, with_tolerance({1e-6, 0}));
+        if (r.status != quadrature_status::converged && unconverged++ < 5)
+            ADD_FAILURE() << "eps " << eps << " stops " << t1 << ", " << t2 << " on [" << a << ", " << b << "]: " << to_string(r.status)
+                          << " estimate " << r.error_estimate;
+        if (k % 50 != 0) continue;
+        const reference_real ref = checked_reference_arclength(c, a, b);
+        const double L = double(ref);
+        for (double tol : {1e-6, 1e-10}) {
+            const auto q = segment_arclength(c, a, b, with_tolerance({tol, 0}));
+            const double err = std::fabs(double(reference_real(q.value) - ref));
+            EXPECT_EQ(q.status, quadrature_status::converged) << "eps " << eps << " tol " << tol;
+            EXPECT_LE(err, q.error_estimate) << "eps " << eps << " tol " << tol;
+            EXPECT_LE(err, tol * L) << "eps " << eps << " tol " << tol;
+            ++checked;
+        }
+    }
+    EXPECT_EQ(unconverged, 0);
+    EXPECT_EQ(checked, 160);
 }
 
 // The plan: panels tile [a, b] in increasing order, each with an order of the ladder, and the

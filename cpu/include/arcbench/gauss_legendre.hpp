@@ -469,9 +469,28 @@ private:
         waiting(next_, split, n.b, n.curve, n.depth + 1);
     }
 
+    // Whether splits can still bring the variation bound, which has no residual, to where it does
+    // not apply: a zero whose certified disk lies clear of the real axis (Im z > 2 radius) has its
+    // real part inside the panel.  The grading toward it then reaches panels that end at or near
+    // Re z, whose ellipses pass between the disk and the axis (for a panel ending at Re z, the
+    // ellipse through z has semi-major axis about 1 + Im z / (2 h), the disk's margin radius / h).
+    bool splits_separate(const node& n) const {
+        const auto& z = requests_[n.curve].f->zeros;
+        bool separable = false;
+        for (int k = 0; k < z.count; ++k)
+            separable = separable || (Real(2) * z.radius[k] < z.im[k] && z.re[k] > n.a && z.re[k] < n.b);
+        return separable;
+    }
+
     // A split panel p and its halves, their terms known: the halves go on when together they bound
     // better than p; else every candidate, first for p (which may then meet its share), then for
-    // the halves; p is at its floor when even they do not bound better.
+    // the halves; p is at its floor when even they do not bound better, no split can separate a
+    // zero from it (splits_separate), and what no split reduces is not below its share: the
+    // factorization's residual, 4 h ||f - f0||, which like the share is proportional to the width
+    // (the variation bound, where it applies, has none).  Otherwise the halves go on even when
+    // they bound no better: a panel that holds zeros near the real axis well inside it (two, or
+    // one that the split leaves inside a half) bounds little better until a split passes close to
+    // them, and the grading gets there within the caps.
     void resolve(node& p, node& left, node& right) {
         const auto better = [&] { return left.best + right.best < Real(0.9) * p.best; };
         if (!better()) {
@@ -485,7 +504,8 @@ private:
             }
             if (left.full < 0) full_terms(left);
             if (right.full < 0) full_terms(right);
-            if (!better()) {
+            const auto& terms = full_[std::size_t(p.full)];
+            if (!better() && !(terms.variation || terms.residual_part < share(p) || splits_separate(p))) {
                 --s.live;
                 if (s.outcome == plan_outcome::met) s.outcome = plan_outcome::floor;
                 return accept(p, last_rule);

@@ -751,6 +751,7 @@ struct speed_bound_terms {
     int count;       // (no initializers: a plan keeps a stack of these uninitialized)
     bool variation;  // the variation bound applies, with these:
     Real variation_rho, variation_coef, variation_lead;
+    Real residual_part;  // 4 h ||f - f0||: what no order and no split of the panel reduces
 
     Real bound(int degree) const {
         Real b = degree >= 2 ? flat : sup_bound;
@@ -778,6 +779,7 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
     t.flat = polynomial < g.flat ? polynomial : g.flat;
     t.sup_bound = g.flat;
     t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef, t.variation_lead);
+    t.residual_part = Real(4) * g.h * g.residual;
     return t;
 }
 
