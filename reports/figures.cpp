@@ -315,7 +315,7 @@ std::vector<report_entry> write_figures(const fs::path& out, const std::vector<j
                 std::snprintf(margins, sizeof margins, "0.07,0.84,%.3f,%.3f", below / height, 1 - above / height);
                 figure f{"throughput-" + set, 4.2 + 3.2 * n, height, [&, n, margins = std::string(margins)](bool latex) {
                              std::string s = "set logscale y\nset grid ytics lc rgb '#dddddd'\n" + decades("y", latex) +
-                                             "set boxwidth 0.38 absolute\nset style fill solid 0.75 noborder\nset bmargin 8\n";
+                                             "set boxwidth 0.38 absolute\nset style fill solid 0.75 noborder\n";
                              s += "set multiplot layout 1," + std::to_string(n) + " margins " + margins + " spacing 0.06,0 title '" +
                                   label("Throughput at each method's recommended setting, set " + set) + "'\n";
                              for (int i = 0; i < n; ++i) {

@@ -86,8 +86,8 @@ TEST(gauss_legendre_test, estimate_bounds_the_true_error_in_float) {
 // eps, 1e-6 to 1e-1), on sub-intervals [a, b] that hold both stops, where the first splits can
 // leave a zero inside each half that bounds no better than the panel.  The plan must grade on
 // toward the zeros (their disks lie clear of the axis) instead of stopping at a floor: all 4000
-// converge at 1e-6 (59 did not when a split that bounded no better ended the plan), and on every
-// 50th, at 1e-6 and 1e-10, the 50-digit reference is within the estimate and the tolerance.
+// converge at 1e-6, and on every 50th, at 1e-6 and 1e-10, the 50-digit reference is within the
+// estimate and the tolerance.
 TEST(gauss_legendre_test, panels_holding_two_near_zeros_grade_on) {
     std::mt19937_64 rng(5);
     const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
@@ -117,6 +117,60 @@ TEST(gauss_legendre_test, panels_holding_two_near_zeros_grade_on) {
     }
     EXPECT_EQ(unconverged, 0);
     EXPECT_EQ(checked, 160);
+}
+
+// Where the factorization certifies little, the method still bounds its error.  Thin hairpins out
+// of any plane with legs of random direction (gaps 1e-2 to 1e-8: the cubic term then almost
+// vanishes, and a second pair of zeros of |Q'|^2 lies far out), and curves that run exactly along
+// a line of random direction and turn back (real double zeros, whose disks are not finite):
+// at relative tolerances 1e-3 to 1e-12 the estimate is at least the true error against the
+// 50-digit reference, and `converged` means the tolerance is met.  How many end roundoff_limited
+// is printed (docs/numerics.md, "Where it gives up").
+TEST(gauss_legendre_test, estimate_bounds_the_error_where_the_factorization_gives_up) {
+    std::mt19937_64 rng(17);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const auto point = [&] { return vec<double, 3>{U(-1, 1), U(-1, 1), U(-1, 1)}; };
+    std::vector<test::named_cubic> curves;
+    for (int e = 2; e <= 8; ++e)
+        for (int k = 0; k < 6; ++k) {
+            const double gap = std::pow(10.0, -e);
+            const vec<double, 3> p0 = point(), p1 = point(), d1 = point(), d2 = point();
+            vec<double, 3> p2, p3;
+            for (int i = 0; i < 3; ++i) p2[i] = p1[i] + gap * d1[i], p3[i] = p0[i] + gap * d2[i];
+            curves.push_back({"hairpin_3d_1e-" + std::to_string(e), bezier(p0, p1, p2, p3)});
+        }
+    for (int k = 0; k < 12; ++k) {
+        const vec<double, 3> d = point();
+        vec<double, 3> p[4];
+        for (auto& q : p) {
+            const double t = U(-1, 1);
+            for (int i = 0; i < 3; ++i) q[i] = t * d[i];
+        }
+        curves.push_back({"collinear_3d", bezier(p[0], p[1], p[2], p[3])});
+    }
+    // roundoff_limited results per gap 1e-2 .. 1e-8, then on the collinear curves
+    int cases = 0, limited[8] = {};
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const auto& nc = curves[i];
+        const std::size_t group = std::min<std::size_t>(i / 6, 7);
+        const reference_real ref = checked_reference_arclength(nc.c);
+        const double L = double(ref);
+        for (int e = 3; e <= 12; ++e) {
+            const double tol = std::pow(10.0, -e);
+            const auto r = segment_arclength(nc.c, with_tolerance({tol, 0}));
+            const double err = std::fabs(double(reference_real(r.value) - ref));
+            EXPECT_LE(err, r.error_estimate) << nc.name << " tol " << tol;
+            if (r.status == quadrature_status::converged) {
+                EXPECT_LE(err, tol * L) << nc.name << " tol " << tol;
+            }
+            ++cases;
+            limited[group] += r.status == quadrature_status::roundoff_limited;
+        }
+    }
+    std::printf("%d cases; roundoff_limited of 60 per hairpin gap 1e-2 .. 1e-8:", cases);
+    for (int g = 0; g < 7; ++g) std::printf(" %d", limited[g]);
+    std::printf("; of 120 on the collinear curves: %d\n", limited[7]);
+    EXPECT_EQ(cases, 540);
 }
 
 // The plan: panels tile [a, b] in increasing order, each with an order of the ladder, and the

@@ -899,6 +899,13 @@ private:
         piece_error += first.error_estimate;
         Real su = from_hi ? b.s_hi - first.value : b.s_lo + first.value;
         Real stepped = -1;  // on the bounded panels: the bound on |F| after a step taken without a piece
+        // On the bounded panels: |p1|, 2 |p2|, 3 |p3|, the sizes of the terms of Q' (the form's
+        // norms times 2^e), for the steps' remainder bounds.
+        Real z[3] = {};
+        if (on_panels_) {
+            const auto& p = pieces_[c];
+            for (int i = 0; i < 3; ++i) z[i] = times_two_to(p.f.norms[i], p.form.e);
+        }
         for (;;) {
             const Real f = su - s;
             if (abs(f) <= target) break;
@@ -925,10 +932,6 @@ private:
                 // sizes of the terms of Q', 2 eps of the speed) times |D|, and the rounding of F,
                 // of F + speed D and of D itself.
                 const Real eps = std::numeric_limits<Real>::epsilon();
-                // |p1|, 2 |p2|, 3 |p3|, the sizes of the terms of Q': the form's norms times 2^e.
-                const auto& p = pieces_[c];
-                const Real z[3] = {times_two_to(p.f.norms[0], p.form.e), times_two_to(p.f.norms[1], p.form.e),
-                                   times_two_to(p.f.norms[2], p.form.e)};
                 const Real D = next - u, t = std::max(abs(u), abs(next));
                 const Real speed_error = computed_speed_error(z, t, speed);
                 const Real linear = abs(f + speed * D) + Real(2) * eps * (abs(f) + speed * abs(D) + abs(s)) + (speed_error + eps * speed) * abs(D);

@@ -431,6 +431,13 @@ struct panel_geometry {
     Real residual;
 };
 
+// 4 h ||f - f0||: the part of a panel's bound that the factorization's residual puts there, which
+// like the tolerance's share is proportional to the width, so that no split and no order reduces it.
+template <class Real>
+Real residual_share(const panel_geometry<Real>& g) {
+    return Real(4) * g.h * g.residual;
+}
+
 // A zero (x, y)'s distance from c, and the semi-major axis (in units of h) of the Bernstein
 // ellipse of [c - h, c + h] through it; branch-free (variation_lane runs it in SIMD lanes).
 template <class Real>
@@ -732,7 +739,7 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
         irreducible = Real(0);
         return by_variation;
     }
-    const Real floor_part = Real(4) * g.h * g.residual;
+    const Real floor_part = detail::residual_share(g);
     irreducible = floor_part < bound ? floor_part : bound;
     return bound;
 }
@@ -751,7 +758,7 @@ struct speed_bound_terms {
     int count;       // (no initializers: a plan keeps a stack of these uninitialized)
     bool variation;  // the variation bound applies, with these:
     Real variation_rho, variation_coef, variation_lead;
-    Real residual_part;  // 4 h ||f - f0||: what no order and no split of the panel reduces
+    Real residual_part;  // detail::residual_share: what no order and no split of the panel reduces
 
     Real bound(int degree) const {
         Real b = degree >= 2 ? flat : sup_bound;
@@ -779,7 +786,7 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
     t.flat = polynomial < g.flat ? polynomial : g.flat;
     t.sup_bound = g.flat;
     t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef, t.variation_lead);
-    t.residual_part = Real(4) * g.h * g.residual;
+    t.residual_part = detail::residual_share(g);
     return t;
 }
 
