@@ -272,9 +272,15 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
 #ifdef ARCBENCH_DOUBLE
 #define PI packDouble2x32(uvec2(0x54442d18u, 0x400921fbu))      // double(pi)
 #define PERIOD packDouble2x32(uvec2(0xb60924deu, 0x405b8030u))  // double(10.488230217162351^2)
+#define ROOT_EIGHT packDouble2x32(uvec2(0x667f3bcdu, 0x4006a09eu))  // double(sqrt(8))
+#define ROOT_HALF packDouble2x32(uvec2(0x667f3bcdu, 0x3fe6a09eu))   // double(sqrt(1 / 2))
+#define FOUR_THIRDS packDouble2x32(uvec2(0x55555555u, 0x3ff55555u)) // double(4 / 3)
 #else
 #define PI uintBitsToFloat(0x40490fdbu)
 #define PERIOD uintBitsToFloat(0x42dc0186u)
+#define ROOT_EIGHT uintBitsToFloat(0x403504f3u)
+#define ROOT_HALF uintBitsToFloat(0x3f3504f3u)
+#define FOUR_THIRDS uintBitsToFloat(0x3faaaaabu)
 #endif
 bool variation_of_geometry(REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL dist0, REAL axis0, REAL x1, REAL y1,
                            REAL r1, REAL dist1, REAL axis1, REAL cap_axis, out REAL rho_out, out REAL coef_out) {
@@ -297,29 +303,37 @@ bool variation_of_geometry(REAL h, int count, REAL scale, REAL x0, REAL y0, REAL
     precise REAL J0 = J, J1 = J;
     if (gap0 > REAL(0) && L2 < J * gap0) J0 = L2 / gap0;
     if (gap1 > REAL(0) && L2 < J * gap1) J1 = L2 / gap1;
+    precise REAL e0 = y0 + r0, e1 = y1 + r1;
+    precise REAL q0 = sqrt(J0 * D0), p0 = sqrt(REAL(2) * e0 * J0);
+    precise REAL q1 = sqrt(J1 * D1), p1 = sqrt(REAL(2) * e1 * J1);
+    precise REAL reach = ROOT_EIGHT * hA;
+    precise REAL m0 = (p0 < q0 - reach ? p0 : q0 - reach) + REAL(8) * EPSILON * q0;
+    precise REAL m1 = (p1 < q1 - reach ? p1 : q1 - reach) + REAL(8) * EPSILON * q1;
+    precise REAL E0 = (m0 > REAL(0) ? m0 : REAL(0)) * ROOT_HALF, E1 = (m1 > REAL(0) ? m1 : REAL(0)) * ROOT_HALF;
+    precise REAL T0 = q0 < L + E0 ? q0 : L + E0, T1 = q1 < L + E1 ? q1 : L + E1;
+    precise REAL I2 = FOUR_THIRDS * h * h * h * (A + B) * (A * A + A * B + B * B);
+    precise REAL s0 = sqrt(L * (I2 + dist0 * dist0 * L)) + r0 * L, s1 = sqrt(L * (I2 + dist1 * dist1 * L)) + r1 * L;
+    precise REAL B0 = s0 < D0 * L ? s0 : D0 * L, B1 = s1 < D1 * L ? s1 : D1 * L;
     precise REAL dx = x0 - x1, r = r0 + r1;
     precise REAL near = dx * dx + (y0 - y1) * (y0 - y1), far = dx * dx + (y0 + y1) * (y0 + y1);
     const bool meet = two && !(near > r * r && far > r * r);
-    precise REAL e0 = y0 + r0, e1 = y1 + r1;
-    precise REAL eta0 = e0, eta1 = e1;
     if (meet) {
-        precise REAL Dm = D0 > D1 ? D0 : D1, Jm = J0 > J1 ? J0 : J1, em = e0 > e1 ? e0 : e1;
+        precise REAL Dm = D0 > D1 ? D0 : D1, Tm = T0 > T1 ? T0 : T1, Em = E0 > E1 ? E0 : E1, Bm = B0 > B1 ? B0 : B1;
         D0 = Dm;
         D1 = Dm;
-        J0 = Jm;
-        J1 = Jm;
-        eta0 = em;
-        eta1 = em;
+        T0 = Tm;
+        T1 = Tm;
+        E0 = Em;
+        E1 = Em;
+        B0 = Bm;
+        B1 = Bm;
     }
-    precise REAL q0 = sqrt(J0 * D0), p0 = L + sqrt(REAL(2) * eta0 * J0);
-    precise REAL T0 = q0 < p0 ? q0 : p0;
     precise REAL V = scale * T0;
     if (two) {
-        precise REAL q1 = sqrt(J1 * D1), p1 = L + sqrt(REAL(2) * eta1 * J1);
-        precise REAL T1 = q1 < p1 ? q1 : p1;
-        V = scale * (D1 * T0 + D0 * T1);
+        precise REAL U0 = D1 * T0 < B1 + D1 * E0 ? D1 * T0 : B1 + D1 * E0, U1 = D0 * T1 < B0 + D0 * E1 ? D0 * T1 : B0 + D0 * E1;
+        V = scale * (U0 + U1);
     }
-    precise REAL lead = h * V / PI * (REAL(1) + REAL(128) * EPSILON);
+    precise REAL lead = h * V / PI * (REAL(1) + REAL(256) * EPSILON);
     precise REAL coef = lead * (rho * rho) / (rho * rho - REAL(1));
     rho_out = rho;
     coef_out = coef;

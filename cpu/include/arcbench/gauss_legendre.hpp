@@ -369,7 +369,7 @@ private:
             // squaring it replaced, a product for rho^2n errs by at most about 2n units of
             // roundoff (59 at n = 30: 30 eps), and r^n by about 3n (r = 1 / rho^2 carries two of
             // its own; 89 at n = 30: 45 eps, in the tail term only); with the variation lane's own
-            // few dozen operations that stays inside the 128 eps its coefficients carry.  The
+            // fifty operations that stays inside the 256 eps its coefficients carry.  The
             // largest order gives the best bound.
             const auto& ladder = ladder_factors();
             alignas(64) Real power[lanes], rn[lanes], rho_to[4][lanes], r_to[4][lanes], sum[lanes], chosen_sum[lanes], chosen_power[lanes];

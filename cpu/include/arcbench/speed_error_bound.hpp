@@ -84,13 +84,28 @@
 //     on the ellipse, |du / d theta| <= h A, the nearest point of the ellipse to zeta is at most
 //     as far as any other, and the integral of |sin(t / 2)|^(-1/2) over a period is 10.4882;
 //   L / sqrt(gap) where zeta is gap or more from the disk |u - c| <= h A.
-// So V <= sum_k a S_k sqrt(D_k) J_k, S_k the product of the other pair's D.  A zero's own
-// conjugate is closer than that near it: |u - conj zeta| <= |u - zeta| + 2 eta, eta >= |Im zeta|
-// (Im z_k + radius_k), so |u - conj zeta|^(1/2) |u - zeta|^(-1/2) <= 1 + (2 eta)^(1/2)
-// |u - zeta|^(-1/2), whose integral is at most L + (2 eta)^(1/2) J_k; each pair takes the smaller
-// of the two in place of sqrt(D_k) J_k (the smaller where the zero lies near the real axis, past
-// the panel's end, as beside a cusp).  Where the two pairs' disks meet, any zero may be in
-// either, and every D, J and eta is their largest.  This bound
+// P is real and >= 0 on the real line, so its zeros are conjugate pairs zeta, conj zeta (Im zeta
+// >= 0; a real zero is double), and grouping the four terms by pair,
+//   |f'| <= a sum_k |q_o(u)|^(1/2) t_k(u),  t_k = (s + 1 / s) / 2,  s = (|u - conj zeta| / |u - zeta|)^(1/2),
+// q_o = (u - zeta')(u - conj zeta') the other pair's factor.  Then, with eta >= Im zeta
+// (Im z_k + radius_k), D_k >= sup |u - zeta| on E_rho for a zeta in pair k's disks, and J_k as
+// above:
+//   T_k >= the integral of t_k: t_k averages s and 1 / s, whose integrals are equal (E_rho and
+//     the pair are symmetric under conjugation), so at most sqrt(D_k) J_k;
+//   E_k >= the integral of t_k - 1: on the upper half of E_rho s >= 1 (there u is nearer zeta),
+//     and the lower half mirrors it; there t_k - 1 <= (s - 1) / 2 and, since s^2 <= 1 + x with
+//     x = 2 eta / |u - zeta|, t_k - 1 <= x^(1/2) / 2 ((s^2 + 1) / (2 s) <= 1 + (s^2 - 1)^(1/2) / 2
+//     for s >= 1).  The half ellipse's own J, the integral of |u - zeta|^(-1/2) over it, is at
+//     most J_k / sqrt 2 (its length is half; its angles a half period, 7.1646 of the 10.4882,
+//     where the square's ratio is 0.47), and it is at least 2 h A long, so
+//       E_k <= min((2 eta)^(1/2) J_k, sqrt(D_k) J_k - sqrt(8) h A) / sqrt(2),  T_k <= L + E_k;
+//   B_k >= the integral of |q_k|^(1/2) <= (|u - zeta| + |u - conj zeta|) / 2: by Cauchy-Schwarz,
+//     and since E_rho is symmetric about c, the integral of |u - z_k| is at most
+//     (L (I2 + |c - z_k|^2 L))^(1/2), plus radius_k L for the zero's own offset, with
+//     I2 = (4/3) h^3 (A + B)(A^2 + A B + B^2) >= the integral of |u - c|^2 (|du / d theta| <=
+//     h (A |sin| + B |cos|)); at most D_k L.
+// So V <= a sum_k min(D_o T_k, B_o + D_o E_k), and a T_0 for one pair.  Where the two pairs' disks
+// meet, a zero may be in either, and every D, T, E and B is their largest.  This bound
 // carries the 1 / j that the sup-norm bound above lacks and needs no residual, so it is the
 // sharper one wherever the disks are small; the others remain for double zeros (whose radii are
 // infinite) and projections.
@@ -572,11 +587,12 @@ int kept_candidates(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
 }
 
 // The variation bound of the file comment for the speed itself (no factorization residual):
-// with the ellipse E_rho through the nearest certified disk and, per pair of disks k,
-// D_k >= sup |u - zeta| and J_k >= the integral of |u - zeta|^(-1/2) along E_rho for a zero zeta
-// in them, V = sum_k M J_k / sqrt(D_k) >= the integral of |f'| along E_rho, M = a prod_k D_k.
-// Sets rho, lead = h V / pi and coef = lead / (1 - rho^-2), both grown by 128 eps for this
-// computation's own rounding (a few dozen operations), so that the n-point Gauss-Legendre rule
+// with the ellipse E_rho through the nearest certified disk and, per pair of disks k, D_k, J_k,
+// T_k, E_k and B_k of the file comment, V = a sum_k min(D_o T_k, B_o + D_o E_k) >= the integral
+// of |f'| along E_rho.  Sets rho, lead = h V / pi and coef = lead / (1 - rho^-2), both grown by
+// 256 eps for this computation's own rounding (about fifty operations on positive terms; the one
+// subtraction that can cancel, sqrt(D_k) J_k - sqrt(8) h A, errs by a few ulps of sqrt(D_k) J_k,
+// which E_k carries as 8 eps sqrt(D_k) J_k), so that the n-point Gauss-Legendre rule
 // errs by at most variation_sum / rho^2n (variation_bound).  False when no disk
 // separates from the panel (a zero on it, or a double zero, whose radius is infinite).
 //
@@ -592,6 +608,8 @@ template <class Real>
     using std::sqrt;
     constexpr Real pi = Real(3.14159265358979323846264338327950288L);
     constexpr Real period = Real(10.488230217162351L * 10.488230217162351L);  // (the integral of |sin(t / 2)|^(-1/2))^2
+    constexpr Real root_eight = Real(2.82842712474619009760337744841939616L), root_half = Real(0.707106781186547524400844362104849039L);
+    constexpr Real four_thirds = Real(4) / Real(3);
     const Real eps = std::numeric_limits<Real>::epsilon();
     const bool two = count == 2;
     // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
@@ -616,24 +634,34 @@ template <class Real>
     const Real gap0 = dist0 - r0 - hA, gap1 = dist1 - r1 - hA;
     const Real L2 = L * L, by_gap0 = L2 / gap0, by_gap1 = L2 / gap1;
     Real J0 = (gap0 > Real(0)) & (L2 < J * gap0) ? by_gap0 : J, J1 = (gap1 > Real(0)) & (L2 < J * gap1) ? by_gap1 : J;
-    // Each pair of disks holds a pair of zeros when the pairs do not meet; else any zero may be
-    // in either.
+    // Per pair, with q = D^(1/2) J and p = (2 eta)^(1/2) J (J and eta the file comment's; eta >=
+    // the zeros' |Im|): the excess E >= the integral of t - 1 over E_rho, and T >= the integral of
+    // t itself; B >= the integral of |(u - zeta)(u - conj zeta)|^(1/2), from
+    // I2 >= the integral of |u - c|^2 along E_rho.
+    const Real e0 = y0 + r0, e1 = y1 + r1;
+    const Real q0 = sqrt(J0 * D0), p0 = sqrt(Real(2) * e0 * J0);
+    const Real q1 = sqrt(J1 * D1), p1 = sqrt(Real(2) * e1 * J1);
+    const Real reach = root_eight * hA;
+    const Real m0 = (p0 < q0 - reach ? p0 : q0 - reach) + Real(8) * eps * q0, m1 = (p1 < q1 - reach ? p1 : q1 - reach) + Real(8) * eps * q1;
+    Real E0 = (m0 > Real(0) ? m0 : Real(0)) * root_half, E1 = (m1 > Real(0) ? m1 : Real(0)) * root_half;
+    Real T0 = q0 < L + E0 ? q0 : L + E0, T1 = q1 < L + E1 ? q1 : L + E1;
+    const Real I2 = four_thirds * h * h * h * (A + B) * (A * A + A * B + B * B);
+    const Real s0 = sqrt(L * (I2 + dist0 * dist0 * L)) + r0 * L, s1 = sqrt(L * (I2 + dist1 * dist1 * L)) + r1 * L;
+    Real B0 = s0 < D0 * L ? s0 : D0 * L, B1 = s1 < D1 * L ? s1 : D1 * L;
+    // Each pair of disks holds a conjugate pair of zeros when the pairs do not meet; else a zero
+    // may be in either, and every D, T, E and B is the larger of the two.
     const Real dx = x0 - x1, r = r0 + r1;
     const Real near = dx * dx + (y0 - y1) * (y0 - y1), far = dx * dx + (y0 + y1) * (y0 + y1);
     const bool meet = two & !((near > r * r) & (far > r * r));
-    const Real Dm = D0 > D1 ? D0 : D1, Jm = J0 > J1 ? J0 : J1;
-    D0 = meet ? Dm : D0, D1 = meet ? Dm : D1, J0 = meet ? Jm : J0, J1 = meet ? Jm : J1;
-    // A pair's own conjugate factor (the file comment): per pair, the smaller of
-    // D^(1/2) J and L + (2 eta J^2)^(1/2), over D, eta >= the zeros' |Im|.  Times D, without a
-    // division: V = scale (D1 T0 + D0 T1) for two pairs, scale T0 for one, T_k = D_k S_k.
-    const Real e0 = y0 + r0, e1 = y1 + r1, em = e0 > e1 ? e0 : e1;
-    const Real eta0 = meet ? em : e0, eta1 = meet ? em : e1;
-    const Real q0 = sqrt(J0 * D0), p0 = L + sqrt(Real(2) * eta0 * J0);
-    const Real q1 = sqrt(J1 * D1), p1 = L + sqrt(Real(2) * eta1 * J1);
-    const Real T0 = q0 < p0 ? q0 : p0, T1 = q1 < p1 ? q1 : p1;
-    const Real V = scale * (two ? D1 * T0 + D0 * T1 : T0);
+    const Real Dm = D0 > D1 ? D0 : D1, Tm = T0 > T1 ? T0 : T1, Em = E0 > E1 ? E0 : E1, Bm = B0 > B1 ? B0 : B1;
+    D0 = meet ? Dm : D0, D1 = meet ? Dm : D1, T0 = meet ? Tm : T0, T1 = meet ? Tm : T1;
+    E0 = meet ? Em : E0, E1 = meet ? Em : E1, B0 = meet ? Bm : B0, B1 = meet ? Bm : B1;
+    // V = scale (U0 + U1) for two pairs, U_k = min(D_o T_k, B_o + D_o E_k) (o the other pair),
+    // and scale T0 for one.
+    const Real U0 = D1 * T0 < B1 + D1 * E0 ? D1 * T0 : B1 + D1 * E0, U1 = D0 * T1 < B0 + D0 * E1 ? D0 * T1 : B0 + D0 * E1;
+    const Real V = scale * (two ? U0 + U1 : T0);
     // h V / pi and h V / (pi (1 - rho^-2)).
-    lead = h * V / pi * (Real(1) + Real(128) * eps);
+    lead = h * V / pi * (Real(1) + Real(256) * eps);
     coef = lead * (rho * rho) / (rho * rho - Real(1));
     return ok;
 }
