@@ -24,14 +24,15 @@
 //               sum_j prod_(i != j) |u - zeta_i|^(1/2) |u - zeta_j|^(-1/2) with the computed
 //               zeros, over the integral: the least any bound built on the zeros' distances
 //               alone can reach;
-//   V by arcs   a bound between the two: the upper half of E_rho cut into 8 or 16 arcs of equal
+//   V by arcs   another bound on it: the upper half of E_rho cut into 8 or 16 arcs of equal
 //               angle (the lower half is its mirror image, as are the zeros), each factor
 //               |u - zeta| bounded on an arc by its value at the arc's midpoint plus the zero's
 //               radius and half the arc's length, the singular one by arc length / sqrt(its
 //               least distance) or 2 sqrt((pi + 2) arc length), whichever is smaller (the
 //               bound of speed_error_bound.hpp, within one arc); over the integral.  It shows
-//               what a sharper V would buy, at 8 square roots per arc or more (4 distances, 4
-//               products, and the singular terms' own) where the plan's lane takes 12 in all;
+//               what V's closed form leaves to gain, at 8 square roots per arc or more (4
+//               distances, 4 products, and the singular terms' own) where the plan's lane takes
+//               16 in all;
 // and per curve the estimate / true error (the calibration table's ratio) and the part of the
 // estimate that is the rounding bound.  Prints medians and the 10th and 90th percentiles.
 // Usage: arcbench_bound_slack [reference-cache-file]

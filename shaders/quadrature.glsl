@@ -275,12 +275,18 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
 #define ROOT_EIGHT packDouble2x32(uvec2(0x667f3bcdu, 0x4006a09eu))  // double(sqrt(8))
 #define ROOT_HALF packDouble2x32(uvec2(0x667f3bcdu, 0x3fe6a09eu))   // double(sqrt(1 / 2))
 #define FOUR_THIRDS packDouble2x32(uvec2(0x55555555u, 0x3ff55555u)) // double(4 / 3)
+#define TWO_K packDouble2x32(uvec2(0xaa22168cu, 0x402490fdu))       // 2 (double(pi) + 2)
+#define FOUR_K packDouble2x32(uvec2(0xaa22168cu, 0x403490fdu))      // 4 (double(pi) + 2)
+#define INV_TWO_K packDouble2x32(uvec2(0x5e5f5530u, 0x3fb8e51fu))   // double(1 / TWO_K)
 #else
 #define PI uintBitsToFloat(0x40490fdbu)
 #define PERIOD uintBitsToFloat(0x42dc0186u)
 #define ROOT_EIGHT uintBitsToFloat(0x403504f3u)
 #define ROOT_HALF uintBitsToFloat(0x3f3504f3u)
 #define FOUR_THIRDS uintBitsToFloat(0x3faaaaabu)
+#define TWO_K uintBitsToFloat(0x412487eeu)
+#define FOUR_K uintBitsToFloat(0x41a487eeu)
+#define INV_TWO_K uintBitsToFloat(0x3dc728fau)
 #endif
 bool variation_of_geometry(REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL dist0, REAL axis0, REAL x1, REAL y1,
                            REAL r1, REAL dist1, REAL axis1, REAL cap_axis, out REAL rho_out, out REAL coef_out) {
@@ -299,17 +305,31 @@ bool variation_of_geometry(REAL h, int count, REAL scale, REAL x0, REAL y0, REAL
     precise REAL J = Jp < Jl ? Jp : Jl;
     precise REAL D0 = dist0 + r0 + hA, D1 = dist1 + r1 + hA;
     precise REAL gap0 = dist0 - r0 - hA, gap1 = dist1 - r1 - hA;
+    precise REAL inv_gap0 = REAL(1) / gap0, inv_gap1 = REAL(1) / gap1;
     precise REAL L2 = L * L;
     precise REAL J0 = J, J1 = J;
-    if (gap0 > REAL(0) && L2 < J * gap0) J0 = L2 / gap0;
-    if (gap1 > REAL(0) && L2 < J * gap1) J1 = L2 / gap1;
+    if (gap0 > REAL(0) && L2 < J * gap0) J0 = L2 * inv_gap0;
+    if (gap1 > REAL(0) && L2 < J * gap1) J1 = L2 * inv_gap1;
     precise REAL e0 = y0 + r0, e1 = y1 + r1;
-    precise REAL q0 = sqrt(J0 * D0), p0 = sqrt(REAL(2) * e0 * J0);
-    precise REAL q1 = sqrt(J1 * D1), p1 = sqrt(REAL(2) * e1 * J1);
-    precise REAL reach = ROOT_EIGHT * hA;
-    precise REAL m0 = (p0 < q0 - reach ? p0 : q0 - reach) + REAL(8) * EPSILON * q0;
-    precise REAL m1 = (p1 < q1 - reach ? p1 : q1 - reach) + REAL(8) * EPSILON * q1;
-    precise REAL E0 = (m0 > REAL(0) ? m0 : REAL(0)) * ROOT_HALF, E1 = (m1 > REAL(0) ? m1 : REAL(0)) * ROOT_HALF;
+    precise REAL q0 = sqrt(J0 * D0), q1 = sqrt(J1 * D1);
+    precise REAL R = L * INV_TWO_K, per_eta = FOUR_K / L;
+    precise REAL S0 = sqrt(REAL(1) + per_eta * e0), S1 = sqrt(REAL(1) + per_eta * e1);
+    precise REAL whole0 = FOUR_K * e0 / (REAL(1) + S0), whole1 = FOUR_K * e1 / (REAL(1) + S1);
+    precise REAL by_length0 = whole0, by_length1 = whole1;
+    if (gap0 > REAL(0)) {
+        precise REAL g0 = sqrt(REAL(1) + REAL(2) * e0 * inv_gap0);
+        precise REAL ig0 = REAL(1) / g0;
+        by_length0 = gap0 < R ? whole0 - TWO_K * e0 * ig0 : L * (g0 - REAL(1)) * (g0 - REAL(1)) * (REAL(0.5) * ig0);
+    }
+    if (gap1 > REAL(0)) {
+        precise REAL g1 = sqrt(REAL(1) + REAL(2) * e1 * inv_gap1);
+        precise REAL ig1 = REAL(1) / g1;
+        by_length1 = gap1 < R ? whole1 - TWO_K * e1 * ig1 : L * (g1 - REAL(1)) * (g1 - REAL(1)) * (REAL(0.5) * ig1);
+    }
+    precise REAL reach = ROOT_EIGHT * hA, m0 = q0 - reach, m1 = q1 - reach;
+    precise REAL by_q0 = (m0 > REAL(0) ? m0 : REAL(0)) * ROOT_HALF, by_q1 = (m1 > REAL(0) ? m1 : REAL(0)) * ROOT_HALF;
+    precise REAL E0 = (by_length0 < by_q0 ? by_length0 : by_q0) + REAL(8) * EPSILON * (whole0 + q0);
+    precise REAL E1 = (by_length1 < by_q1 ? by_length1 : by_q1) + REAL(8) * EPSILON * (whole1 + q1);
     precise REAL T0 = q0 < L + E0 ? q0 : L + E0, T1 = q1 < L + E1 ? q1 : L + E1;
     precise REAL I2 = FOUR_THIRDS * h * h * h * (A + B) * (A * A + A * B + B * B);
     precise REAL s0 = sqrt(L * (I2 + dist0 * dist0 * L)) + r0 * L, s1 = sqrt(L * (I2 + dist1 * dist1 * L)) + r1 * L;

@@ -11,8 +11,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -33,6 +35,33 @@ arclength_options<double> with_tolerance(const tolerance<double>& t) {
     o.method = arclength_method::gauss_legendre_bounded;
     o.tol = t;
     return o;
+}
+
+// The curves and panels of the variation bound's tests: the adversarial curves and 12 random
+// cubics each in 2D and 3D; the segment, and panels beside and across each zero's real part, of
+// widths 0.3 to 1e-4.
+std::vector<test::named_cubic> variation_test_curves() {
+    std::vector<test::named_cubic> curves = test::adversarial_curves(404);
+    for (int dim : {2, 3}) {
+        int k = 0;
+        for (auto c : random_beziers(std::uint64_t(60 + dim), 12)) {
+            for (int j = 0; j < 4; ++j)
+                if (dim == 2) c.p[j][2] = 0;
+            curves.push_back({"random" + std::to_string(dim) + "d_" + std::to_string(k++), c});
+        }
+    }
+    return curves;
+}
+
+std::vector<std::pair<double, double>> variation_test_spans(const speed_zeros<double>& z) {
+    std::vector<std::pair<double, double>> spans{{0.0, 1.0}};
+    for (int k = 0; k < z.count; ++k)
+        for (double w : {0.3, 1e-2, 1e-4}) {
+            const double x = std::clamp(z.re[k], 0.0, 1.0);
+            for (auto [a, b] : {std::pair{x - w, x + 0.7 * w}, std::pair{x + 0.1 * w, x + 1.1 * w}, std::pair{x - 2 * w, x - 0.05 * w}})
+                if (a >= 0 && b <= 1 && b > a) spans.push_back({a, b});
+        }
+    return spans;
 }
 
 }  // namespace
@@ -448,15 +477,7 @@ TEST(gauss_legendre_test, fixed_rule_estimate_bounds_its_error) {
 // on most of them (a bound that never applies proves nothing), and it prints the median of
 // bound / error where the truncation is well above rounding.
 TEST(gauss_legendre_test, variation_bound_alone_bounds_the_error) {
-    std::vector<test::named_cubic> curves = test::adversarial_curves(404);
-    for (int dim : {2, 3}) {
-        int k = 0;
-        for (auto c : random_beziers(std::uint64_t(60 + dim), 12)) {
-            for (int j = 0; j < 4; ++j)
-                if (dim == 2) c.p[j][2] = 0;
-            curves.push_back({"random" + std::to_string(dim) + "d_" + std::to_string(k++), c});
-        }
-    }
+    const std::vector<test::named_cubic> curves = variation_test_curves();
     constexpr int max_degree = 2 * gauss_legendre_max_order - 1;
     const double cap = rho_cap<double>(max_degree);
     int applied = 0, panels = 0, below = 0;
@@ -464,14 +485,7 @@ TEST(gauss_legendre_test, variation_bound_alone_bounds_the_error) {
     for (const auto& nc : curves) {
         const scaled_segment<double, 3> form(nc.c);
         const speed_function<double, 3> f(form.s);
-        std::vector<std::pair<double, double>> spans{{0.0, 1.0}};
-        for (int k = 0; k < f.zeros.count; ++k)
-            for (double w : {0.3, 1e-2, 1e-4}) {
-                const double x = std::clamp(f.zeros.re[k], 0.0, 1.0);
-                for (auto [a, b] : {std::pair{x - w, x + 0.7 * w}, std::pair{x + 0.1 * w, x + 1.1 * w}, std::pair{x - 2 * w, x - 0.05 * w}})
-                    if (a >= 0 && b <= 1 && b > a) spans.push_back({a, b});
-            }
-        for (const auto& [a, b] : spans) {
+        for (const auto& [a, b] : variation_test_spans(f.zeros)) {
             ++panels;
             const auto t = speed_bound_terms_of<double, 3>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
             if (!t.variation) continue;
@@ -496,4 +510,89 @@ TEST(gauss_legendre_test, variation_bound_alone_bounds_the_error) {
     std::sort(ratios.begin(), ratios.end());
     std::printf("variation bound: applies on %d of %d panels; bound / error, %zu cases above rounding: min %.3g median %.3g max %.3g\n",
                 applied, panels, ratios.size(), ratios.front(), ratios[ratios.size() / 2], ratios.back());
+}
+
+// V itself (speed_error_bound.hpp's file comment): the V of variation_term, pi lead / (h (1 +
+// 256 eps)), is at least the integral of |f'| = |P'| / (2 |P|^(1/2)) along the ellipse E_rho it
+// chose, on the panels of the test above.  That test has the slack of the rest of the bound (the
+// rule's error falls faster than rho^-2n, and the error's Chebyshev terms need not align), which
+// would hide a V several times too small; this one has only V's own.  The integral is computed
+// in long double in the angle, split where E_rho passes each zero (at the angle of
+// the zero's own confocal ellipse), where the integrand is singular when the zero's disk touches
+// E_rho: every panel's integral must be resolved to 1e-6 (below), and V at least the integral
+// less 2e-6 of it.  It prints the least and the median V / integral (the least, about 1.003, on
+// panels beside a near-cusp, where V is almost the integral itself).
+TEST(gauss_legendre_test, variation_is_at_least_the_integral_of_the_speeds_derivative) {
+    using LD = long double;
+    using cx = std::complex<LD>;
+    const LD pi = std::numbers::pi_v<LD>;
+    const double cap = rho_cap<double>(2 * gauss_legendre_max_order - 1);
+    std::vector<double> ratios;
+    int below = 0, unresolved = 0;
+    for (const auto& nc : variation_test_curves()) {
+        const scaled_segment<double, 3> form(nc.c);
+        const speed_function<double, 3> f(form.s);
+        for (const auto& [a, b] : variation_test_spans(f.zeros)) {
+            const auto t = speed_bound_terms_of<double, 3>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
+            if (!t.variation) continue;
+            const LD c = (LD(a) + LD(b)) / 2, h = (LD(b) - LD(a)) / 2, rho = t.variation_rho;
+            auto integrand = [&](LD theta) {
+                const cx e = std::polar(rho, theta);
+                const cx u = c + h * (e + LD(1) / e) / LD(2);
+                cx P = 0, dP = 0;
+                for (int i = 0; i < 3; ++i) {
+                    const cx q = LD(f.d1[i]) + u * (LD(f.d2[i]) + u * LD(f.d3[i])), dq = LD(f.d2[i]) + LD(2) * u * LD(f.d3[i]);
+                    P += q * q;
+                    dP += LD(2) * q * dq;
+                }
+                return std::abs(dP) / (LD(2) * std::sqrt(std::abs(P))) * std::abs(h * (e - LD(1) / e) / LD(2));
+            };
+            std::vector<LD> cuts{-pi, pi};
+            for (int k = 0; k < f.zeros.count; ++k) {
+                const cx w = (cx(f.zeros.re[std::size_t(k)], f.zeros.im[std::size_t(k)]) - c) / h;
+                cx z = w + std::sqrt(w - LD(1)) * std::sqrt(w + LD(1));
+                if (std::abs(z) < 1) z = LD(1) / z;
+                cuts.push_back(std::arg(z));
+                cuts.push_back(-std::arg(z));
+            }
+            std::sort(cuts.begin(), cuts.end());
+            // Each piece from a cut to the next is integrated in two halves, each from its cut
+            // in s with theta = cut + s^2 or cut - s^2, which makes |theta - cut|^(-1/2) smooth, by
+            // the midpoint rule with 2048 points (error O(N^-2) where smooth, also at the kinks
+            // where P' vanishes; a singular point within a radius of its cut, about 1e-8 in s,
+            // contributes about 1e-8 of the integral), whose difference from 1024 points, a third
+            // of it, is its error's estimate.
+            LD integral = 0, error = 0;
+            for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+                if (!(cuts[i + 1] > cuts[i])) continue;
+                const LD mid = (cuts[i] + cuts[i + 1]) / 2, reach = std::sqrt(mid - cuts[i]);
+                for (const LD end : {cuts[i], cuts[i + 1]}) {
+                    const LD sign = end < mid ? 1 : -1;
+                    auto midpoint = [&](int n) {
+                        LD sum = 0;
+                        for (int j = 0; j < n; ++j) {
+                            const LD s = reach * (LD(j) + LD(0.5)) / LD(n);
+                            sum += integrand(end + sign * s * s) * 2 * s;
+                        }
+                        return sum * reach / LD(n);
+                    };
+                    const LD fine = midpoint(2048), coarse = midpoint(1024);
+                    integral += fine;
+                    error += std::abs(fine - coarse) / 3;
+                }
+            }
+            const LD V = pi * LD(t.variation_lead) / (h * (1 + 256 * LD(std::numeric_limits<double>::epsilon())));
+            if (!(error <= LD(1e-6) * integral) && unresolved++ < 10)
+                ADD_FAILURE() << nc.name << " [" << a << ", " << b << "]: the integral " << double(integral) << " is not resolved (" << double(error) << ")";
+            if (!(V >= integral * (1 - LD(2e-6))) && below++ < 10)
+                ADD_FAILURE() << nc.name << " [" << a << ", " << b << "]: V " << double(V) << " below the integral " << double(integral);
+            ratios.push_back(double(V / integral));
+        }
+    }
+    EXPECT_EQ(below, 0);
+    EXPECT_EQ(unresolved, 0);
+    ASSERT_GE(ratios.size(), 1000u);
+    std::sort(ratios.begin(), ratios.end());
+    std::printf("V / the integral of |f'| along its ellipse on %zu panels: min %.4g median %.3g max %.3g\n", ratios.size(), ratios.front(),
+                ratios[ratios.size() / 2], ratios.back());
 }

@@ -67,8 +67,8 @@ namespace arcbench {
 // (`arcbench_benchmarks --benchmark_filter='^arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|random2d|hard)/threads:1'
 // --benchmark_min_time=0.3 --benchmark_repetitions=3`, medians), it was 6% and 17% faster on
 // the random set, 20% and 46% on random2d and -0.5% and 9% on the hard set, but its
-// estimate rose from a median 197 to 527 times the true error on the random curves at 1e-12
-// (gauss_legendre_test), the larger orders overshooting their panels' shares.  The estimate's
+// estimate's median ratio to the true error on the random curves at 1e-12 (gauss_legendre_test)
+// grew 2.7-fold, the larger orders overshooting their panels' shares.  The estimate's
 // calibration is kept.
 inline constexpr std::array<int, 14> gauss_legendre_orders = {2, 3, 4, 5, 6, 7, 8, 10, 12, 14, 16, 20, 24, 30};
 inline constexpr int gauss_legendre_max_order = 30;

@@ -93,12 +93,19 @@
 //   T_k >= the integral of t_k: t_k averages s and 1 / s, whose integrals are equal (E_rho and
 //     the pair are symmetric under conjugation), so at most sqrt(D_k) J_k;
 //   E_k >= the integral of t_k - 1: on the upper half of E_rho s >= 1 (there u is nearer zeta),
-//     and the lower half mirrors it; there t_k - 1 <= (s - 1) / 2 and, since s^2 <= 1 + x with
-//     x = 2 eta / |u - zeta|, t_k - 1 <= x^(1/2) / 2 ((s^2 + 1) / (2 s) <= 1 + (s^2 - 1)^(1/2) / 2
-//     for s >= 1).  The half ellipse's own J, the integral of |u - zeta|^(-1/2) over it, is at
-//     most J_k / sqrt 2 (its length is half; its angles a half period, 7.1646 of the 10.4882,
-//     where the square's ratio is 0.47), and it is at least 2 h A long, so
-//       E_k <= min((2 eta)^(1/2) J_k, sqrt(D_k) J_k - sqrt(8) h A) / sqrt(2),  T_k <= L + E_k;
+//     and the lower half mirrors it.  There, since s^2 <= 1 + 2 eta / r with r = |u - zeta|,
+//     t_k - 1 <= psi(r) = (g - 1)^2 / (2 g), g = (1 + 2 eta / r)^(1/2), which decreases with r,
+//     so its integral over the half is that of -psi'(r) times the half's length l(r) within r
+//     of zeta, l(r) <= min(k r, L / 2) with k = pi + 2 as above, and l(r) = 0 below the gap G
+//     (G > 0; else 0).  With the integral of psi from 0 to R equal to 2 eta / (1 + (1 + 2 eta /
+//     R)^(1/2)) (substitute g), that is, with R = L / (2 k), S = (1 + 4 k eta / L)^(1/2) and
+//     g_G = g(G), over the whole ellipse
+//       4 k eta / (1 + S)   where no gap is known,
+//       4 k eta / (1 + S) - 2 k eta / g_G   for 0 < G < R,  L (g_G - 1)^2 / (2 g_G)   for G >= R;
+//     and by t_k - 1 <= (s - 1) / 2 there, with the half's own J at most J_k / sqrt 2 (its length
+//     is half; its angles a half period, 7.1646 of the 10.4882, where the square's ratio is 0.47)
+//     and its length at least 2 h A, E_k <= (sqrt(D_k) J_k - sqrt(8) h A) / sqrt(2).  So
+//     T_k <= L + E_k as well;
 //   B_k >= the integral of |q_k|^(1/2) <= (|u - zeta| + |u - conj zeta|) / 2: by Cauchy-Schwarz,
 //     and since E_rho is symmetric about c, the integral of |u - z_k| is at most
 //     (L (I2 + |c - z_k|^2 L))^(1/2), plus radius_k L for the zero's own offset, with
@@ -590,9 +597,9 @@ int kept_candidates(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
 // with the ellipse E_rho through the nearest certified disk and, per pair of disks k, D_k, J_k,
 // T_k, E_k and B_k of the file comment, V = a sum_k min(D_o T_k, B_o + D_o E_k) >= the integral
 // of |f'| along E_rho.  Sets rho, lead = h V / pi and coef = lead / (1 - rho^-2), both grown by
-// 256 eps for this computation's own rounding (about fifty operations on positive terms; the one
-// subtraction that can cancel, sqrt(D_k) J_k - sqrt(8) h A, errs by a few ulps of sqrt(D_k) J_k,
-// which E_k carries as 8 eps sqrt(D_k) J_k), so that the n-point Gauss-Legendre rule
+// 256 eps for this computation's own rounding (about sixty operations on positive terms; the
+// subtractions that can cancel, all in E_k, err by a few ulps of sqrt(D_k) J_k or of
+// 4 k eta / (1 + S), which E_k carries as 8 eps of their sum), so that the n-point Gauss-Legendre rule
 // errs by at most variation_sum / rho^2n (variation_bound).  False when no disk
 // separates from the panel (a zero on it, or a double zero, whose radius is infinite).
 //
@@ -610,6 +617,7 @@ template <class Real>
     constexpr Real period = Real(10.488230217162351L * 10.488230217162351L);  // (the integral of |sin(t / 2)|^(-1/2))^2
     constexpr Real root_eight = Real(2.82842712474619009760337744841939616L), root_half = Real(0.707106781186547524400844362104849039L);
     constexpr Real four_thirds = Real(4) / Real(3);
+    constexpr Real two_k = Real(2) * (pi + Real(2)), four_k = Real(4) * (pi + Real(2)), inv_two_k = Real(1) / two_k;
     const Real eps = std::numeric_limits<Real>::epsilon();
     const bool two = count == 2;
     // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
@@ -632,18 +640,26 @@ template <class Real>
     // gap: from the disk to the disk |u - c| <= hA.
     Real D0 = dist0 + r0 + hA, D1 = dist1 + r1 + hA;
     const Real gap0 = dist0 - r0 - hA, gap1 = dist1 - r1 - hA;
-    const Real L2 = L * L, by_gap0 = L2 / gap0, by_gap1 = L2 / gap1;
+    const Real inv_gap0 = Real(1) / gap0, inv_gap1 = Real(1) / gap1;
+    const Real L2 = L * L, by_gap0 = L2 * inv_gap0, by_gap1 = L2 * inv_gap1;
     Real J0 = (gap0 > Real(0)) & (L2 < J * gap0) ? by_gap0 : J, J1 = (gap1 > Real(0)) & (L2 < J * gap1) ? by_gap1 : J;
-    // Per pair, with q = D^(1/2) J and p = (2 eta)^(1/2) J (J and eta the file comment's; eta >=
-    // the zeros' |Im|): the excess E >= the integral of t - 1 over E_rho, and T >= the integral of
-    // t itself; B >= the integral of |(u - zeta)(u - conj zeta)|^(1/2), from
-    // I2 >= the integral of |u - c|^2 along E_rho.
+    // Per pair (the file comment): q = D^(1/2) J; the excess E >= the integral of t - 1 over
+    // E_rho, by the length within each distance (whole: the bound for no known gap; by_length:
+    // with the gap, below and above R = L / (2 k), k = pi + 2) or by q; T >= the integral of t.
     const Real e0 = y0 + r0, e1 = y1 + r1;
-    const Real q0 = sqrt(J0 * D0), p0 = sqrt(Real(2) * e0 * J0);
-    const Real q1 = sqrt(J1 * D1), p1 = sqrt(Real(2) * e1 * J1);
-    const Real reach = root_eight * hA;
-    const Real m0 = (p0 < q0 - reach ? p0 : q0 - reach) + Real(8) * eps * q0, m1 = (p1 < q1 - reach ? p1 : q1 - reach) + Real(8) * eps * q1;
-    Real E0 = (m0 > Real(0) ? m0 : Real(0)) * root_half, E1 = (m1 > Real(0) ? m1 : Real(0)) * root_half;
+    const Real q0 = sqrt(J0 * D0), q1 = sqrt(J1 * D1);
+    const Real R = L * inv_two_k, per_eta = four_k / L;
+    const Real S0 = sqrt(Real(1) + per_eta * e0), S1 = sqrt(Real(1) + per_eta * e1);
+    const Real whole0 = four_k * e0 / (Real(1) + S0), whole1 = four_k * e1 / (Real(1) + S1);
+    const Real g0 = sqrt(Real(1) + Real(2) * e0 * inv_gap0), g1 = sqrt(Real(1) + Real(2) * e1 * inv_gap1);
+    const Real ig0 = Real(1) / g0, ig1 = Real(1) / g1;
+    const Real far0 = gap0 < R ? whole0 - two_k * e0 * ig0 : L * (g0 - Real(1)) * (g0 - Real(1)) * (Real(0.5) * ig0);
+    const Real far1 = gap1 < R ? whole1 - two_k * e1 * ig1 : L * (g1 - Real(1)) * (g1 - Real(1)) * (Real(0.5) * ig1);
+    const Real by_length0 = gap0 > Real(0) ? far0 : whole0, by_length1 = gap1 > Real(0) ? far1 : whole1;
+    const Real reach = root_eight * hA, m0 = q0 - reach, m1 = q1 - reach;
+    const Real by_q0 = (m0 > Real(0) ? m0 : Real(0)) * root_half, by_q1 = (m1 > Real(0) ? m1 : Real(0)) * root_half;
+    Real E0 = (by_length0 < by_q0 ? by_length0 : by_q0) + Real(8) * eps * (whole0 + q0);
+    Real E1 = (by_length1 < by_q1 ? by_length1 : by_q1) + Real(8) * eps * (whole1 + q1);
     Real T0 = q0 < L + E0 ? q0 : L + E0, T1 = q1 < L + E1 ? q1 : L + E1;
     const Real I2 = four_thirds * h * h * h * (A + B) * (A * A + A * B + B * B);
     const Real s0 = sqrt(L * (I2 + dist0 * dist0 * L)) + r0 * L, s1 = sqrt(L * (I2 + dist1 * dist1 * L)) + r1 * L;
