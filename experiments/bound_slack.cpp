@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
                 rung.push_back(share / p.bound);
                 if (k_best == terms.count) {
                     const double h = (p.b - p.a) / 2;
-                    const double V = terms.variation_lead * std::numbers::pi / h / (1 + 256 * std::numeric_limits<double>::epsilon());
+                    const double V = terms.variation_lead * std::numbers::pi / h / (1 + detail::variation_margin<double>);
                     const auto along = variation_along(f, p.a, p.b, terms.variation_rho);
                     variation.push_back(double(V / along.exact));
                     variation_by_zeros.push_back(double(along.by_zeros / along.exact));

@@ -301,7 +301,7 @@ bool variation_of_geometry(REAL h, int count, REAL scale, REAL x0, REAL y0, REAL
     precise REAL rho = A + B;
     precise REAL hA = h * A;
     precise REAL L = PI * h * sqrt(REAL(2) * (A * A + B * B));
-    precise REAL Jl = REAL(4) * (PI + REAL(2)) * L, Jp = PERIOD * A * A * h / (REAL(2) * B);
+    precise REAL Jl = FOUR_K * L, Jp = PERIOD * A * A * h / (REAL(2) * B);
     precise REAL J = Jp < Jl ? Jp : Jl;
     precise REAL D0 = dist0 + r0 + hA, D1 = dist1 + r1 + hA;
     precise REAL gap0 = dist0 - r0 - hA, gap1 = dist1 - r1 - hA;

@@ -581,7 +581,7 @@ TEST(gauss_legendre_test, variation_is_at_least_the_integral_of_the_speeds_deriv
                     error += std::abs(fine - coarse) / 3;
                 }
             }
-            const LD V = pi * LD(t.variation_lead) / (h * (1 + 256 * LD(std::numeric_limits<double>::epsilon())));
+            const LD V = pi * LD(t.variation_lead) / (h * (1 + LD(detail::variation_margin<double>)));
             if (!(error <= LD(1e-6) * integral) && unresolved++ < 10)
                 ADD_FAILURE() << nc.name << " [" << a << ", " << b << "]: the integral " << double(integral) << " is not resolved (" << double(error) << ")";
             if (!(V >= integral * (1 - LD(2e-6))) && below++ < 10)

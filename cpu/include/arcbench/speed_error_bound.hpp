@@ -168,6 +168,10 @@ struct speed_zeros {
 
 namespace detail {
 
+// The relative margin variation_of_geometry adds to V for its own rounding (its comment says why).
+template <class Real>
+inline constexpr Real variation_margin = Real(256) * std::numeric_limits<Real>::epsilon();
+
 // The largest real root of m^3 + a m^2 + b m + c (Cardano's formula, or the trigonometric form
 // when all three roots are real), refined by two Newton steps.
 template <class Real>
@@ -635,7 +639,7 @@ template <class Real>
     const Real L = pi * h * sqrt(Real(2) * (A * A + B * B));  // >= the perimeter of E_rho
     // J^2 for any zeta outside the open ellipse: by its length within each distance, and by its
     // parametrization (the file comment); squares, so that one square root per pair remains.
-    const Real Jl = Real(4) * (pi + Real(2)) * L, Jp = period * A * A * h / (Real(2) * B);
+    const Real Jl = four_k * L, Jp = period * A * A * h / (Real(2) * B);
     const Real J = Jp < Jl ? Jp : Jl;
     // gap: from the disk to the disk |u - c| <= hA.
     Real D0 = dist0 + r0 + hA, D1 = dist1 + r1 + hA;
@@ -677,7 +681,7 @@ template <class Real>
     const Real U0 = D1 * T0 < B1 + D1 * E0 ? D1 * T0 : B1 + D1 * E0, U1 = D0 * T1 < B0 + D0 * E1 ? D0 * T1 : B0 + D0 * E1;
     const Real V = scale * (two ? U0 + U1 : T0);
     // h V / pi and h V / (pi (1 - rho^-2)).
-    lead = h * V / pi * (Real(1) + Real(256) * eps);
+    lead = h * V / pi * (Real(1) + variation_margin<Real>);
     coef = lead * (rho * rho) / (rho * rho - Real(1));
     return ok;
 }
