@@ -278,6 +278,8 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
 #define TWO_K packDouble2x32(uvec2(0xaa22168cu, 0x402490fdu))       // 2 (double(pi) + 2)
 #define FOUR_K packDouble2x32(uvec2(0xaa22168cu, 0x403490fdu))      // 4 (double(pi) + 2)
 #define INV_TWO_K packDouble2x32(uvec2(0x5e5f5530u, 0x3fb8e51fu))   // double(1 / TWO_K)
+#define K_LEN packDouble2x32(uvec2(0xaa22168cu, 0x401490fdu))       // double(pi) + 2
+#define INV_G_REACH packDouble2x32(uvec2(0x4590331cu, 0x3fe279a7u)) // double(3^(-1/2))
 #else
 #define PI uintBitsToFloat(0x40490fdbu)
 #define PERIOD uintBitsToFloat(0x42dc0186u)
@@ -287,8 +289,28 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
 #define TWO_K uintBitsToFloat(0x412487eeu)
 #define FOUR_K uintBitsToFloat(0x41a487eeu)
 #define INV_TWO_K uintBitsToFloat(0x3dc728fau)
+#define K_LEN uintBitsToFloat(0x40a487eeu)
+#define INV_G_REACH uintBitsToFloat(0x3f13cd3au)
 #endif
-bool variation_of_geometry(REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL dist0, REAL axis0, REAL x1, REAL y1,
+#define EXCESS_REACH REAL(1)
+
+// speed_error_bound.hpp's near_slope: k1 of the excess's near bound for one zero.
+REAL near_slope(REAL c, REAL inv_h, REAL A, REAL x, REAL radius, REAL e) {
+    precise REAL AA = A * A, beta2 = (A - REAL(1)) * (A + REAL(1)) / AA, slack = REAL(4) * EPSILON * AA;
+    precise REAL d = x - c;
+    precise REAL span = (radius + EXCESS_REACH * e) * (REAL(1) + REAL(8) * EPSILON) + REAL(8) * EPSILON * abs(d);
+    precise REAL lo = (d - span) * inv_h, hi = (d + span) * inv_h;
+    if (!(lo > -A)) lo = -A;
+    if (!(hi < A)) hi = A;
+    precise REAL wl = AA - lo * lo + (lo < REAL(0) ? -slack : slack), wh = AA - hi * hi + (hi > REAL(0) ? -slack : slack);
+    precise REAL Wl = sqrt(wl > REAL(0) ? wl : REAL(0)), Wh = sqrt(wh > REAL(0) ? wh : REAL(0));
+    precise REAL dt = Wl * Wh + beta2 * (lo * hi);
+    precise REAL nn = (Wl * Wl + beta2 * (lo * lo)) * (Wh * Wh + beta2 * (hi * hi));
+    precise REAL m = sqrt(nn), den = dt + m * (REAL(1) - REAL(8) * EPSILON);
+    precise REAL k1 = REAL(2) * sqrt(REAL(2) * m / (den > REAL(0) ? den : m)) * (REAL(1) + REAL(8) * EPSILON);
+    return den > REAL(0) && k1 < K_LEN ? k1 : K_LEN;
+}
+bool variation_of_geometry(REAL c, REAL h, int count, REAL scale, REAL x0, REAL y0, REAL r0, REAL dist0, REAL axis0, REAL x1, REAL y1,
                            REAL r1, REAL dist1, REAL axis1, REAL cap_axis, out REAL rho_out, out REAL coef_out) {
     const bool two = count == 2;
     if (count < 1 || r0 < REAL(0) || (two && r1 < REAL(0))) return false;
@@ -315,21 +337,34 @@ bool variation_of_geometry(REAL h, int count, REAL scale, REAL x0, REAL y0, REAL
     precise REAL R = L * INV_TWO_K, per_eta = FOUR_K / L;
     precise REAL S0 = sqrt(REAL(1) + per_eta * e0), S1 = sqrt(REAL(1) + per_eta * e1);
     precise REAL whole0 = FOUR_K * e0 / (REAL(1) + S0), whole1 = FOUR_K * e1 / (REAL(1) + S1);
-    precise REAL by_length0 = whole0, by_length1 = whole1;
+    precise REAL k1_0 = near_slope(c, inv_h, A, x0, r0, e0);
+    precise REAL k1_1 = two ? near_slope(c, inv_h, A, x1, r1, e1) : K_LEN;
+    precise REAL iS0 = REAL(1) / S0, iS1 = REAL(1) / S1;
+    precise REAL t0 = EXCESS_REACH * e0, t1 = EXCESS_REACH * e1;
+    precise REAL ir0 = t0 >= R ? iS0 : INV_G_REACH, ir1 = t1 >= R ? iS1 : INV_G_REACH;
+    precise REAL sub0 = REAL(0), sub1 = REAL(0), far0 = REAL(0), far1 = REAL(0);
     if (gap0 > REAL(0)) {
         precise REAL g0 = sqrt(REAL(1) + REAL(2) * e0 * inv_gap0);
         precise REAL ig0 = REAL(1) / g0;
-        by_length0 = gap0 < R ? whole0 - TWO_K * e0 * ig0 : L * (g0 - REAL(1)) * (g0 - REAL(1)) * (REAL(0.5) * ig0);
+        if (t0 <= gap0) ir0 = ig0;
+        sub0 = REAL(2) * k1_0 * e0 * ig0;
+        far0 = L * (g0 - REAL(1)) * (g0 - REAL(1)) * (REAL(0.5) * ig0);
     }
     if (gap1 > REAL(0)) {
         precise REAL g1 = sqrt(REAL(1) + REAL(2) * e1 * inv_gap1);
         precise REAL ig1 = REAL(1) / g1;
-        by_length1 = gap1 < R ? whole1 - TWO_K * e1 * ig1 : L * (g1 - REAL(1)) * (g1 - REAL(1)) * (REAL(0.5) * ig1);
+        if (t1 <= gap1) ir1 = ig1;
+        sub1 = REAL(2) * k1_1 * e1 * ig1;
+        far1 = L * (g1 - REAL(1)) * (g1 - REAL(1)) * (REAL(0.5) * ig1);
     }
+    precise REAL by_length0 = whole0 - sub0 - REAL(2) * (K_LEN - k1_0) * e0 * ir0;
+    precise REAL by_length1 = whole1 - sub1 - REAL(2) * (K_LEN - k1_1) * e1 * ir1;
+    if (gap0 > REAL(0) && !(gap0 < R)) by_length0 = far0;
+    if (gap1 > REAL(0) && !(gap1 < R)) by_length1 = far1;
     precise REAL reach = ROOT_EIGHT * hA, m0 = q0 - reach, m1 = q1 - reach;
     precise REAL by_q0 = (m0 > REAL(0) ? m0 : REAL(0)) * ROOT_HALF, by_q1 = (m1 > REAL(0) ? m1 : REAL(0)) * ROOT_HALF;
-    precise REAL E0 = (by_length0 < by_q0 ? by_length0 : by_q0) + REAL(8) * EPSILON * (whole0 + q0);
-    precise REAL E1 = (by_length1 < by_q1 ? by_length1 : by_q1) + REAL(8) * EPSILON * (whole1 + q1);
+    precise REAL E0 = (by_length0 < by_q0 ? by_length0 : by_q0) + REAL(16) * EPSILON * (whole0 + q0);
+    precise REAL E1 = (by_length1 < by_q1 ? by_length1 : by_q1) + REAL(16) * EPSILON * (whole1 + q1);
     precise REAL T0 = q0 < L + E0 ? q0 : L + E0, T1 = q1 < L + E1 ? q1 : L + E1;
     precise REAL I2 = FOUR_THIRDS * h * h * h * (A + B) * (A * A + A * B + B * B);
     precise REAL s0 = sqrt(L * (I2 + dist0 * dist0 * L)) + r0 * L, s1 = sqrt(L * (I2 + dist1 * dist1 * L)) + r1 * L;
@@ -415,7 +450,7 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
     const int first = first_nonzero_chebyshev_error(degree);
     precise REAL variation_cap = rho_cap(first);
     precise REAL rho, coef;
-    const bool variation = variation_of_geometry(h, count, scale, re[0], im[0], z.q.x, dist[0], axis[0], re[1], im[1], z.q.y, dist[1],
+    const bool variation = variation_of_geometry(cc, h, count, scale, re[0], im[0], z.q.x, dist[0], axis[0], re[1], im[1], z.q.y, dist[1],
                                                  axis[1], (variation_cap + REAL(1) / variation_cap) / REAL(2), rho, coef);
     precise REAL by_variation = variation ? symmetric_rule_variation_bound(rho, coef, first) : POSITIVE_INFINITY;
     for (int keep = 0; keep < (1 << count); ++keep) {
@@ -462,9 +497,12 @@ REAL speed_error_bound(cubic c, speed_zeros z, REAL a, REAL b, int degree, REAL 
 REAL speed_rounding_bound(VEC3 n, REAL a, REAL b, REAL resabs) {
     precise REAL r = abs(a) > abs(b) ? abs(a) : abs(b);
     precise REAL cc = abs((a + b) / REAL(2)), h = (b - a) / REAL(2);
-    precise REAL terms = n.x + r * (n.y + r * n.z);
-    precise REAL curvature = n.y + REAL(2) * r * n.z;
-    precise REAL v = EPSILON * (REAL(6) * resabs + (b - a) * (REAL(3) * terms + (cc + REAL(3) * h + r) * curvature / REAL(2)));
+    precise REAL m1 = (a >= REAL(0) || b <= REAL(0)) ? (abs(a) + abs(b)) / REAL(2) : r;
+    precise REAL m2 = (a * a + a * b + b * b) / REAL(3);
+    precise REAL k = cc + REAL(3) * h;
+    precise REAL terms = n.x + m1 * n.y + m2 * n.z;
+    precise REAL shift = k * n.y + m1 * (n.y + REAL(2) * k * n.z) + REAL(2) * m2 * n.z;
+    precise REAL v = EPSILON * (REAL(6) * resabs + (b - a) * (REAL(3) * terms + shift / REAL(2)));
     return v;
 }
 

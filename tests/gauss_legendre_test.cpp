@@ -64,6 +64,53 @@ std::vector<std::pair<double, double>> variation_test_spans(const speed_zeros<do
     return spans;
 }
 
+// The rounding bound against the rounding it bounds, in Real: on each curve of the variation
+// tests (cast to Real) and each span of variation_test_spans plus [0.6, 1] and [0.99, 1] (the
+// node term grows with |x|), for the ladder's orders and the fixed orders 1 and 2, the rule
+// computed in Real (gauss_legendre_panel_sum) against the same rule on the same Real curve in
+// long double, its nodes and weights rounded once from long double and not to Real, and d3 = 3 p3
+// exact.  Returns the bound / difference ratios; counts the differences above the bound.
+template <class Real>
+std::vector<double> rounding_bound_ratios(int& above, int& cases) {
+    using LD = long double;
+    std::vector<double> ratios;
+    for (const auto& nc : variation_test_curves()) {
+        const scaled_segment<Real, 3> form(nc.c.template cast<Real>());
+        const speed_function<Real, 3> f(form.s);
+        std::vector<std::pair<double, double>> spans = variation_test_spans(speed_function<double, 3>(scaled_segment<double, 3>(nc.c).s).zeros);
+        spans.push_back({0.6, 1.0}), spans.push_back({0.99, 1.0});
+        for (const auto& [da, db] : spans) {
+            const Real a = Real(da), b = Real(db);
+            if (!(b > a)) continue;
+            for (int n : {1, 2, 4, 8, 12, 16, 24, 32, 48, 64}) {
+                const Real computed = gauss_legendre_panel_sum(f, gauss_legendre_panel<Real>{a, b, 0, Real(0)}, &gauss_legendre_rule_of<Real>(n)).value;
+                const auto& exact_rule = gauss_legendre_rule_of<LD>(n);
+                const LD c = (LD(a) + LD(b)) / 2, h = (LD(b) - LD(a)) / 2;
+                LD exact = 0;
+                for (int k = 0; k < n; ++k) {
+                    const LD x = c + h * exact_rule.x[k];
+                    LD s2 = 0;
+                    for (int i = 0; i < 3; ++i) {
+                        const LD v = LD(form.s.p[1][i]) + x * (2 * LD(form.s.p[2][i]) + x * (3 * LD(form.s.p[3][i])));
+                        s2 += v * v;
+                    }
+                    exact += exact_rule.w[k] * std::sqrt(s2);
+                }
+                exact *= h;
+                const double diff = double(std::fabs(LD(computed) - exact));
+                const double bound = double(f.rounding_bound(a, b, computed));
+                ++cases;
+                if (!(diff <= bound) && above++ < 10)
+                    ADD_FAILURE() << nc.name << " [" << da << ", " << db << "] n " << n << (sizeof(Real) == 4 ? " float" : " double")
+                                  << ": rounding " << diff << " above its bound " << bound;
+                if (diff > 0) ratios.push_back(bound / diff);
+            }
+        }
+    }
+    std::sort(ratios.begin(), ratios.end());
+    return ratios;
+}
+
 }  // namespace
 
 TEST(gauss_legendre_test, estimate_bounds_the_true_error_on_every_curve) {
@@ -595,4 +642,19 @@ TEST(gauss_legendre_test, variation_is_at_least_the_integral_of_the_speeds_deriv
     std::sort(ratios.begin(), ratios.end());
     std::printf("V / the integral of |f'| along its ellipse on %zu panels: min %.4g median %.3g max %.3g\n", ratios.size(), ratios.front(),
                 ratios[ratios.size() / 2], ratios.back());
+}
+
+// The rounding bound (speed_error_bound.hpp, speed_rounding_bound) holds: no computed rule
+// differs from the exact rule on the same curve by more than it, in double and in float, on
+// rounding_bound_ratios's panels (cusps, near-cusps and hairpins among them, where Q' cancels).
+// It prints the least and the median bound / difference.
+TEST(gauss_legendre_test, rounding_bound_holds_against_the_exact_rule) {
+    int above = 0, cases = 0;
+    const std::vector<double> d = rounding_bound_ratios<double>(above, cases);
+    const std::vector<double> f = rounding_bound_ratios<float>(above, cases);
+    EXPECT_EQ(above, 0);
+    ASSERT_GT(d.size(), std::size_t(cases / 4));
+    ASSERT_GT(f.size(), std::size_t(cases / 4));
+    std::printf("rounding bound / rounding, %d cases: double least %.3g median %.3g, float least %.3g median %.3g\n", cases, d.front(),
+                d[d.size() / 2], f.front(), f[f.size() / 2]);
 }

@@ -6,8 +6,10 @@
 // is met whenever the status says converged.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "arcbench/arclength.hpp"
 #include "arcbench/curve_sets.hpp"
 #include "arcbench/reference.hpp"
+#include "arcbench/speed_error_bound.hpp"
 #include "test_support.hpp"
 
 using namespace arcbench;
@@ -160,4 +163,63 @@ TEST(speed_error_bound_test, kronrod_rules_are_exact_below_their_first_chebyshev
     check_kronrod_exactness<41>();
     check_kronrod_exactness<51>();
     check_kronrod_exactness<61>();
+}
+
+// The near bound of the variation bound's excess (speed_error_bound.hpp, near_slope): the upper
+// half of the ellipse c + h (A cos theta + i B sin theta) within distance r of a zero zeta is at
+// most k1 r long, for r = M e / 4 to M e and every zeta in the zero's disk (its centre and four
+// points on its rim), e = Im + radius.  On 600 random ellipses, flat (A - 1 down to 1e-6) to
+// round (A up to 4), half-widths 1e-4 to 1, with zeros on the ellipse (where the bound is
+// nearly tight on its flat part), outside it and inside it, beside its middle, its ends and
+// beyond them.  The length is that of a polyline of 1024 points on the arc over the x-range
+// that can lie within r (a lower bound of the arc's, off by at most two of its segments).  It
+// must also be a gain: k1 < k = pi + 2 on at least a third of the cases.  It prints the largest
+// length / (k1 r), which says how tight the bound is.
+TEST(speed_error_bound_test, near_slope_bounds_the_length_near_a_zero) {
+    using LD = long double;
+    std::mt19937_64 rng(77);
+    auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    const double k = std::numbers::pi + 2;
+    int cases = 0, above = 0, gain = 0;
+    double tightest = 0;
+    for (int i = 0; i < 600; ++i) {
+        const double A = 1 + std::pow(10.0, U(-6, std::log10(3.0))), B = std::sqrt((A - 1) * (A + 1));
+        const double h = std::pow(10.0, U(-4, 0)), c = U(0, 1);
+        const double X = A * U(-1.3, 1.3);  // the zero's x, in units of h from c
+        const int kind = i % 3;             // on the ellipse, outside it, inside it
+        const double on = std::abs(X) < A ? B * std::sqrt(1 - (X / A) * (X / A)) : 0.0;
+        const double y = h * (kind == 0 ? on : kind == 1 ? on + B * std::pow(10.0, U(-4, 0)) : on * U(0, 1));
+        const double x = c + h * X, radius = (y + 1e-3 * h * B) * std::pow(10.0, U(-8, -1));
+        const double e = y + radius;
+        const double k1 = detail::near_slope(c, 1 / h, A, x, radius, e, k);
+        ASSERT_TRUE(k1 > 0 && k1 <= k) << k1;
+        gain += k1 < k;
+        for (int p = 0; p < 5; ++p) {
+            const LD zx = LD(x) + (p == 1 ? radius : p == 2 ? -radius : 0), zy = std::max(LD(0), LD(y) + (p == 3 ? radius : p == 4 ? -radius : 0));
+            for (int j = 1; j <= 4; ++j) {
+                const LD r = LD(detail::excess_reach<double>) * LD(e) * j / 4;
+                const LD lo = std::max(LD(-A), (zx - r - LD(c)) / LD(h)), hi = std::min(LD(A), (zx + r - LD(c)) / LD(h));
+                if (!(hi > lo)) continue;
+                const LD t0 = std::acos(hi / LD(A)), t1 = std::acos(lo / LD(A));
+                LD length = 0, px = 0, py = 0;
+                bool inside = false;
+                for (int s = 0; s <= 1024; ++s) {
+                    const LD t = t0 + (t1 - t0) * s / 1024;
+                    const LD qx = LD(c) + LD(h) * LD(A) * std::cos(t), qy = LD(h) * LD(B) * std::sin(t);
+                    const bool in = std::hypot(qx - zx, qy - zy) <= r;
+                    if (in && inside) length += std::hypot(qx - px, qy - py);
+                    px = qx, py = qy, inside = in;
+                }
+                ++cases;
+                const double ratio = double(length / (LD(k1) * r));
+                tightest = std::max(tightest, ratio);
+                if (!(ratio <= 1) && above++ < 10)
+                    ADD_FAILURE() << "A " << A << " h " << h << " X " << X << " y " << y << " radius " << radius << " r " << double(r)
+                                  << ": length " << double(length) << " above k1 r = " << k1 * double(r);
+            }
+        }
+    }
+    EXPECT_EQ(above, 0);
+    EXPECT_GE(gain, 200);
+    std::printf("near slope: %d cases, k1 < k on %d of 600 zeros; largest length / (k1 r) %.4f\n", cases, gain, tightest);
 }

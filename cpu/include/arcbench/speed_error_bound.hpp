@@ -97,11 +97,22 @@
 //     t_k - 1 <= psi(r) = (g - 1)^2 / (2 g), g = (1 + 2 eta / r)^(1/2), which decreases with r,
 //     so its integral over the half is that of -psi'(r) times the half's length l(r) within r
 //     of zeta, l(r) <= min(k r, L / 2) with k = pi + 2 as above, and l(r) = 0 below the gap G
-//     (G > 0; else 0).  With the integral of psi from 0 to R equal to 2 eta / (1 + (1 + 2 eta /
-//     R)^(1/2)) (substitute g), that is, with R = L / (2 k), S = (1 + 4 k eta / L)^(1/2) and
-//     g_G = g(G), over the whole ellipse
-//       4 k eta / (1 + S)   where no gap is known,
-//       4 k eta / (1 + S) - 2 k eta / g_G   for 0 < G < R,  L (g_G - 1)^2 / (2 g_G)   for G >= R;
+//     (G > 0; else 0).  Near the zero it is less (the near bound): for r <= r1 = M eta, l(r) <=
+//     k1 r with k1 = 2 / cos(tau / 2), tau the turning of the upper half (a concave graph over
+//     [c - h A, c + h A]) over the x-range I = [Re z_k - radius_k - r1, Re z_k + radius_k + r1]:
+//     the points of the half within r of zeta lie over I, so the arc of the half between the
+//     least and the greatest x of them holds them all; its tangents lie within tau / 2 of one
+//     direction e, so its length is at most (P+ - P-) . e / cos(tau / 2) for its ends P-, P+,
+//     which both lie within r of zeta, at most 2 r / cos(tau / 2) (near_slope; M = 1, and k1 =
+//     k where that is larger).  With the integral of psi from 0 to x, F(x) = 2 eta / (1 + g(x)),
+//     and F(x) - x psi(x) = eta / g(x) (substitute g), integrating by parts with l(r) <= k1 r on
+//     [G, r1'] and k r above it, r1' = r1 brought into [G, R], R = L / (2 k) (where k r reaches
+//     L / 2), gives, with S = g(R) = (1 + 4 k eta / L)^(1/2), g_G = g(G) and 1 / g_G = 0 where no
+//     gap is known, over the whole ellipse
+//       4 k eta / (1 + S) - 2 k1 eta / g_G - 2 (k - k1) eta / g(r1')   for G < R,
+//       L (g_G - 1)^2 / (2 g_G)   for G >= R
+//     (g(r1') = (1 + 2 / M)^(1/2) where r1 is in [G, R]; without the near bound, k1 = k, the
+//     first was 4 k eta / (1 + S) - 2 k eta / g_G);
 //     and by t_k - 1 <= (s - 1) / 2 there, with the half's own J at most J_k / sqrt 2 (its length
 //     is half; its angles a half period, 7.1646 of the 10.4882, where the square's ratio is 0.47)
 //     and its length at least 2 h A, E_k <= (sqrt(D_k) J_k - sqrt(8) h A) / sqrt(2).  So
@@ -118,20 +129,31 @@
 // infinite) and projections.
 //
 // Rounding (speed_rounding_bound).  The computed rule differs from the exact rule on the exact
-// speed by at most, with the unit roundoff u = eps / 2 and r = max(|a|, |b|):
-//   nodes      c + h x_k is off by at most u (|c| + 3 h + r), which moves f by at most that times
-//              sup |Q''| <= |d2| + 2 r |d3|;
-//   Q'(x)      by Horner, at most gamma_4 = 4u times the sizes of its terms, |d1| + r |d2| + r^2 |d3|
-//              (what cancels near a cusp), plus u r^2 |d3| from d3 = 3 p3: under 2.5 eps times
+// speed by at most, with the unit roundoff u = eps / 2, at a node x = c + h x_k:
+//   nodes      x is off by at most u (|c| + 3 h + |x|), which moves f by at most that times
+//              |Q''| <= |d2| + 2 |x| |d3| (to first order in u);
+//   Q'(x)      by Horner, at most gamma_4 = 4u times the sizes of its terms, |d1| + |x| |d2| + x^2 |d3|
+//              (what cancels near a cusp), plus u x^2 |d3| from d3 = 3 p3: under 2.5 eps times
 //              the sizes, 3 eps with margin;
 //   |Q'|       the squares and their sum: under 0.75 eps relative; the square root 0.5 eps
 //              where it is correctly rounded, and at most 2.5 eps (5 ulps) on a Vulkan device,
 //              which need not round it correctly (sqrt is specified as 1 / inversesqrt);
 //   the sum    the rounded weights, the products, the compensated sum and the scaling by h:
 //              under 2.5 eps of resabs = h sum_k w_k |f_k|;
-// so the rounding error is at most, on the CPU and on the GPU alike (the GLSL twin uses the
-// same expression, so that both give the same bits where the device rounds like the CPU),
-//   eps (6 resabs + (b - a) (3 (|d1| + r |d2| + r^2 |d3|) + (|c| + 3 h + r) (|d2| + 2 r |d3|) / 2)).
+// so the rounding error is at most h sum_k w_k (3 eps g(x_k) + eps s(x_k) / 2) + 6 eps resabs with
+// g(x) = |d1| + |x| |d2| + x^2 |d3| and s(x) = (|c| + 3 h + |x|) (|d2| + 2 |x| |d3|).  Both are
+// quadratics in |x| with nonnegative coefficients; where [a, b] holds no 0 (always, for 0 <= a),
+// |x| is linear on it, so a rule exact to degree 2 gives their integrals over [a, b] exactly,
+// and the midpoint rule (n = 1) no more, since they are convex.  So, with the means over [a, b]
+// m1 of |x| ((|a| + |b|) / 2; where [a, b] holds 0, max(|a|, |b|), which bounds |x| there) and
+// m2 = (a^2 + a b + b^2) / 3 of x^2, and k = |c| + 3 h, the rounding error is at most, on the CPU
+// and on the GPU alike (the GLSL twin uses the same expression, so that both give the same bits
+// where the device rounds like the CPU),
+//   eps (6 resabs + (b - a) (3 (|d1| + m1 |d2| + m2 |d3|)
+//                            + (k |d2| + m1 (|d2| + 2 k |d3|) + 2 m2 |d3|) / 2)).
+// With the sups over [a, b] in place of the means (r = max(|a|, |b|) for m1, r^2 for m2, r for
+// |x| in k), the bound on [0, 1] would be 1.26 to 1.96 times this one, median 1.75, on the
+// benchmarks' 256 random curves (a throwaway comparison, resabs their lengths).
 //
 // The bound is computed in the working precision; its own rounding is a few ulps of the bound
 // (relative), far inside the slack of the inequalities above.  rho is capped so that rho^n stays
@@ -597,13 +619,48 @@ int kept_candidates(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
     return count;
 }
 
+// M of the excess's near bound (variation_of_geometry), and 1 / g(M e) = (1 + 2 / M)^(-1/2).
+template <class Real>
+inline constexpr Real excess_reach = Real(1);
+template <class Real>
+inline constexpr Real inv_g_of_reach = Real(0.577350269189625764509148780501957456L);
+
+// k1 of the file comment's near bound for the zero x + i y in its disk of radius `radius` (e = y +
+// radius), on the upper half of E_rho about c (semi-axes h A and h B, 1 / h given): the ends
+// X_lo, X_hi of the x-range (x - c -+ (radius + M e)) / h, moved outward for their rounding and
+// brought into [-A, A]; the tangents t = (W, -(B / A) X) there, W = (A^2 - X^2)^(1/2) lowered by
+// 4 eps A^2 (more than the rounding of A^2 - X^2 and of its square root) at an end beyond the
+// centre and raised at one before it, so that the turning can only grow; with m = |t_lo| |t_hi|,
+// 1 + cos tau = (m + t_lo . t_hi) / m, its numerator lowered by 8 eps m; k1 = 2 (2 / (1 + cos
+// tau))^(1/2), raised 8 eps for its own rounding; k where that is larger or the numerator <= 0.
+template <class Real>
+[[gnu::always_inline]] inline Real near_slope(const Real& c, const Real& inv_h, const Real& A, const Real& x, const Real& radius, const Real& e,
+                                              const Real& k) {
+    using std::abs;
+    using std::sqrt;
+    const Real eps = std::numeric_limits<Real>::epsilon();
+    const Real AA = A * A, beta2 = (A - Real(1)) * (A + Real(1)) / AA, slack = Real(4) * eps * AA;
+    const Real d = x - c;
+    const Real span = (radius + excess_reach<Real> * e) * (Real(1) + Real(8) * eps) + Real(8) * eps * abs(d);
+    const Real lo_ = (d - span) * inv_h, hi_ = (d + span) * inv_h;
+    const Real lo = lo_ > -A ? lo_ : -A, hi = hi_ < A ? hi_ : A;
+    const Real wl = AA - lo * lo + (lo < Real(0) ? -slack : slack), wh = AA - hi * hi + (hi > Real(0) ? -slack : slack);
+    const Real Wl = sqrt(wl > Real(0) ? wl : Real(0)), Wh = sqrt(wh > Real(0) ? wh : Real(0));
+    const Real dot = Wl * Wh + beta2 * (lo * hi);
+    const Real nn = (Wl * Wl + beta2 * (lo * lo)) * (Wh * Wh + beta2 * (hi * hi));
+    const Real m = sqrt(nn), den = dot + m * (Real(1) - Real(8) * eps);
+    const Real k1 = Real(2) * sqrt(Real(2) * m / (den > Real(0) ? den : m)) * (Real(1) + Real(8) * eps);
+    return (den > Real(0)) & (k1 < k) ? k1 : k;
+}
+
 // The variation bound of the file comment for the speed itself (no factorization residual):
 // with the ellipse E_rho through the nearest certified disk and, per pair of disks k, D_k, J_k,
 // T_k, E_k and B_k of the file comment, V = a sum_k min(D_o T_k, B_o + D_o E_k) >= the integral
 // of |f'| along E_rho.  Sets rho, lead = h V / pi and coef = lead / (1 - rho^-2), both grown by
 // 256 eps for this computation's own rounding (about sixty operations on positive terms; the
 // subtractions that can cancel, all in E_k, err by a few ulps of sqrt(D_k) J_k or of
-// 4 k eta / (1 + S), which E_k carries as 8 eps of their sum), so that the n-point Gauss-Legendre rule
+// 4 k eta / (1 + S), which bounds each term the near bound subtracts, and E_k carries them as
+// 16 eps of their sum; near_slope's k1 carries its own margins), so that the n-point Gauss-Legendre rule
 // errs by at most variation_sum / rho^2n (variation_bound).  False when no disk
 // separates from the panel (a zero on it, or a double zero, whose radius is infinite).
 //
@@ -612,7 +669,7 @@ int kept_candidates(const panel_geometry<Real>& g, const speed_zeros<Real>& z, c
 // zero past count), so that a plan evaluates it one SIMD lane per panel (gauss_legendre.hpp,
 // through variation_lane).
 template <class Real>
-[[gnu::always_inline]] inline bool variation_of_geometry(const Real& h, int count, const Real& scale, const Real& x0,
+[[gnu::always_inline]] inline bool variation_of_geometry(const Real& c, const Real& h, int count, const Real& scale, const Real& x0,
                                                          const Real& y0, const Real& r0, const Real& dist0, const Real& axis0,
                                                          const Real& x1, const Real& y1, const Real& r1, const Real& dist1,
                                                          const Real& axis1, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
@@ -621,7 +678,7 @@ template <class Real>
     constexpr Real period = Real(10.488230217162351L * 10.488230217162351L);  // (the integral of |sin(t / 2)|^(-1/2))^2
     constexpr Real root_eight = Real(2.82842712474619009760337744841939616L), root_half = Real(0.707106781186547524400844362104849039L);
     constexpr Real four_thirds = Real(4) / Real(3);
-    constexpr Real two_k = Real(2) * (pi + Real(2)), four_k = Real(4) * (pi + Real(2)), inv_two_k = Real(1) / two_k;
+    constexpr Real k = pi + Real(2), two_k = Real(2) * k, four_k = Real(4) * k, inv_two_k = Real(1) / two_k;
     const Real eps = std::numeric_limits<Real>::epsilon();
     const bool two = count == 2;
     // A zero's axis moves by at most radius / h with it (|w - 1| + |w + 1| is 2-Lipschitz);
@@ -657,13 +714,20 @@ template <class Real>
     const Real whole0 = four_k * e0 / (Real(1) + S0), whole1 = four_k * e1 / (Real(1) + S1);
     const Real g0 = sqrt(Real(1) + Real(2) * e0 * inv_gap0), g1 = sqrt(Real(1) + Real(2) * e1 * inv_gap1);
     const Real ig0 = Real(1) / g0, ig1 = Real(1) / g1;
-    const Real far0 = gap0 < R ? whole0 - two_k * e0 * ig0 : L * (g0 - Real(1)) * (g0 - Real(1)) * (Real(0.5) * ig0);
-    const Real far1 = gap1 < R ? whole1 - two_k * e1 * ig1 : L * (g1 - Real(1)) * (g1 - Real(1)) * (Real(0.5) * ig1);
-    const Real by_length0 = gap0 > Real(0) ? far0 : whole0, by_length1 = gap1 > Real(0) ? far1 : whole1;
+    // The excess near each zero (near_slope): l(r) <= k1 r within r1 = M e of it.
+    const Real k1_0 = near_slope(c, inv_h, A, x0, r0, e0, k), k1_1 = near_slope(c, inv_h, A, x1, r1, e1, k);
+    const Real iS0 = Real(1) / S0, iS1 = Real(1) / S1;
+    const Real t0 = excess_reach<Real> * e0, t1 = excess_reach<Real> * e1;
+    const Real ir0 = (gap0 > Real(0)) & (t0 <= gap0) ? ig0 : (t0 >= R ? iS0 : inv_g_of_reach<Real>);
+    const Real ir1 = (gap1 > Real(0)) & (t1 <= gap1) ? ig1 : (t1 >= R ? iS1 : inv_g_of_reach<Real>);
+    const Real sub0 = gap0 > Real(0) ? Real(2) * k1_0 * e0 * ig0 : Real(0), sub1 = gap1 > Real(0) ? Real(2) * k1_1 * e1 * ig1 : Real(0);
+    const Real near0 = whole0 - sub0 - Real(2) * (k - k1_0) * e0 * ir0, near1 = whole1 - sub1 - Real(2) * (k - k1_1) * e1 * ir1;
+    const Real far0 = L * (g0 - Real(1)) * (g0 - Real(1)) * (Real(0.5) * ig0), far1 = L * (g1 - Real(1)) * (g1 - Real(1)) * (Real(0.5) * ig1);
+    const Real by_length0 = (gap0 > Real(0)) & !(gap0 < R) ? far0 : near0, by_length1 = (gap1 > Real(0)) & !(gap1 < R) ? far1 : near1;
     const Real reach = root_eight * hA, m0 = q0 - reach, m1 = q1 - reach;
     const Real by_q0 = (m0 > Real(0) ? m0 : Real(0)) * root_half, by_q1 = (m1 > Real(0) ? m1 : Real(0)) * root_half;
-    Real E0 = (by_length0 < by_q0 ? by_length0 : by_q0) + Real(8) * eps * (whole0 + q0);
-    Real E1 = (by_length1 < by_q1 ? by_length1 : by_q1) + Real(8) * eps * (whole1 + q1);
+    Real E0 = (by_length0 < by_q0 ? by_length0 : by_q0) + Real(16) * eps * (whole0 + q0);
+    Real E1 = (by_length1 < by_q1 ? by_length1 : by_q1) + Real(16) * eps * (whole1 + q1);
     Real T0 = q0 < L + E0 ? q0 : L + E0, T1 = q1 < L + E1 ? q1 : L + E1;
     const Real I2 = four_thirds * h * h * h * (A + B) * (A * A + A * B + B * B);
     const Real s0 = sqrt(L * (I2 + dist0 * dist0 * L)) + r0 * L, s1 = sqrt(L * (I2 + dist1 * dist1 * L)) + r1 * L;
@@ -695,13 +759,13 @@ template <class Real>
     Real dist0, dist1;
     zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
     zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
-    return variation_of_geometry(h, count, scale, x0, y0, r0, dist0, axis0, x1, y1, r1, dist1, axis1, cap_axis, rho, coef, lead);
+    return variation_of_geometry(c, h, count, scale, x0, y0, r0, dist0, axis0, x1, y1, r1, dist1, axis1, cap_axis, rho, coef, lead);
 }
 
 // The same for a panel whose geometry is known (zero_geometry's distances and axes).
 template <class Real>
 bool variation_term(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
-    return variation_of_geometry(g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], g.dist[0], g.axis[0], z.re[1], z.im[1],
+    return variation_of_geometry(g.c, g.h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], g.dist[0], g.axis[0], z.re[1], z.im[1],
                                  z.radius[1], g.dist[1], g.axis[1], cap_axis, rho, coef, lead);
 }
 
@@ -845,9 +909,12 @@ Real speed_rounding_bound(const Real (&norms)[3], const Real& a, const Real& b, 
     const Real eps = std::numeric_limits<Real>::epsilon();
     const Real r = abs(a) > abs(b) ? abs(a) : abs(b);
     const Real c = abs((a + b) / Real(2)), h = (b - a) / Real(2);
-    const Real terms = norms[0] + r * (norms[1] + r * norms[2]);
-    const Real curvature = norms[1] + Real(2) * r * norms[2];
-    return eps * (Real(6) * resabs + (b - a) * (Real(3) * terms + (c + Real(3) * h + r) * curvature / Real(2)));
+    const Real m1 = (a >= Real(0) || b <= Real(0)) ? (abs(a) + abs(b)) / Real(2) : r;
+    const Real m2 = (a * a + a * b + b * b) / Real(3);
+    const Real k = c + Real(3) * h;
+    const Real terms = norms[0] + m1 * norms[1] + m2 * norms[2];
+    const Real shift = k * norms[1] + m1 * (norms[1] + Real(2) * k * norms[2]) + Real(2) * m2 * norms[2];
+    return eps * (Real(6) * resabs + (b - a) * (Real(3) * terms + shift / Real(2)));
 }
 
 }  // namespace arcbench
