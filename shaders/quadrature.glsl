@@ -18,7 +18,7 @@
 //   speed_minima           speed_minima.hpp speed_minima
 //   power_of, rho_cap      speed_error_bound.hpp power_of, rho_cap
 //   ellipse_bound          speed_error_bound.hpp ellipse_bound
-//   variation_of_geometry, first_nonzero_chebyshev_error, symmetric_rule_variation_bound
+//   near_slope, variation_of_geometry, first_nonzero_chebyshev_error, symmetric_rule_variation_bound
 //                          speed_error_bound.hpp, the same names
 //   speed_error_bound      speed_error_bound.hpp speed_error_bound
 //   speed_rounding_bound   speed_error_bound.hpp speed_rounding_bound
