@@ -275,9 +275,8 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
 #define ROOT_EIGHT packDouble2x32(uvec2(0x667f3bcdu, 0x4006a09eu))  // double(sqrt(8))
 #define ROOT_HALF packDouble2x32(uvec2(0x667f3bcdu, 0x3fe6a09eu))   // double(sqrt(1 / 2))
 #define FOUR_THIRDS packDouble2x32(uvec2(0x55555555u, 0x3ff55555u)) // double(4 / 3)
-#define TWO_K packDouble2x32(uvec2(0xaa22168cu, 0x402490fdu))       // 2 (double(pi) + 2)
 #define FOUR_K packDouble2x32(uvec2(0xaa22168cu, 0x403490fdu))      // 4 (double(pi) + 2)
-#define INV_TWO_K packDouble2x32(uvec2(0x5e5f5530u, 0x3fb8e51fu))   // double(1 / TWO_K)
+#define INV_TWO_K packDouble2x32(uvec2(0x5e5f5530u, 0x3fb8e51fu))   // double(1 / (2 (double(pi) + 2)))
 #define K_LEN packDouble2x32(uvec2(0xaa22168cu, 0x401490fdu))       // double(pi) + 2
 #define INV_G_REACH packDouble2x32(uvec2(0x4590331cu, 0x3fe279a7u)) // double(3^(-1/2))
 #else
@@ -286,7 +285,6 @@ REAL ellipse_bound(REAL A, REAL M, REAL h, int degree) {
 #define ROOT_EIGHT uintBitsToFloat(0x403504f3u)
 #define ROOT_HALF uintBitsToFloat(0x3f3504f3u)
 #define FOUR_THIRDS uintBitsToFloat(0x3faaaaabu)
-#define TWO_K uintBitsToFloat(0x412487eeu)
 #define FOUR_K uintBitsToFloat(0x41a487eeu)
 #define INV_TWO_K uintBitsToFloat(0x3dc728fau)
 #define K_LEN uintBitsToFloat(0x40a487eeu)

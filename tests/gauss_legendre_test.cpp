@@ -66,10 +66,11 @@ std::vector<std::pair<double, double>> variation_test_spans(const speed_zeros<do
 
 // The rounding bound against the rounding it bounds, in Real: on each curve of the variation
 // tests (cast to Real) and each span of variation_test_spans plus [0.6, 1] and [0.99, 1] (the
-// node term grows with |x|), for the ladder's orders and the fixed orders 1 and 2, the rule
-// computed in Real (gauss_legendre_panel_sum) against the same rule on the same Real curve in
-// long double, its nodes and weights rounded once from long double and not to Real, and d3 = 3 p3
-// exact.  Returns the bound / difference ratios; counts the differences above the bound.
+// node term grows with |x|), for orders 1 to 64, the rule computed in Real
+// (gauss_legendre_panel_sum) against the same rule on the same Real curve computed in long double
+// (the same function on the curve cast to long double, whose nodes and weights are not rounded
+// to Real and whose d3 = 3 p3 is exact).  Returns the bound / difference ratios; counts the
+// differences above the bound.
 template <class Real>
 std::vector<double> rounding_bound_ratios(int& above, int& cases) {
     using LD = long double;
@@ -77,6 +78,7 @@ std::vector<double> rounding_bound_ratios(int& above, int& cases) {
     for (const auto& nc : variation_test_curves()) {
         const scaled_segment<Real, 3> form(nc.c.template cast<Real>());
         const speed_function<Real, 3> f(form.s);
+        const speed_function<LD, 3> exact_f(form.s.template cast<LD>(), speed_function<LD, 3>::unfactored);
         std::vector<std::pair<double, double>> spans = variation_test_spans(speed_function<double, 3>(scaled_segment<double, 3>(nc.c).s).zeros);
         spans.push_back({0.6, 1.0}), spans.push_back({0.99, 1.0});
         for (const auto& [da, db] : spans) {
@@ -84,19 +86,7 @@ std::vector<double> rounding_bound_ratios(int& above, int& cases) {
             if (!(b > a)) continue;
             for (int n : {1, 2, 4, 8, 12, 16, 24, 32, 48, 64}) {
                 const Real computed = gauss_legendre_panel_sum(f, gauss_legendre_panel<Real>{a, b, 0, Real(0)}, &gauss_legendre_rule_of<Real>(n)).value;
-                const auto& exact_rule = gauss_legendre_rule_of<LD>(n);
-                const LD c = (LD(a) + LD(b)) / 2, h = (LD(b) - LD(a)) / 2;
-                LD exact = 0;
-                for (int k = 0; k < n; ++k) {
-                    const LD x = c + h * exact_rule.x[k];
-                    LD s2 = 0;
-                    for (int i = 0; i < 3; ++i) {
-                        const LD v = LD(form.s.p[1][i]) + x * (2 * LD(form.s.p[2][i]) + x * (3 * LD(form.s.p[3][i])));
-                        s2 += v * v;
-                    }
-                    exact += exact_rule.w[k] * std::sqrt(s2);
-                }
-                exact *= h;
+                const LD exact = gauss_legendre_panel_sum(exact_f, gauss_legendre_panel<LD>{LD(a), LD(b), 0, LD(0)}, &gauss_legendre_rule_of<LD>(n)).value;
                 const double diff = double(std::fabs(LD(computed) - exact));
                 const double bound = double(f.rounding_bound(a, b, computed));
                 ++cases;

@@ -151,9 +151,8 @@
 // where the device rounds like the CPU),
 //   eps (6 resabs + (b - a) (3 (|d1| + m1 |d2| + m2 |d3|)
 //                            + (k |d2| + m1 (|d2| + 2 k |d3|) + 2 m2 |d3|) / 2)).
-// With the sups over [a, b] in place of the means (r = max(|a|, |b|) for m1, r^2 for m2, r for
-// |x| in k), the bound on [0, 1] would be 1.26 to 1.96 times this one, median 1.75, on the
-// benchmarks' 256 random curves (a throwaway comparison, resabs their lengths).
+// (With the sups over [a, b] in place of the means, r = max(|a|, |b|) for m1, r^2 for m2 and r
+// for |x| in k, it would be larger wherever the panel is wide.)
 //
 // The bound is computed in the working precision; its own rounding is a few ulps of the bound
 // (relative), far inside the slack of the inequalities above.  rho is capped so that rho^n stays
