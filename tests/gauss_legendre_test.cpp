@@ -299,8 +299,9 @@ TEST(gauss_legendre_test, a_batch_plan_is_each_segments_own_plan) {
 // The batch form (gauss_legendre_batch.hpp) equals segment_arclength bit for bit, in double and
 // float, on the adversarial curves, random curves over several blocks, points and NaN curves; and
 // for 1, 2 and 3 threads and any order of the curves (which changes which panels share a vector).
-// The 978 curves make blocks of 128, 96 and 64 curves on 1, 2 and 3 threads
-// (gauss_legendre_batch_block), so blocks of several planner blocks are checked too.
+// The 978 curves make blocks of 224, 96 and 64 curves on 1, 2 and 3 threads
+// (gauss_legendre_batch_block), so a block of two planner blocks, one full and one not, is
+// checked too.
 template <class Real>
 void check_batch_equals_scalar() {
     std::vector<cubic<Real, 3>> curves;
@@ -318,7 +319,7 @@ void check_batch_equals_scalar() {
         auto reversed = records;
         std::reverse(reversed.begin(), reversed.end());
         for (int threads : {1, 2, 3}) {
-            EXPECT_EQ(gauss_legendre_batch_block(curves.size(), threads), std::size_t(threads == 1 ? 128 : threads == 2 ? 96 : 64));
+            EXPECT_EQ(gauss_legendre_batch_block(curves.size(), threads), std::size_t(threads == 1 ? 224 : threads == 2 ? 96 : 64));
             std::vector<scalar_result<Real>> out(curves.size()), back(curves.size());
             batch_arclength<Real>(records, o, out, threads);
             batch_arclength<Real>(reversed, o, back, threads);

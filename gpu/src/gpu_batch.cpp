@@ -206,8 +206,8 @@ gpu_timing gpu_batch::arclength(std::span<const curve_record<Real>> curves, cons
 // (finish_gauss_legendre); a curve whose first plan assumed too much length is planned again and
 // its panels evaluated in a second round, as on the CPU.  The fixed rule (method gauss-legendre)
 // is the same with one panel, [0, 1], of opt.n points, finished as fixed_gauss_legendre.  The
-// CPU's share (preparing, planning gauss_legendre_block curves at a time, finishing) runs on
-// OpenMP's threads while the device waits; a segment's plan and its finish depend on that
+// CPU's share (preparing, factoring and planning in tasks of gauss_legendre_batch_block curves,
+// as the CPU batch's blocks, finishing) runs on OpenMP's threads while the device waits; a segment's plan and its finish depend on that
 // segment alone, so the results are the same bits on any number of threads.
 template <class Real>
 gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>> curves, const arclength_options<Real>& opt,
@@ -268,13 +268,14 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
             }
             c.active = true;
         }
-        // The zeros, gauss_legendre_block curves per task (find_speed_zeros_of: SIMD lanes across
-        // curves; the same bits on any thread count).
-        const auto chunks = std::ptrdiff_t((n + gauss_legendre_block - 1) / gauss_legendre_block);
+        // The zeros, a task's curves at a time (find_speed_zeros_of: SIMD lanes across curves;
+        // the same bits on any thread count).
+        const std::size_t task = gauss_legendre_batch_block(n, omp_get_max_threads());
+        const auto chunks = std::ptrdiff_t((n + task - 1) / task);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t chunk = 0; chunk < chunks; ++chunk) {
-            std::size_t active[gauss_legendre_block], count = 0;
-            for (std::size_t i = std::size_t(chunk) * gauss_legendre_block; i < std::min(n, std::size_t(chunk + 1) * gauss_legendre_block); ++i)
+            std::size_t active[gauss_legendre_batch_most], count = 0;
+            for (std::size_t i = std::size_t(chunk) * task; i < std::min(n, std::size_t(chunk + 1) * task); ++i)
                 if (st[i].active) active[count++] = i;
             find_speed_zeros_of<Real, 3>(count, [&](std::size_t k) -> speed_function<Real, 3>& { return *st[active[k]].f; });
         }
@@ -310,18 +311,19 @@ gpu_timing gpu_batch::gauss_legendre_lengths(std::span<const curve_record<Real>>
                 spans.resize(requests.size());
                 // Each block into its own list, then the lists in order, their spans moved by the
                 // panels before them.
-                const std::size_t blocks = (requests.size() + gauss_legendre_block - 1) / gauss_legendre_block;
+                const std::size_t per_block = gauss_legendre_batch_block(requests.size(), omp_get_max_threads());
+                const std::size_t blocks = (requests.size() + per_block - 1) / per_block;
                 if (block_panels.size() < blocks) block_panels.resize(blocks);
 #pragma omp parallel for schedule(dynamic, 1)
                 for (std::size_t b = 0; b < blocks; ++b) {
-                    const std::size_t first = b * gauss_legendre_block, k = std::min(gauss_legendre_block, requests.size() - first);
+                    const std::size_t first = b * per_block, k = std::min(per_block, requests.size() - first);
                     block_panels[b].clear();
                     planners[std::size_t(omp_get_thread_num())].plan(std::span(requests).subspan(first, k), block_panels[b],
                                                                      std::span(spans).subspan(first, k));
                 }
                 for (std::size_t b = 0; b < blocks; ++b) {
                     const auto base = std::uint32_t(panels.size());
-                    for (std::size_t r = b * gauss_legendre_block; r < std::min(requests.size(), (b + 1) * gauss_legendre_block); ++r)
+                    for (std::size_t r = b * per_block; r < std::min(requests.size(), (b + 1) * per_block); ++r)
                         spans[r].first += base;
                     panels.insert(panels.end(), block_panels[b].begin(), block_panels[b].end());
                 }

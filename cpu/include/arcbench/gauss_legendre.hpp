@@ -172,17 +172,16 @@ struct gauss_legendre_plan_span {
     plan_outcome outcome = plan_outcome::met;
 };
 
-// Segments planned together by gauss_legendre_planner (its working set then stays in cache), and
-// the unit of the batch's blocks (gauss_legendre_batch_block, gauss_legendre_batch.hpp).  Measured,
-// as the batch's block too and before the plan's lanes scanned the ladder, in one run each (`arcbench_benchmarks
-// --benchmark_filter='arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|hard)/threads:(1|2)'
-// --benchmark_min_time=0.3 --benchmark_repetitions=3`, medians, curves/s): random, 1 and 2
-// threads: 858 k and 1.84 M with 32, 867 k and 1.71 M with 128, 864 k and 1.73 M with 512; hard:
-// 2.05 M and 4.00 M, 1.80 M and 3.75 M, 1.94 M and 3.88 M.  Within the runs' noise on one thread;
-// 32 the fastest on two (smaller blocks balance better).  Planning 128 at a time, with the batch's
-// blocks of 128, was within this machine's noise of 32 after the scan (two alternated runs of the
-// bounded rows: 2.90 and 3.41 M against 2.89 and 3.30 M curves/s on the random set).
-inline constexpr std::size_t gauss_legendre_block = 32;
+// Segments planned together by gauss_legendre_planner (its working set then stays in cache; the
+// more segments, the fuller the vectors of a round's later, smaller groups), and the unit of the
+// batch's largest blocks (gauss_legendre_batch_block, gauss_legendre_batch.hpp).  Measured with
+// the batch's blocks, in two alternated runs of a build of each (`arcbench_benchmarks
+// --benchmark_filter='^arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|random2d|hard)/threads:(1|2)/'
+// --benchmark_min_time=0.2`, curves/s): 128 per plan and up to 512 per batch block against 32
+// and 128, random, 1 and 2 threads, 4.43 and 4.45 M against 4.06 and 4.33 M, 8.69 and 8.59 M
+// against 8.28 and 8.39 M; random2d 4.10 and 4.17 M against 4.01 and 4.03 M; hard 3.07 and
+// 3.13 M against 2.98 and 3.03 M.
+inline constexpr std::size_t gauss_legendre_block = 128;
 
 // The plan of many segments at once (file comment, "The plan"), round by round: every panel waiting
 // in a round gets its variation bound and its order one SIMD lane per panel (variation_lane; the
@@ -357,7 +356,7 @@ private:
             alignas(64) lane_int ok[lanes], order[lanes];
 #pragma omp simd
             for (int l = 0; l < lanes; ++l) {
-                ok[l] = detail::variation_lane(c[l], h[l], int(count[l]), scale[l], x0[l], y0[l], r0[l], x1[l], y1[l], r1[l], cap_axis,
+                ok[l] = detail::variation_lane(c[l], h[l], count[l], scale[l], x0[l], y0[l], r0[l], x1[l], y1[l], r1[l], cap_axis,
                                                axis0[l], axis1[l], rho[l], coef[l], lead[l]);
                 r[l] = Real(1) / (rho[l] * rho[l]);
             }

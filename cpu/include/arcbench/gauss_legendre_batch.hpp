@@ -41,16 +41,19 @@ namespace arcbench {
 
 // Curves per block of the batch, planned gauss_legendre_block (gauss_legendre.hpp) at a time: up to
 // four times that, so that each rule's vectors get more of their lanes filled (2.1 to 2.6 panels
-// per random curve, spread over the ladder's 14 rules), but no more than a quarter of each thread's share, so that
-// small batches still spread over the threads.  Measured (`arcbench_benchmarks
+// per random curve, spread over the ladder's 14 rules), but no more than a quarter of each
+// thread's share, in steps of gauss_legendre_batch_grain curves, so that small batches still
+// spread over the threads.  Measured with the planner's block (gauss_legendre.hpp); earlier,
+// with planner blocks of 32 and batch blocks of up to 128 against 32 (`arcbench_benchmarks
 // --benchmark_filter='^arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|random2d|hard)/threads:1/'
-// --benchmark_min_time=0.2 --benchmark_repetitions=3`, medians, two runs alternated with a build
-// of 32 per block): 3.41 and 3.44 M curves/s against 3.33 and 3.33 M on the random set, 3.12 and
-// 3.13 M against 3.04 and 3.02 M on random2d, 2.72 and 2.68 M against 2.61 and 2.60 M on the
-// hard set.
+// --benchmark_min_time=0.2 --benchmark_repetitions=3`, medians, two runs alternated): 3.41 and
+// 3.44 M curves/s against 3.33 and 3.33 M on the random set, 3.12 and 3.13 M against 3.04 and
+// 3.02 M on random2d, 2.72 and 2.68 M against 2.61 and 2.60 M on the hard set.
+// The GPU path's CPU share takes its tasks by the same rule (gpu_batch.cpp).
+inline constexpr std::size_t gauss_legendre_batch_grain = 32, gauss_legendre_batch_most = 4 * gauss_legendre_block;
 inline std::size_t gauss_legendre_batch_block(std::size_t n, int threads) {
-    const std::size_t share = n / (4 * std::size_t(threads > 0 ? threads : 1)) / gauss_legendre_block * gauss_legendre_block;
-    return std::clamp(share, gauss_legendre_block, 4 * gauss_legendre_block);
+    const std::size_t share = n / (4 * std::size_t(threads > 0 ? threads : 1)) / gauss_legendre_batch_grain * gauss_legendre_batch_grain;
+    return std::clamp(share, gauss_legendre_batch_grain, gauss_legendre_batch_most);
 }
 
 namespace detail {

@@ -666,9 +666,11 @@ template <class Real>
 // Branch-free on the panel [c - h, c + h] (its half-width h) and the zeros (x_k, y_k), radius r_k,
 // k < count, with each zero's distance from c and semi-major axis (zero_distance_and_axis's; any value for a
 // zero past count), so that a plan evaluates it one SIMD lane per panel (gauss_legendre.hpp,
-// through variation_lane).
-template <class Real>
-[[gnu::always_inline]] inline bool variation_of_geometry(const Real& c, const Real& h, int count, const Real& scale, const Real& x0,
+// through variation_lane).  `count` is any integer type: a SIMD loop passes its lane integers, as
+// wide as Real (an int beside 64-bit Reals would make GCC's vectors twice as many lanes as the
+// loop has, so that it falls back to 32-byte vectors).
+template <class Real, class Count>
+[[gnu::always_inline]] inline bool variation_of_geometry(const Real& c, const Real& h, Count count, const Real& scale, const Real& x0,
                                                          const Real& y0, const Real& r0, const Real& dist0, const Real& axis0,
                                                          const Real& x1, const Real& y1, const Real& r1, const Real& dist1,
                                                          const Real& axis1, const Real& cap_axis, Real& rho, Real& coef, Real& lead) {
@@ -751,8 +753,8 @@ template <class Real>
 
 // variation_of_geometry from the zeros alone; it also returns each zero's semi-major axis
 // (zero_geometry's), which a plan's split needs.
-template <class Real>
-[[gnu::always_inline]] inline bool variation_lane(const Real& c, const Real& h, int count, const Real& scale, const Real& x0, const Real& y0, const Real& r0,
+template <class Real, class Count>
+[[gnu::always_inline]] inline bool variation_lane(const Real& c, const Real& h, Count count, const Real& scale, const Real& x0, const Real& y0, const Real& r0,
                            const Real& x1, const Real& y1, const Real& r1, const Real& cap_axis, Real& axis0, Real& axis1, Real& rho,
                            Real& coef, Real& lead) {
     Real dist0, dist1;
