@@ -449,16 +449,18 @@ void invert_setup(benchmark::State& state, inversion_method method, double tol, 
     state.counters["table_entries_per_curve"] = entries / double(curves.size());
 }
 
-// Baseline: Boost's toms748_solve on s(u) - s, with s(u) from Boost's gauss_kronrod<double, 61>
-// (from 0 to u at every evaluation) at the same tolerance, stopping as arcbench does: once the
-// last |s(u) - s| is at most tol L, or the bracket is 2^-50 relative; the answer is the last u
-// evaluated.  The queries are those of invert_with_setup (the same distances); the set-up is each
+// Baseline: Boost's toms748_solve on s(u) - s, with s(u) from Boost's gauss_kronrod<double, P>
+// for each P = 15, 31, 61 (from 0 to u at every evaluation; tools/performance_table.py quotes
+// the fastest that meets the tolerance) at the same tolerance, stopping as arcbench does: once
+// the last |s(u) - s| is at most tol L, or the bracket is 2^-50 relative; the answer is the last
+// u evaluated.  The queries are those of invert_with_setup (the same distances); the set-up is each
 // curve's length L by the same rule (the bracket's end).  Items are queries.
 // s(u) uses Boost's default maximum depth, 15: on a short [0, u] Boost 1.74's estimate is not
 // scaled by the half-width (docs/numerics.md), so with depth 30 it recursed for minutes on the
 // first query of 256 per curve; 15 bounds that (and max_rel_error, the true distance error,
 // shows the accuracy it reaches).
 constexpr unsigned boost_root_max_depth = 15;
+template <unsigned P>
 void boost_toms748(benchmark::State& state, double tol, std::string set, int per_curve) {
     std::vector<curve_record<double>> curves;  // as invert_with_setup
     for (const auto& c : curve_set(set)) curves.push_back(curve_record<double>::from(c));
@@ -470,7 +472,7 @@ void boost_toms748(benchmark::State& state, double tol, std::string set, int per
         for (std::size_t i = 0; i < curves.size(); ++i) {
             const auto c = curves[i].to_cubic();
             auto s_of = [&](double u) {
-                return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+                return boost::math::quadrature::gauss_kronrod<double, P>::integrate(
                     [&](double x) {
                         ++evals;
                         return c.speed(x);
@@ -631,7 +633,9 @@ void register_all() {
         RegisterBenchmark(("baseline/boost_tanh_sinh/tol:1e-12/set:" + set).c_str(), boost_tanh_sinh, 1e-12, set);
         for (int q : {1, 16, 256}) {
             const std::string tail = "/tol:1e-12/queries_per_curve:" + std::to_string(q) + "/set:" + set;
-            RegisterBenchmark(("baseline/boost_toms748_gk61" + tail).c_str(), boost_toms748, 1e-12, set, q);
+            RegisterBenchmark(("baseline/boost_toms748_gk15" + tail).c_str(), boost_toms748<15>, 1e-12, set, q);
+            RegisterBenchmark(("baseline/boost_toms748_gk31" + tail).c_str(), boost_toms748<31>, 1e-12, set, q);
+            RegisterBenchmark(("baseline/boost_toms748_gk61" + tail).c_str(), boost_toms748<61>, 1e-12, set, q);
             RegisterBenchmark(("invert_with_setup/method:newton" + tail).c_str(), invert_with_setup, inversion_method::newton, 1e-12, set, q, arclength_method::gauss);
             RegisterBenchmark(("invert_with_setup/method:bisection" + tail).c_str(), invert_with_setup, inversion_method::bisection, 1e-12, set, q, arclength_method::gauss);
             RegisterBenchmark(("invert_with_setup/method:newton/quadrature:gauss-legendre-bounded" + tail).c_str(), invert_with_setup,

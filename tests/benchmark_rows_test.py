@@ -7,8 +7,10 @@ Checked, for the sets random and hard (and random2d for the Boost pairs):
 - every Boost baseline (gauss_kronrod 15, 31, 61, tanh_sinh) at 1e-12 reports its true error and
   its unconverged count;
 - every inversion row (queries alone, set-up alone, set-up plus 1, 16 and 256 queries per curve,
-  Boost toms748) reports its true distance error against the 50-digit reference and how many
-  answers miss the tolerance, and that error is a number in [0, 1];
+  Boost toms748 on each gauss_kronrod pair) reports its true distance error against the
+  50-digit reference and how many answers miss the tolerance, and that error is a number in
+  [0, 1];
+- where a toms748 row meets the tolerance, the table names the fastest that does;
 - a row whose answers miss the tolerance is marked in the table;
 - the set-up rows report evaluations per curve, the table method its entries per curve.
 """
@@ -58,7 +60,8 @@ def main(path):
         for q in (1, 16, 256):
             tail = f"/tol:1e-12/queries_per_curve:{q}/set:{s}"
             inversion += [f"invert_with_setup/method:newton{tail}", f"invert_with_setup/method:bisection{tail}",
-                          f"invert_with_setup/method:chebyshev{tail}", f"baseline/boost_toms748_gk61{tail}",
+                          f"invert_with_setup/method:chebyshev{tail}", f"baseline/boost_toms748_gk15{tail}",
+                          f"baseline/boost_toms748_gk31{tail}", f"baseline/boost_toms748_gk61{tail}",
                           f"invert_with_setup/method:newton/quadrature:gauss-legendre-bounded{tail}"]
         need(f"invert_setup/method:newton/tol:1e-12/set:{s}", "evaluations_per_item", "table_entries_per_curve")
         need(f"invert_setup/method:newton/quadrature:gauss-legendre-bounded/tol:1e-12/set:{s}", "evaluations_per_item", "table_entries_per_curve")
@@ -81,6 +84,13 @@ def main(path):
         for s in ("random", "random2d", "hard"):
             if not any("vs the fastest Boost that meets 1e-12, `" in l and f"`, {s}, 1 thread" in l for l in lines):
                 failures.append(f"the table names no fastest Boost configuration for the set {s}")
+        for s in ("random", "hard"):
+            for q in (1, 16, 256):
+                tail = f"/tol:1e-12/queries_per_curve:{q}/set:{s}"
+                meets = [p for p in (15, 31, 61) if rows.get(f"baseline/boost_toms748_gk{p}{tail}", {}).get("tolerance_missed", 1) == 0]
+                named = [l for l in lines if "vs the fastest Boost that meets 1e-12, `toms748`" in l and f"set-up + {q} queries per curve, {s} |" in l]
+                if meets and len(named) != 1:
+                    failures.append(f"toms748 meets 1e-12 at {q} queries per curve on {s} (gauss_kronrod {meets}) but the table names no fastest")
         # The set-up-included rows are all in the table: one that misses must be marked there.
         missed = sum(1 for n in inversion if "queries_per_curve" in n and rows.get(n, {}).get("tolerance_missed", 0) > 0)
         marked = text.count("answers miss the tolerance")

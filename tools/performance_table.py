@@ -148,11 +148,26 @@ def main(path):
             tail = f"/tol:1e-12/queries_per_curve:{q}/set:{s}"
             row(f"newton vs bisection, 1e-12, set-up + {q} queries per curve, {s}", f"invert_with_setup/method:newton{tail}",
                 f"invert_with_setup/method:bisection{tail}")
+            # Boost's toms748 on each gauss_kronrod pair, and the fastest of them whose answers
+            # all meet the tolerance (true distance error against the reference), named in the row.
+            toms = None
+            for p in (15, 31, 61):
+                name = f"baseline/boost_toms748_gk{p}{tail}"
+                if name not in med:
+                    continue
+                ok = med[name].get("tolerance_missed", 1) == 0
+                rows.append((f"Boost `toms748` on `gauss_kronrod<double, {p}>` s(u), set-up + {q} queries per curve, {s}", si(rate(name)),
+                             "meets 1e-12" if ok else "**misses 1e-12**", err(name)))
+                if ok and (toms is None or rate(name) > rate(toms[1])):
+                    toms = (f"`toms748` on `gauss_kronrod<double, {p}>`", name)
             row(f"newton vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
                 f"invert_with_setup/method:newton{tail}", f"baseline/boost_toms748_gk61{tail}")
             panels = f"invert_with_setup/method:newton/quadrature:gauss-legendre-bounded{tail}"
             row(f"newton on bounded panels vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
                 panels, f"baseline/boost_toms748_gk61{tail}")
+            if toms:
+                row(f"newton on bounded panels vs the fastest Boost that meets 1e-12, {toms[0]}, set-up + {q} queries per curve, {s}",
+                    panels, toms[1])
             row(f"newton on bounded panels vs newton, 1e-12, set-up + {q} queries per curve, {s}", panels, f"invert_with_setup/method:newton{tail}")
             row(f"newton on bounded panels vs bisection, 1e-12, set-up + {q} queries per curve, {s}", panels,
                 f"invert_with_setup/method:bisection{tail}")
