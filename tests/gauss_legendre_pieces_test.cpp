@@ -10,7 +10,9 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <type_traits>
 #include <vector>
 
 #include "arcbench/curve_sets.hpp"
@@ -192,6 +194,77 @@ TEST(gauss_legendre_pieces_test, short_pieces_take_few_nodes) {
     }
     std::printf("nodes per piece: %.2f for pieces of 1e-4 to 1e-9 of their panel, %.2f for half panels (the panels: %.2f)\n",
                 double(short_nodes) / double(short_pieces), double(half_nodes) / double(half_pieces), double(panel_nodes) / double(half_pieces));
+}
+
+// The order a piece takes on its panel's ellipse (detail::piece_order) against the bound of
+// the file comment in long double, from the same q and M: where an order reports, its bound is at
+// least the exact one and within the allowance, and the order below it misses the allowance
+// (up to the rounding margins: 1e-3 relative); where some order meets the allowance by that
+// margin (and, in float, its bound's denominator is in range), one reports.  In double and
+// float, on random curves' panels, pieces of 1e-6 to the whole of their panel.
+template <class Real>
+void check_piece_orders(int& checked, int& above_two) {
+    const std::vector<std::pair<double, double>> spans = {{0, 1e-6}, {0, 1e-3}, {0, 0.3}, {0, 1}, {0.77, 1}, {0.4, 0.6}, {0.2, 0.2 + 1e-2}};
+    const std::vector<double> rels = std::is_same_v<Real, float> ? std::vector<double>{1e-3, 1e-5} : std::vector<double>{1e-8, 1e-13};
+    for (const auto& c : random_beziers(909, 48)) {
+        cubic<Real, 3> cr;
+        for (int k = 0; k < 4; ++k)
+            for (int d = 0; d < 3; ++d) cr.p[k][d] = Real(c.p[k][d]);
+        const speed_function<Real, 3> f(cr);
+        std::vector<gauss_legendre_panel<Real>> panels;
+        std::vector<gauss_legendre_sum<Real>> sums;
+        bounded_gauss_legendre(f, Real(0), Real(1), {Real(rels.back()), Real(0)}, panels, sums);
+        long double L = 0;
+        for (const auto& s : sums) L += s.value;
+        for (const auto& panel : panels) {
+            const auto e = panel_ellipse_of(f, panel.a, panel.b);
+            if (!e.usable()) continue;
+            const Real w = panel.b - panel.a;
+            for (double rel : rels)
+                for (const auto& [s, t] : spans) {
+                    const Real x = panel.a + Real(s) * w, y = t == 1 ? panel.b : panel.a + Real(t) * w;
+                    if (!(y > x)) continue;
+                    const Real allowance = Real(rel * double(L)) * (y - x) / w;
+                    Real bound = -1;
+                    const int i = detail::piece_order(e, x, y, allowance, bound);
+                    const long double q = (long double)e.q * ((long double)e.b - e.a) / ((long double)y - x);
+                    const long double d = std::min(q + std::sqrt(q * (q + 2)), 65535.0L), rho2 = (1 + d) * (1 + d);
+                    const auto exact = [&](std::size_t o) {
+                        const int n = gauss_legendre_orders[o];
+                        return ((long double)y - x) / 2 * 64 / 15 * e.M * rho2 / ((rho2 - 1) * std::pow(rho2, (long double)n));
+                    };
+                    const auto in_range = [&](std::size_t o) {
+                        return (rho2 - 1) * std::pow(rho2, (long double)gauss_legendre_orders[o]) <= (long double)std::numeric_limits<Real>::max() / 2;
+                    };
+                    ++checked;
+                    if (i >= 0) {
+                        EXPECT_GE((long double)bound, exact(std::size_t(i)) * (1 - 1e-12L)) << "order index " << i;
+                        EXPECT_LE(bound, allowance);
+                        if (i > 0) {
+                            EXPECT_GT(exact(std::size_t(i - 1)), (long double)allowance * (1 - 1e-3L)) << "order index " << i << " is not the least";
+                        }
+                        above_two += i > 1;
+                    }
+                    for (std::size_t o = 0; o < gauss_legendre_orders.size(); ++o)
+                        if (in_range(o) && exact(o) <= (long double)allowance * (1 - 1e-3L)) {
+                            EXPECT_GE(i, 0) << "order index " << o << " meets the allowance, none reported (q " << q << ")";
+                            if (i >= 0) {
+                                EXPECT_LE(std::size_t(i), o);
+                            }
+                            break;
+                        }
+                }
+        }
+    }
+}
+
+TEST(gauss_legendre_pieces_test, a_piece_takes_the_least_order_that_meets_its_allowance) {
+    int checked = 0, above_two = 0, float_checked = 0, float_above_two = 0;
+    check_piece_orders<double>(checked, above_two);
+    check_piece_orders<float>(float_checked, float_above_two);
+    std::printf("%d double pieces (%d above the two lowest orders), %d float pieces (%d)\n", checked, above_two, float_checked, float_above_two);
+    EXPECT_GT(above_two, 0);
+    EXPECT_GT(float_above_two, 0);
 }
 
 // The partials at the panel's eighths: nondecreasing from 0 to the panel's computed length, and on

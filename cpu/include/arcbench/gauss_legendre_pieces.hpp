@@ -147,14 +147,13 @@ int piece_order(const panel_ellipse<Real>& e, const Real& x, const Real& y, cons
     const Real room = allowance * gap * (Real(1) - Real(4) * eps);
     // The ladder's steps of 1, 2, 4 and 6 points multiply rho^2n by rho^2, rho^4, rho^8 or rho^12.
     const Real rho4 = rho2 * rho2, rho8 = rho4 * rho4, step[7] = {Real(0), rho2, rho4, Real(0), rho8, Real(0), rho8 * rho4};
-    // rho^2 <= 2^32, so rho^12 <= 2^192: below this no step overflows.
-    constexpr Real largest = std::numeric_limits<Real>::max() / Real(6.2771017353866807e57L);
     Real power = rho4;  // rho^2n for n = gauss_legendre_orders[0] = 2
     for (std::size_t i = 0; i < gauss_legendre_orders.size(); ++i) {
-        if (i > 0) {
-            if (!(power <= largest)) return -1;  // (only in float: rho^2n past its range)
-            power = power * step[gauss_legendre_orders[i] - gauss_legendre_orders[i - 1]];
-        }
+        if (i > 0) power = power * step[gauss_legendre_orders[i] - gauss_legendre_orders[i - 1]];
+        // The bound's denominator past the range (rho^2 <= 2^32 and n <= 30, so only in float,
+        // where a product that overflows is infinite): this order's bound and every higher one's
+        // could not be represented, so none is taken.
+        if (!(gap * power <= std::numeric_limits<Real>::max())) return -1;
         if (lhs <= room * power) {
             bound = lhs / (gap * power) * (Real(1) + Real(4) * eps);
             const Real tiny = std::numeric_limits<Real>::min();
