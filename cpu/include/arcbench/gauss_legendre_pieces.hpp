@@ -195,18 +195,22 @@ quadrature_result<Real> piece_gauss_legendre(const speed_function<Real, Dim>& f,
     // What the truncation may take: the allowance less the rounding bound at its largest, with
     // resabs = h sum w |f| <= (y - x) sup |f| (the whole allowance where that leaves nothing).
     const Real eps = std::numeric_limits<Real>::epsilon();
-    // (the estimate's rounding bound too: it grows with resabs)
+    // (the estimate's rounding bound too: speed_rounding_bound's part that does not grow with
+    // resabs, plus 6 eps of resabs from it and 5 eps from piece_sum's plain lanes)
+    const Real fixed = f.rounding_bound(x, y, Real(0));
     Real rounding(0);
     const auto room = [&](const Real& sup) {
-        const Real resabs = (y - x) * sup;
-        rounding = f.rounding_bound(x, y, resabs) + Real(5) * eps * resabs;
+        rounding = fixed + Real(11) * eps * ((y - x) * sup);
         const Real left = allowance - rounding;
         return left > Real(0) ? left : allowance;
     };
     const int rule = inside && e.usable() ? piece_order(e, x, y, room(e.M), bound) : -1;
     auto apply = [&](int chosen, const Real& truncation) {
         r.value = piece_sum(f, x, y, chosen);
-        r.error_estimate = truncation + rounding;
+        // The rounding bound again with the computed resabs, where that is smaller: the terms are
+        // all >= 0, so resabs is within 5 eps of the four-lane sum r.value (8 eps covers it).
+        const Real computed = fixed + Real(11) * eps * (r.value * (Real(1) + Real(8) * eps));
+        r.error_estimate = truncation + (computed < rounding ? computed : rounding);
         r.evaluations = std::size_t(gauss_legendre_orders[std::size_t(chosen)]);
         if (!(r.error_estimate <= allowance)) r.status = quadrature_status::roundoff_limited;
         return r;
