@@ -88,7 +88,7 @@ def main(path):
             for q in (1, 16, 256):
                 tail = f"/tol:1e-12/queries_per_curve:{q}/set:{s}"
                 meets = [p for p in (15, 31, 61) if rows.get(f"baseline/boost_toms748_gk{p}{tail}", {}).get("tolerance_missed", 1) == 0]
-                named = [l for l in lines if "vs the fastest Boost that meets 1e-12, `toms748`" in l and f"set-up + {q} queries per curve, {s} |" in l]
+                named = [l for l in lines if "newton on bounded panels vs the fastest Boost that meets 1e-12, `toms748`" in l and f"set-up + {q} queries per curve, {s} |" in l]
                 if meets and len(named) != 1:
                     failures.append(f"toms748 meets 1e-12 at {q} queries per curve on {s} (gauss_kronrod {meets}) but the table names no fastest")
         # The set-up-included rows are all in the table: one that misses must be marked there.

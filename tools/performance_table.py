@@ -160,9 +160,11 @@ def main(path):
                              "meets 1e-12" if ok else "**misses 1e-12**", err(name)))
                 if ok and (toms is None or rate(name) > rate(toms[1])):
                     toms = (f"`toms748` on `gauss_kronrod<double, {p}>`", name)
-            row(f"newton vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
-                f"invert_with_setup/method:newton{tail}", f"baseline/boost_toms748_gk61{tail}")
+            if toms:
+                row(f"newton vs the fastest Boost that meets 1e-12, {toms[0]}, set-up + {q} queries per curve, {s}",
+                    f"invert_with_setup/method:newton{tail}", toms[1])
             panels = f"invert_with_setup/method:newton/quadrature:gauss-legendre-bounded{tail}"
+            # (and against gauss_kronrod<double, 61>, the pair the inversion target names)
             row(f"newton on bounded panels vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
                 panels, f"baseline/boost_toms748_gk61{tail}")
             if toms:
@@ -173,8 +175,9 @@ def main(path):
                 f"invert_with_setup/method:bisection{tail}")
             row(f"chebyshev vs newton, 1e-12, set-up + {q} queries per curve, {s}", f"invert_with_setup/method:chebyshev{tail}",
                 f"invert_with_setup/method:newton{tail}")
-            row(f"chebyshev vs Boost `toms748` on `gauss_kronrod<double, 61>` s(u), set-up + {q} queries per curve, {s}",
-                f"invert_with_setup/method:chebyshev{tail}", f"baseline/boost_toms748_gk61{tail}")
+            if toms:
+                row(f"chebyshev vs the fastest Boost that meets 1e-12, {toms[0]}, set-up + {q} queries per curve, {s}",
+                    f"invert_with_setup/method:chebyshev{tail}", toms[1])
     gpu = ["gpu/evaluate/precision:double/time:kernel/manual_time", "gpu/stream_write/precision:double/time:kernel/manual_time"]
     device = next((med[g].get("label") for g in gpu if g in med), None) or \
         next((v.get("label") for k, v in sorted(med.items()) if k.startswith("gpu/") and v.get("label")), None)
