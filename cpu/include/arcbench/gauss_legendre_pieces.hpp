@@ -33,8 +33,10 @@
 // piece is planned on its own (bounded_gauss_legendre).  Where the panel has no ellipse but a
 // small bound for every rule of degree 2 or more (flat_rate), a piece takes it in proportion to
 // its width, at two nodes.  The estimate is the bound plus the rounding bound: speed_rounding_bound
-// and the 5 eps of resabs of piece_sum's plain lanes, with resabs at its largest, (y - x) sup |f|
-// (M, or sup |f| on the piece); so it bounds the true error of the computed value.
+// and the 5 eps of resabs of piece_sum's plain lanes, the smaller of that with resabs at its
+// largest, (y - x) sup |f| (M, or sup |f| on the piece), which the order's choice assumes, and
+// with the computed sum, raised by 8 eps (its terms are all >= 0); so it bounds the true error
+// of the computed value.
 //
 // The partials (panel_partials).  The n speeds at a panel's nodes, already computed for its
 // length, define the polynomial p of degree n - 1 through them; its integrals from a to
