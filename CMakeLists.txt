@@ -31,6 +31,10 @@ endif()
 if(ARCBENCH_SANITIZE)
   target_compile_options(arcbench_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(arcbench_warnings INTERFACE -fsanitize=address,undefined)
+  # Added to every executable that may open a Vulkan device (the test suites, the CLI): keeps
+  # the driver loaded, so that LeakSanitizer does not report its statics' allocations as leaks
+  # (cmake/keep_libraries_loaded.cpp).
+  set(ARCBENCH_SANITIZE_SOURCES ${PROJECT_SOURCE_DIR}/cmake/keep_libraries_loaded.cpp)
 endif()
 
 if(ARCBENCH_BUILD_TESTS)

@@ -42,6 +42,7 @@ add_executable(arcbench
   cli/invert_command.cpp
   cli/animate_command.cpp
   cli/score_command.cpp
+  ${ARCBENCH_SANITIZE_SOURCES}
 )
 target_link_libraries(arcbench PRIVATE arcbench_runner arcbench::reports CLI11::CLI11 nlohmann_json::nlohmann_json arcbench_warnings)
 target_include_directories(arcbench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -4,7 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 include(GoogleTest)
 
 function(arcbench_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+  add_executable(${name} ${name}.cpp ${ARGN} ${ARCBENCH_SANITIZE_SOURCES})
   target_link_libraries(${name} PRIVATE arcbench::cpu GTest::gtest_main arcbench_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
