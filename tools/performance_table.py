@@ -54,6 +54,10 @@ def main(path):
         ea, eb = err(a), err(b) if b else "-"
         rows.append((label, si(ra) + (f" vs {si(rb)}" if b else ""), ratio + note, ea + (f" vs {eb}" if eb not in ("-", ea) else "")))
 
+    def fastest(met):
+        # Of the (label, row) pairs whose true error meets the tolerance, the fastest, or None.
+        return max(met, key=lambda m: rate(m[1]), default=None)
+
     rt = "/real_time"
     for p in ("double", "float"):
         for t in (1, 2):
@@ -93,7 +97,7 @@ def main(path):
     boost_configs = (("gauss_kronrod<double, 15>", "boost_gauss_kronrod15"), ("gauss_kronrod<double, 31>", "boost_gauss_kronrod31"),
                      ("gauss_kronrod<double, 61>", "boost_gauss_kronrod61"), ("tanh_sinh<double>", "boost_tanh_sinh"))
     for s in ("random", "random2d", "hard"):
-        best = None
+        met = []
         for label, key in boost_configs:
             name = f"baseline/{key}/tol:1e-12/set:{s}"
             if name not in med:
@@ -105,8 +109,9 @@ def main(path):
             depth = "" if "tanh_sinh" in key else " (depth 30)"
             rows.append((f"Boost `{label}` 1e-12, {s}, 1 thread{depth}", si(rate(name)), "meets 1e-12" if ok else "**misses 1e-12**",
                          err(name) + (f", {evals:.0f} evaluations" if evals else "") + f", {b.get('unconverged', 0):.0f} unconverged"))
-            if ok and (best is None or rate(name) > rate(best[1])):
-                best = (label, name)
+            if ok:
+                met.append((label, name))
+        best = fastest(met)
         if best is None:
             continue
         for pair, stem in (("(30, 61)", "arclength/method:gauss/tol:1e-12"), ("(15, 31)", "arclength/method:gauss/rule:31/tol:1e-12"),
@@ -150,7 +155,7 @@ def main(path):
                 f"invert_with_setup/method:bisection{tail}")
             # Boost's toms748 on each gauss_kronrod pair, and the fastest of them whose answers
             # all meet the tolerance (true distance error against the reference), named in the row.
-            toms = None
+            met = []
             for p in (15, 31, 61):
                 name = f"baseline/boost_toms748_gk{p}{tail}"
                 if name not in med:
@@ -158,8 +163,9 @@ def main(path):
                 ok = med[name].get("tolerance_missed", 1) == 0
                 rows.append((f"Boost `toms748` on `gauss_kronrod<double, {p}>` s(u), set-up + {q} queries per curve, {s}", si(rate(name)),
                              "meets 1e-12" if ok else "**misses 1e-12**", err(name)))
-                if ok and (toms is None or rate(name) > rate(toms[1])):
-                    toms = (f"`toms748` on `gauss_kronrod<double, {p}>`", name)
+                if ok:
+                    met.append((f"`toms748` on `gauss_kronrod<double, {p}>`", name))
+            toms = fastest(met)
             if toms:
                 row(f"newton vs the fastest Boost that meets 1e-12, {toms[0]}, set-up + {q} queries per curve, {s}",
                     f"invert_with_setup/method:newton{tail}", toms[1])
