@@ -121,11 +121,12 @@ struct planned_terms {
     Real best;  // t.bound(2N - 1)
 };
 
-// Every candidate of the bound on [a, b].
+// Every candidate of the bound on [a, b]; the variation terms `known` where given.
 template <class Real, int Dim>
-planned_terms<Real> planned_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& cap) {
+planned_terms<Real> planned_terms_of(const speed_function<Real, Dim>& f, const Real& a, const Real& b, const Real& cap,
+                                     const known_variation<Real>* known = nullptr) {
     planned_terms<Real> p;
-    p.t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap);
+    p.t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, f.zeros, a, b, cap, known);
     p.best = p.t.bound(2 * gauss_legendre_max_order - 1);
     return p;
 }
@@ -267,6 +268,7 @@ private:
         int order = -1;
         Real best{0}, bound{0};
         Real axis[2]{};
+        known_variation<Real> variation{};  // the lane's, which every candidate then reuses
     };
     struct accepted {
         std::uint32_t curve;
@@ -413,6 +415,7 @@ private:
             for (int l = 0; l < used; ++l) {
                 node& n = nodes_[g + std::size_t(l)];
                 n.axis[0] = axis0[l], n.axis[1] = axis1[l];
+                n.variation = {ok[l] != 0, rho[l], coef[l], lead[l]};
                 if (ok[l] != 0) {
                     n.full = -1;
                     n.best = best[l];
@@ -425,7 +428,7 @@ private:
     }
 
     void full_terms(node& n) {
-        const planned_terms<Real> t = planned_terms_of<Real, Dim>(*requests_[n.curve].f, n.a, n.b, cap());
+        const planned_terms<Real> t = planned_terms_of<Real, Dim>(*requests_[n.curve].f, n.a, n.b, cap(), &n.variation);
         n.full = int(full_.size());
         full_.push_back(t.t);
         n.best = t.best;

@@ -887,9 +887,20 @@ struct speed_bound_terms {
     }
 };
 
+// A panel's variation terms already computed, for the same panel, zeros and cap (a plan's SIMD
+// lanes compute them first: variation_lane, the same operations as variation_term, so the same
+// bits).
+template <class Real>
+struct known_variation {
+    bool applies;
+    Real rho, coef, lead;
+};
+
+// `known`, where given, stands for variation_term's result.
 template <class Real, int Dim>
 speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim],
-                                             const speed_zeros<Real>& z, const Real& a, const Real& b, const Real& cap) {
+                                             const speed_zeros<Real>& z, const Real& a, const Real& b, const Real& cap,
+                                             const known_variation<Real>* known = nullptr) {
     using std::sqrt;
     const detail::panel_geometry<Real> g = detail::geometry_of<Real, Dim>(d1, d2, d3, z, a, b);
     const Real cap_axis = (cap + Real(1) / cap) / Real(2);
@@ -898,7 +909,12 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
     t.count = detail::kept_candidates(g, z, cap_axis, t.fixed, t.coef, t.rho, polynomial);
     t.flat = polynomial < g.flat ? polynomial : g.flat;
     t.sup_bound = g.flat;
-    t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef, t.variation_lead);
+    if (known) {
+        t.variation = known->applies;
+        t.variation_rho = known->rho, t.variation_coef = known->coef, t.variation_lead = known->lead;
+    } else {
+        t.variation = detail::variation_term(g, z, cap_axis, t.variation_rho, t.variation_coef, t.variation_lead);
+    }
     t.residual_part = detail::residual_share(g);
     return t;
 }
