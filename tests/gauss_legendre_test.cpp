@@ -296,6 +296,96 @@ TEST(gauss_legendre_test, a_batch_plan_is_each_segments_own_plan) {
     }
 }
 
+// The planner's SIMD lanes for panels the variation bound does not cover
+// (detail::candidates_lane and detail::candidates_bound) give every candidate of
+// speed_bound_terms_of bit for bit, called one panel at a time and eight to a SIMD loop: the
+// degree-free bounds, the residual's share, the candidates that keep factors (in its order) and
+// the bound at every degree of the ladder; on the adversarial curves (cusps on and beside the
+// panels, hairpins, near-cusps), in 2D and 3D, double and float, on [0, 1] and random panels.
+template <class Real, int Dim>
+void check_candidate_lanes() {
+    using lane_int = std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t>;
+    constexpr int lanes = 8;
+    const Real cap = rho_cap<Real>(2 * gauss_legendre_max_order - 1), cap_axis = (cap + Real(1) / cap) / Real(2);
+    std::mt19937_64 rng(17);
+    auto uniform = [&] { return Real(double(rng() >> 11) * 0x1.0p-53); };
+    std::vector<speed_function<Real, Dim>> fs;
+    for (const auto& nc : test::adversarial_curves(404)) {
+        cubic<Real, Dim> c;
+        for (int k = 0; k < 4; ++k)
+            for (int i = 0; i < Dim; ++i) c.p[k][i] = Real(nc.c.p[k][i]);
+        fs.emplace_back(c);
+    }
+    int checked = 0, differ = 0, unbounded = 0;
+    for (const auto& f : fs) {
+        const auto& z = f.zeros;
+        Real a[lanes], b[lanes];
+        for (int l = 0; l < lanes; ++l) {
+            a[l] = l == 0 ? Real(0) : uniform(), b[l] = l == 0 ? Real(1) : uniform();
+            if (a[l] > b[l]) std::swap(a[l], b[l]);
+            if (!(b[l] > a[l])) a[l] = Real(0), b[l] = Real(1);
+        }
+        Real residual[5];
+        for (int i = 0; i < 5; ++i) residual[i] = z.residual[std::size_t(i)];
+        const lane_int count = z.count, squared = z.squared ? 1 : 0;
+        Real flat[lanes], sup_bound[lanes], part[lanes], fixed[lanes][3], coef[lanes][3], rho[lanes][3];
+        lane_int valid[lanes][3];
+        Real at[lanes][gauss_legendre_orders.size()];
+        // One lane at a time, and eight to a SIMD loop; both against the scalar terms.
+        for (bool simd : {false, true}) {
+            const auto lane = [&](int l) {
+                Real fx[3], cf[3], rh[3], squares[3][6];
+                lane_int va[3];
+                detail::candidates_lane<Real, lane_int, Dim>(f.d1, f.d2, f.d3, count, squared, z.scale, z.re[0], z.im[0], z.re[1],
+                                                             z.im[1], residual, a[l], b[l], cap_axis, flat[l], sup_bound[l], part[l], fx,
+                                                             cf, rh, va);
+                for (int k = 0; k < 3; ++k) {
+                    squares[k][0] = rh[k];
+                    for (int j = 1; j < 6; ++j) squares[k][j] = squares[k][j - 1] * squares[k][j - 1];
+                    fixed[l][k] = fx[k], coef[l][k] = cf[k], rho[l][k] = rh[k], valid[l][k] = va[k];
+                }
+                for (std::size_t i = 0; i < gauss_legendre_orders.size(); ++i)
+                    at[l][i] = detail::candidates_bound(flat[l], fx, cf, squares, va, lane_int(2 * gauss_legendre_orders[i] - 1));
+            };
+            if (simd) {
+#pragma omp simd
+                for (int l = 0; l < lanes; ++l) lane(l);
+            } else {
+                for (int l = 0; l < lanes; ++l) lane(l);
+            }
+            for (int l = 0; l < lanes; ++l) {
+                auto t = speed_bound_terms_of<Real, Dim>(f.d1, f.d2, f.d3, z, a[l], b[l], cap);
+                unbounded += !t.variation;
+                t.variation = false;  // the lanes are for the panels it does not cover
+                bool same = flat[l] == t.flat && sup_bound[l] == t.sup_bound && part[l] == t.residual_part;
+                int kept = 0;
+                for (int k = 0; k < 3; ++k) {
+                    if (valid[l][k] == 0) continue;
+                    same = same && kept < t.count && fixed[l][k] == t.fixed[kept] && coef[l][k] == t.coef[kept] && rho[l][k] == t.rho[kept];
+                    ++kept;
+                }
+                same = same && kept == t.count;
+                for (std::size_t i = 0; i < gauss_legendre_orders.size(); ++i)
+                    same = same && at[l][i] == t.bound(2 * gauss_legendre_orders[i] - 1);
+                ++checked;
+                if (!same && differ++ < 5)
+                    ADD_FAILURE() << (sizeof(Real) == 8 ? "double" : "float") << " " << Dim << "D, zeros " << z.count << ", panel [" << a[l]
+                                  << ", " << b[l] << "]" << (simd ? " in a SIMD loop" : "");
+            }
+        }
+    }
+    EXPECT_EQ(differ, 0);
+    EXPECT_GT(checked, 500);
+    EXPECT_GT(unbounded, 10);  // panels where the lanes are what the planner uses
+}
+
+TEST(gauss_legendre_test, candidate_lanes_are_the_scalar_candidates) {
+    check_candidate_lanes<double, 3>();
+    check_candidate_lanes<double, 2>();
+    check_candidate_lanes<float, 3>();
+    check_candidate_lanes<float, 2>();
+}
+
 // The batch form (gauss_legendre_batch.hpp) equals segment_arclength bit for bit, in double and
 // float, on the adversarial curves, random curves over several blocks, points and NaN curves; and
 // for 1, 2 and 3 threads and any order of the curves (which changes which panels share a vector).

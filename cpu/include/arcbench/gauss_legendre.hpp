@@ -41,6 +41,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -322,18 +323,29 @@ private:
 
     // The variation terms and orders of this round's panels, one SIMD lane per panel, `widest`
     // at a time, or on narrower vectors where a group has few panels (a plan of one segment, a
-    // piece of an inversion), each lane's operations the same; every candidate where the
-    // variation bound does not apply.
+    // piece of an inversion), each lane's operations the same; then every candidate, and the
+    // order, of the panels where the variation bound does not apply (a zero on or near the real
+    // axis: cusps, hairpins), gathered into groups of their own, again one lane per panel.  In
+    // alternated runs of a build of each (`arcbench_benchmarks
+    // --benchmark_filter='^arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|random2d|hard)/threads:1'
+    // --benchmark_min_time=0.2 --benchmark_repetitions=3`, three rounds, medians), the hard set
+    // went from 3.21-3.65 M curves/s, those candidates one panel at a time, to 3.94-4.30 M; the
+    // same plans, bit for bit, on the random and hard sets, near-cusps and both precisions.
     void terms_of_round() {
         constexpr int widest = int(64 / sizeof(Real));
-        for (std::size_t g = 0; g < nodes_.size(); g += widest) {
-            const int used = int(std::min<std::size_t>(widest, nodes_.size() - g));
-            if (used == 1) terms_of_group<1>(g, used);
-            else if (used <= 2) terms_of_group<2>(g, used);
-            else if (used <= 4) terms_of_group<4>(g, used);
-            else if (used <= 8 || widest == 8) terms_of_group<8>(g, used);
-            else terms_of_group<widest>(g, used);
-        }
+        const auto in_groups = [](std::size_t size, auto&& group) {
+            for (std::size_t g = 0; g < size; g += widest) {
+                const int used = int(std::min<std::size_t>(widest, size - g));
+                if (used == 1) group.template operator()<1>(g, used);
+                else if (used <= 2) group.template operator()<2>(g, used);
+                else if (used <= 4) group.template operator()<4>(g, used);
+                else if (used <= 8 || widest == 8) group.template operator()<8>(g, used);
+                else group.template operator()<widest>(g, used);
+            }
+        };
+        unbounded_.clear();
+        in_groups(nodes_.size(), [&]<int lanes>(std::size_t g, int used) { terms_of_group<lanes>(g, used); });
+        in_groups(unbounded_.size(), [&]<int lanes>(std::size_t g, int used) { full_terms_of_group<lanes>(g, used); });
     }
 
     template <int lanes>
@@ -421,9 +433,96 @@ private:
                     n.best = best[l];
                     n.order = int(order[l]), n.bound = bound[l];
                 } else {
-                    full_terms(n);
+                    unbounded_.push_back(std::uint32_t(g + std::size_t(l)));
                 }
             }
+        }
+    }
+
+    // Every candidate of the bound, and the least order that meets the share, for this round's
+    // panels where the variation bound does not apply (unbounded_[g, g + used)), one SIMD lane per
+    // panel: what full_terms computes, the same bits (detail::candidates_lane,
+    // detail::candidates_bound; the bisection of order_for, each lane's own).
+    template <int lanes>
+    void full_terms_of_group(std::size_t g, int used) {
+        using lane_int = std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t>;
+        static const Real cap_axis = (cap() + Real(1) / cap()) / Real(2);
+        alignas(64) Real a[lanes], b[lanes], allowance[lanes], scale[lanes], x0[lanes], y0[lanes], x1[lanes], y1[lanes];
+        alignas(64) Real d1[Dim][lanes], d2[Dim][lanes], d3[Dim][lanes], residual[5][lanes];
+        alignas(64) lane_int count[lanes], squared[lanes];
+        for (int l = 0; l < lanes; ++l) {
+            const node& n = nodes_[unbounded_[g + std::size_t(l < used ? l : 0)]];
+            const auto& f = *requests_[n.curve].f;
+            const auto& z = f.zeros;
+            a[l] = n.a, b[l] = n.b, allowance[l] = share(n);
+            count[l] = z.count, squared[l] = z.squared ? 1 : 0, scale[l] = z.scale;
+            x0[l] = z.re[0], y0[l] = z.im[0], x1[l] = z.re[1], y1[l] = z.im[1];
+            for (int i = 0; i < Dim; ++i) d1[i][l] = f.d1[i], d2[i][l] = f.d2[i], d3[i][l] = f.d3[i];
+            for (int i = 0; i < 5; ++i) residual[i][l] = z.residual[std::size_t(i)];
+        }
+        alignas(64) Real flat[lanes], sup_bound[lanes], residual_part[lanes], fixed[3][lanes], coef[3][lanes], rho[3][lanes], best[lanes],
+            bound[lanes];
+        alignas(64) lane_int valid[3][lanes], order[lanes];
+        // The ladder's degrees, 2n - 1, and the bisection's steps (order_for's: at most
+        // bit_width(last_rule) halvings of [0, last_rule]).
+        static constexpr auto degrees = [] {
+            std::array<lane_int, gauss_legendre_orders.size()> d{};
+            for (std::size_t i = 0; i < d.size(); ++i) d[i] = lane_int(2 * gauss_legendre_orders[i] - 1);
+            return d;
+        }();
+        constexpr int halvings = std::bit_width(unsigned(last_rule));
+        // (The inner loops unrolled: GCC vectorizes no loop with control flow left in it.)
+#pragma omp simd
+        for (int l = 0; l < lanes; ++l) {
+            Real e1[Dim], e2[Dim], e3[Dim], res[5], fx[3], cf[3], rh[3];
+            lane_int va[3];
+#pragma GCC unroll 16
+            for (int i = 0; i < Dim; ++i) e1[i] = d1[i][l], e2[i] = d2[i][l], e3[i] = d3[i][l];
+#pragma GCC unroll 16
+            for (int i = 0; i < 5; ++i) res[i] = residual[i][l];
+            detail::candidates_lane<Real, lane_int, Dim>(e1, e2, e3, count[l], squared[l], scale[l], x0[l], y0[l], x1[l], y1[l], res, a[l], b[l],
+                                                         cap_axis, flat[l], sup_bound[l], residual_part[l], fx, cf, rh, va);
+            Real squares[3][6];
+#pragma GCC unroll 3
+            for (int k = 0; k < 3; ++k) {
+                squares[k][0] = rh[k];
+#pragma GCC unroll 5
+                for (int j = 1; j < 6; ++j) squares[k][j] = squares[k][j - 1] * squares[k][j - 1];
+            }
+            const Real top = detail::candidates_bound(flat[l], fx, cf, squares, va, degrees[std::size_t(last_rule)]);
+            lane_int lo = 0, hi = last_rule;
+            Real at_hi = top;
+#pragma GCC unroll 16
+            for (int step = 0; step < halvings; ++step) {
+                const lane_int mid = (lo + hi) / 2;
+                const Real at_mid = detail::candidates_bound(flat[l], fx, cf, squares, va, degrees[std::size_t(mid)]);
+                const bool active = lo < hi, meets = at_mid <= allowance[l];
+                hi = active & meets ? mid : hi;
+                at_hi = active & meets ? at_mid : at_hi;
+                lo = active & !meets ? mid + 1 : lo;
+            }
+            best[l] = top;
+            order[l] = top <= allowance[l] ? hi : lane_int(-1);
+            bound[l] = at_hi;
+#pragma GCC unroll 16
+            for (int k = 0; k < 3; ++k) fixed[k][l] = fx[k], coef[k][l] = cf[k], rho[k][l] = rh[k], valid[k][l] = va[k];
+        }
+        for (int l = 0; l < used; ++l) {
+            node& n = nodes_[unbounded_[g + std::size_t(l)]];
+            speed_bound_terms<Real>& t = full_.emplace_back();
+            t.flat = flat[l], t.sup_bound = sup_bound[l], t.residual_part = residual_part[l];
+            t.count = 0;
+            for (int k = 0; k < 3; ++k) {
+                if (valid[k][l] == 0) continue;
+                t.fixed[t.count] = fixed[k][l], t.coef[t.count] = coef[k][l], t.rho[t.count] = rho[k][l];
+                ++t.count;
+            }
+            t.variation = false;
+            t.variation_rho = n.variation.rho, t.variation_coef = n.variation.coef, t.variation_lead = n.variation.lead;
+            n.full = int(full_.size()) - 1;
+            n.best = best[l];
+            n.order = int(order[l]);
+            if (n.order >= 0) n.bound = bound[l];
         }
     }
 
@@ -522,7 +621,7 @@ private:
     std::vector<node> nodes_, next_, parents_, next_parents_;
     std::vector<accepted> accepted_;
     std::vector<speed_bound_terms<Real>> full_;
-    std::vector<std::uint32_t> start_;
+    std::vector<std::uint32_t> start_, unbounded_;
 };
 
 // The plan of [a, b] for an absolute allowance `allowed` (shared among panels by width): the

@@ -507,7 +507,8 @@ void zero_geometry(const speed_zeros<Real>& z, const Real& a, const Real& b, pan
 
 // |Q'(c)| + h |Q''(c)| + h^2 |d3| >= sup f on [c - h, c + h] (Taylor at c, each term's norm).
 template <class Real, int Dim>
-Real speed_sup_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const Real& c, const Real& h) {
+[[gnu::always_inline]] inline Real speed_sup_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const Real& c,
+                                                   const Real& h) {
     using std::sqrt;
     Real v0(0), v1(0), v2(0);
     for (int i = 0; i < Dim; ++i) {
@@ -918,6 +919,102 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
     t.residual_part = detail::residual_share(g);
     return t;
 }
+
+namespace detail {
+
+// speed_bound_terms_of's candidates other than the variation bound (geometry_of and
+// kept_candidates), branch-free, so that a plan computes them one SIMD lane per panel where the
+// variation bound does not apply (gauss_legendre.hpp): the same operations on the same operands,
+// so the same bits.  The zeros are x_k + i y_k, k < count (count <= 2); `squared` and `residual`
+// are speed_zeros'.  The candidates that keep factors are in slots keep - 1 (keep = 1, 2, 3),
+// valid[keep - 1] where kept_candidates keeps them, which it does in that order.  `Count` is the
+// lane integer type (variation_of_geometry says why).
+template <class Real, class Count, int Dim>
+[[gnu::always_inline]] inline void candidates_lane(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], Count count,
+                                                   Count squared, const Real& scale, const Real& x0, const Real& y0, const Real& x1,
+                                                   const Real& y1, const Real (&residual)[5], const Real& a, const Real& b,
+                                                   const Real& cap_axis, Real& flat, Real& sup_bound, Real& residual_part,
+                                                   Real (&fixed)[3], Real (&coef)[3], Real (&rho)[3], Count (&valid)[3]) {
+    using std::abs;
+    using std::sqrt;
+    const Real eps = std::numeric_limits<Real>::epsilon();
+    const Real inf = std::numeric_limits<Real>::infinity();
+    const bool has0 = count > 0, has1 = count > 1;
+    // geometry_of
+    const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
+    Real dist0, axis0, dist1, axis1;
+    zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
+    zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
+    dist0 = has0 ? dist0 : Real(0), axis0 = has0 ? axis0 : Real(0);
+    dist1 = has1 ? dist1 : Real(0), axis1 = has1 ? axis1 : Real(0);
+    const Real whole = Real(2) * h * speed_sup_bound<Real, Dim>(d1, d2, d3, c, h);
+    const Real sup0 = dist0 + h, sup1 = dist1 + h;
+    const Real inside0 = (x0 > a) & (x0 < b) ? (x0 - a < b - x0 ? x0 - a : b - x0) : Real(0);
+    const Real inside1 = (x1 > a) & (x1 < b) ? (x1 - a < b - x1 ? x1 - a : b - x1) : Real(0);
+    const Real gap0 = x0 < a ? a - x0 : (x0 > b ? x0 - b : Real(0)), gap1 = x1 < a ? a - x1 : (x1 > b ? x1 - b : Real(0));
+    const Real low0 = sqrt(gap0 * gap0 + y0 * y0), low1 = sqrt(gap1 * gap1 + y1 * y1);
+    Real sup_f0 = scale, min_f0 = scale;
+    sup_f0 = has0 ? sup_f0 * sup0 : sup_f0, min_f0 = has0 ? min_f0 * low0 : min_f0;
+    sup_f0 = has1 ? sup_f0 * sup1 : sup_f0, min_f0 = has1 ? min_f0 * low1 : min_f0;
+    const Real r = abs(c) + h;
+    const Real R = (((residual[4] * r + residual[3]) * r + residual[2]) * r + residual[1]) * r + residual[0];
+    const Real root = sqrt(R), by_min = R / min_f0;
+    Real res = squared != 0 ? ((min_f0 > Real(0)) & (by_min < root) ? by_min : root) : R;
+    res += Real(2) * eps * sup_f0;
+    // kept_factors, keep = 0 .. 3: the projection of each factor not kept (`others`, the kept
+    // factors' sups), A and M of those kept.
+    const Real part0 = has0 ? Real(0) + (has1 ? scale * sup1 : scale) * (y0 + Real(2) * inside0) : Real(0);
+    const Real part1 = has1 ? Real(0) + scale * sup0 * (y1 + Real(2) * inside1) : Real(0);
+    const Real projected = has1 ? part0 + part1 : part0;
+    const Real polynomial_part = Real(4) * h * (res + projected);
+    Real A[3], M[3], projection[3];
+    A[0] = axis0 < cap_axis ? axis0 : cap_axis;
+    projection[0] = has1 ? Real(0) + scale * sup0 * (y1 + Real(2) * inside1) : Real(0);
+    A[1] = axis1 < cap_axis ? axis1 : cap_axis;
+    projection[1] = Real(0) + scale * sup1 * (y0 + Real(2) * inside0);
+    A[2] = axis1 < A[0] ? axis1 : A[0];
+    projection[2] = Real(0);
+    M[0] = scale * (dist0 + h * A[0]);
+    M[0] = has1 ? M[0] * (abs(c - x1) + h * A[0]) : M[0];
+    M[1] = scale * (abs(c - x0) + h * A[1]) * (dist1 + h * A[1]);
+    M[2] = scale * (dist0 + h * A[2]) * (dist1 + h * A[2]);
+#pragma GCC unroll 3
+    for (int k = 0; k < 3; ++k) {
+        const Real rk = A[k] + sqrt((A[k] - Real(1)) * (A[k] + Real(1)));
+        fixed[k] = Real(4) * h * (res + projection[k]);
+        coef[k] = Real(8) * M[k] * h / (rk - Real(1));
+        rho[k] = rk;
+        valid[k] = ((k == 0 ? has0 : has1) & (A[k] > Real(1))) ? Count(1) : Count(0);
+    }
+    // The double pair (count == 2), and the least polynomial g.
+    const Real dx = (x0 - x1) / Real(2), dy = (y0 - y1) / Real(2);
+    const Real pair = Real(4) * h * (res + scale * (dx * dx + dy * dy));
+    Real polynomial = polynomial_part < inf ? polynomial_part : inf;
+    polynomial = has1 & (pair < polynomial) ? pair : polynomial;
+    flat = polynomial < whole ? polynomial : whole;
+    sup_bound = whole;
+    residual_part = Real(4) * h * res;
+}
+
+// speed_bound_terms::bound(degree) for candidates_lane's slots and no variation bound, degree >=
+// 2 and < 64, with squares[k][j] = rho[k]^(2^j) as power_of squares them: power_of's products, in
+// its order, so the same bits.
+template <class Real, class Count>
+[[gnu::always_inline]] inline Real candidates_bound(const Real& flat, const Real (&fixed)[3], const Real (&coef)[3],
+                                                    const Real (&squares)[3][6], const Count (&valid)[3], Count degree) {
+    Real bound = flat;
+#pragma GCC unroll 3
+    for (int k = 0; k < 3; ++k) {
+        Real power(1);
+#pragma GCC unroll 6
+        for (int j = 0; j < 6; ++j) power = ((degree >> j) & 1) != 0 ? power * squares[k][j] : power;
+        const Real candidate = fixed[k] + coef[k] / power;
+        bound = (valid[k] != 0) & (candidate < bound) ? candidate : bound;
+    }
+    return bound;
+}
+
+}  // namespace detail
 
 // The rounding bound of the file comment; norms[k] = |d_(k+1)| (Euclidean).
 template <class Real>
