@@ -189,7 +189,8 @@ inline constexpr std::size_t gauss_legendre_block = 128;
 // in a round gets its variation bound and its order one SIMD lane per panel (variation_lane; the
 // order by a scan of the ladder, every lane at once), and only then, panel by panel, is it
 // accepted or split; the halves of a split wait for the next round.  Every candidate of the bound
-// is computed only where the variation bound does not apply, or where a split does not reduce it.
+// is computed only where the variation bound does not apply (then, with the order, one SIMD lane
+// per panel too: full_terms_of_group) or where a split does not reduce it (full_terms).
 // A segment's panels, its decisions and every bit of their bounds depend on that segment alone (a
 // lane's operations do not depend on the other lanes, and its panels are decided in an order of
 // its own), so plan_gauss_legendre, one segment, gives the same plan as any batch that holds it.
