@@ -498,9 +498,9 @@ private:
                 const lane_int mid = (lo + hi) / 2;
                 const Real at_mid = detail::candidates_bound(flat[l], fx, cf, squares, va, degrees[std::size_t(mid)]);
                 const bool active = lo < hi, meets = at_mid <= allowance[l];
-                hi = active & meets ? mid : hi;
-                at_hi = active & meets ? at_mid : at_hi;
-                lo = active & !meets ? mid + 1 : lo;
+                hi = (active & meets) ? mid : hi;
+                at_hi = (active & meets) ? at_mid : at_hi;
+                lo = (active & !meets) ? mid + 1 : lo;
             }
             best[l] = top;
             order[l] = top <= allowance[l] ? hi : lane_int(-1);

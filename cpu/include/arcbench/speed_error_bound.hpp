@@ -949,8 +949,8 @@ template <class Real, class Count, int Dim>
     dist1 = has1 ? dist1 : Real(0), axis1 = has1 ? axis1 : Real(0);
     const Real whole = Real(2) * h * speed_sup_bound<Real, Dim>(d1, d2, d3, c, h);
     const Real sup0 = dist0 + h, sup1 = dist1 + h;
-    const Real inside0 = (x0 > a) & (x0 < b) ? (x0 - a < b - x0 ? x0 - a : b - x0) : Real(0);
-    const Real inside1 = (x1 > a) & (x1 < b) ? (x1 - a < b - x1 ? x1 - a : b - x1) : Real(0);
+    const Real inside0 = ((x0 > a) & (x0 < b)) ? (x0 - a < b - x0 ? x0 - a : b - x0) : Real(0);
+    const Real inside1 = ((x1 > a) & (x1 < b)) ? (x1 - a < b - x1 ? x1 - a : b - x1) : Real(0);
     const Real gap0 = x0 < a ? a - x0 : (x0 > b ? x0 - b : Real(0)), gap1 = x1 < a ? a - x1 : (x1 > b ? x1 - b : Real(0));
     const Real low0 = sqrt(gap0 * gap0 + y0 * y0), low1 = sqrt(gap1 * gap1 + y1 * y1);
     Real sup_f0 = scale, min_f0 = scale;
@@ -959,7 +959,7 @@ template <class Real, class Count, int Dim>
     const Real r = abs(c) + h;
     const Real R = (((residual[4] * r + residual[3]) * r + residual[2]) * r + residual[1]) * r + residual[0];
     const Real root = sqrt(R), by_min = R / min_f0;
-    Real res = squared != 0 ? ((min_f0 > Real(0)) & (by_min < root) ? by_min : root) : R;
+    Real res = squared != 0 ? (((min_f0 > Real(0)) & (by_min < root)) ? by_min : root) : R;
     res += Real(2) * eps * sup_f0;
     // kept_factors, keep = 0 .. 3: the projection of each factor not kept (`others`, the kept
     // factors' sups), A and M of those kept.
@@ -990,7 +990,7 @@ template <class Real, class Count, int Dim>
     const Real dx = (x0 - x1) / Real(2), dy = (y0 - y1) / Real(2);
     const Real pair = Real(4) * h * (res + scale * (dx * dx + dy * dy));
     Real polynomial = polynomial_part < inf ? polynomial_part : inf;
-    polynomial = has1 & (pair < polynomial) ? pair : polynomial;
+    polynomial = (has1 & (pair < polynomial)) ? pair : polynomial;
     flat = polynomial < whole ? polynomial : whole;
     sup_bound = whole;
     residual_part = Real(4) * h * res;
@@ -1009,7 +1009,7 @@ template <class Real, class Count>
 #pragma GCC unroll 6
         for (int j = 0; j < 6; ++j) power = ((degree >> j) & 1) != 0 ? power * squares[k][j] : power;
         const Real candidate = fixed[k] + coef[k] / power;
-        bound = (valid[k] != 0) & (candidate < bound) ? candidate : bound;
+        bound = ((valid[k] != 0) & (candidate < bound)) ? candidate : bound;
     }
     return bound;
 }
