@@ -202,7 +202,7 @@ interpolant_terms<Real> interpolant_terms_of(const speed_function<Real, Dim>& f,
     t.count = 0;
     t.polynomial = false;
     t.polynomial_fixed = std::numeric_limits<Real>::infinity();
-    // The zeros' axes come from the variation lane, which computes them as zero_geometry does.
+    // The zeros' axes come from the variation lane, which computes them as geometry_of does.
     const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
     Real coef(0), axis[2];
     t.variation = variation_lane(c, h, z.count, z.scale, z.re[0], z.im[0], z.radius[0], z.re[1], z.im[1], z.radius[1], cap_axis, axis[0],

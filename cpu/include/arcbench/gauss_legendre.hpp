@@ -288,6 +288,14 @@ private:
         static const Real c = rho_cap<Real>(2 * gauss_legendre_max_order - 1);
         return c;
     }
+    // The semi-major axis of cap's ellipse, as speed_bound_terms_of computes it from cap.
+    static const Real& cap_axis() {
+        static const Real a = (cap() + Real(1) / cap()) / Real(2);
+        return a;
+    }
+    // Lane integers as wide as Real, so that every array of a lane loop fills a vector the same
+    // way.
+    using lane_int = std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t>;
 
     Real share(const node& n) const { return segments_[n.curve].density * (n.b - n.a); }
 
@@ -351,13 +359,10 @@ private:
 
     template <int lanes>
     void terms_of_group(std::size_t g, int used) {
-        static const Real cap_axis = (cap() + Real(1) / cap()) / Real(2);
+        const Real& cap_axis = this->cap_axis();
         {
             alignas(64) Real c[lanes], h[lanes], allowance[lanes], scale[lanes], x0[lanes], y0[lanes], r0[lanes], x1[lanes], y1[lanes],
                 r1[lanes];
-            // Lane integers as wide as Real, so that every array of the loops below fills a vector
-            // the same way.
-            using lane_int = std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t>;
             alignas(64) lane_int count[lanes];
             for (int l = 0; l < lanes; ++l) {
                 // Unused lanes repeat the group's first panel; their results are dropped.
@@ -446,8 +451,7 @@ private:
     // detail::candidates_bound; the bisection of order_for, each lane's own).
     template <int lanes>
     void full_terms_of_group(std::size_t g, int used) {
-        using lane_int = std::conditional_t<sizeof(Real) == 8, std::int64_t, std::int32_t>;
-        static const Real cap_axis = (cap() + Real(1) / cap()) / Real(2);
+        const Real& cap_axis = this->cap_axis();
         alignas(64) Real a[lanes], b[lanes], allowance[lanes], scale[lanes], x0[lanes], y0[lanes], x1[lanes], y1[lanes];
         alignas(64) Real d1[Dim][lanes], d2[Dim][lanes], d3[Dim][lanes], residual[5][lanes];
         alignas(64) lane_int count[lanes], squared[lanes];
@@ -518,8 +522,7 @@ private:
                 t.fixed[t.count] = fixed[k][l], t.coef[t.count] = coef[k][l], t.rho[t.count] = rho[k][l];
                 ++t.count;
             }
-            t.variation = false;
-            t.variation_rho = n.variation.rho, t.variation_coef = n.variation.coef, t.variation_lead = n.variation.lead;
+            t.variation = false;  // (so bound() reads no variation terms)
             n.full = int(full_.size()) - 1;
             n.best = best[l];
             n.order = int(order[l]);

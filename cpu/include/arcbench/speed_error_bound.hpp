@@ -496,15 +496,6 @@ template <class Real>
     axis = (sqrt((wx - Real(1)) * (wx - Real(1)) + wy * wy) + sqrt((wx + Real(1)) * (wx + Real(1)) + wy * wy)) / Real(2);
 }
 
-// What every bound needs of the zeros: c, h, and per zero dist and axis (0 past z.count).
-template <class Real>
-void zero_geometry(const speed_zeros<Real>& z, const Real& a, const Real& b, panel_geometry<Real>& g) {
-    const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
-    g.c = c, g.h = h;
-    g.dist[0] = g.dist[1] = g.axis[0] = g.axis[1] = Real(0);
-    for (int k = 0; k < z.count; ++k) zero_distance_and_axis(c, h, z.re[k], z.im[k], g.dist[k], g.axis[k]);
-}
-
 // |Q'(c)| + h |Q''(c)| + h^2 |d3| >= sup f on [c - h, c + h] (Taylor at c, each term's norm).
 template <class Real, int Dim>
 [[gnu::always_inline]] inline Real speed_sup_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const Real& c,
@@ -521,101 +512,132 @@ template <class Real, int Dim>
     return sqrt(v0) + h * (sqrt(v1) + h * sqrt(v2));
 }
 
-template <class Real, int Dim>
-panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
-                                 const Real& a, const Real& b) {
+// The panel's geometry (panel_geometry) from the zeros x_k + i y_k, k < count (count <= 2), and
+// speed_zeros' scale, squared and residual, branch-free (a zero past `count` has distance and
+// axis 0 and leaves the products alone), so that a plan computes it one SIMD lane per panel too
+// (candidates_lane) with the same bits as geometry_of.  `Count` is an integer type (a SIMD loop
+// passes its lane integers: variation_of_geometry says why).
+template <class Real, class Count, int Dim, class Residual>
+[[gnu::always_inline]] inline void geometry_lane(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], Count count,
+                                                 Count squared, const Real& scale, const Real& x0, const Real& y0, const Real& x1,
+                                                 const Real& y1, const Residual& residual, const Real& a, const Real& b,
+                                                 panel_geometry<Real>& g) {
     using std::abs;
     using std::sqrt;
     const Real eps = std::numeric_limits<Real>::epsilon();
-    panel_geometry<Real> g;
-    zero_geometry(z, a, b, g);
-    const Real c = g.c, h = g.h;
+    const bool has0 = count > 0, has1 = count > 1;
+    const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
+    g.c = c, g.h = h;
+    zero_distance_and_axis(c, h, x0, y0, g.dist[0], g.axis[0]);
+    zero_distance_and_axis(c, h, x1, y1, g.dist[1], g.axis[1]);
+    g.dist[0] = has0 ? g.dist[0] : Real(0), g.axis[0] = has0 ? g.axis[0] : Real(0);
+    g.dist[1] = has1 ? g.dist[1] : Real(0), g.axis[1] = has1 ? g.axis[1] : Real(0);
     g.flat = Real(2) * h * speed_sup_bound<Real, Dim>(d1, d2, d3, c, h);  // 2 h sup f
-    Real low[2];
-    Real sup_f0 = z.scale, min_f0 = z.scale;
-    for (int k = 0; k < z.count; ++k) {
-        const Real x = z.re[k], y = z.im[k];
-        g.sup[k] = g.dist[k] + h;
-        g.inside[k] = x > a && x < b ? (x - a < b - x ? x - a : b - x) : Real(0);
-        const Real gap = x < a ? a - x : (x > b ? x - b : Real(0));
-        low[k] = sqrt(gap * gap + y * y);
-        sup_f0 *= g.sup[k];
-        min_f0 *= low[k];
-    }
+    g.sup[0] = g.dist[0] + h, g.sup[1] = g.dist[1] + h;
+    g.inside[0] = ((x0 > a) & (x0 < b)) ? (x0 - a < b - x0 ? x0 - a : b - x0) : Real(0);
+    g.inside[1] = ((x1 > a) & (x1 < b)) ? (x1 - a < b - x1 ? x1 - a : b - x1) : Real(0);
+    const Real gap0 = x0 < a ? a - x0 : (x0 > b ? x0 - b : Real(0)), gap1 = x1 < a ? a - x1 : (x1 > b ? x1 - b : Real(0));
+    const Real low0 = sqrt(gap0 * gap0 + y0 * y0), low1 = sqrt(gap1 * gap1 + y1 * y1);
+    Real sup_f0 = scale, min_f0 = scale;
+    sup_f0 = has0 ? sup_f0 * g.sup[0] : sup_f0, min_f0 = has0 ? min_f0 * low0 : min_f0;
+    sup_f0 = has1 ? sup_f0 * g.sup[1] : sup_f0, min_f0 = has1 ? min_f0 * low1 : min_f0;
     // ||f - f0|| on the panel.
     const Real r = abs(c) + h;
-    const Real R = (((z.residual[4] * r + z.residual[3]) * r + z.residual[2]) * r + z.residual[1]) * r + z.residual[0];
-    Real residual = R;
-    if (z.squared) {
-        residual = sqrt(R);
-        if (min_f0 > Real(0) && R / min_f0 < residual) residual = R / min_f0;
-    }
-    residual += Real(2) * eps * sup_f0;
-    g.residual = residual;
+    const Real R = (((residual[4] * r + residual[3]) * r + residual[2]) * r + residual[1]) * r + residual[0];
+    const Real root = sqrt(R), by_min = R / min_f0;
+    Real res = squared != 0 ? (((min_f0 > Real(0)) & (by_min < root)) ? by_min : root) : R;
+    res += Real(2) * eps * sup_f0;
+    g.residual = res;
+}
+
+template <class Real, int Dim>
+panel_geometry<Real> geometry_of(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], const speed_zeros<Real>& z,
+                                 const Real& a, const Real& b) {
+    panel_geometry<Real> g;
+    geometry_lane<Real, int, Dim>(d1, d2, d3, z.count, z.squared ? 1 : 0, z.scale, z.re[0], z.im[0], z.re[1], z.im[1], z.residual, a,
+                                  b, g);
     return g;
 }
 
-// For the g that keeps the factors in `keep` and projects the others onto the real axis: whether
-// it applies on the panel, its fixed part 4 h (||f - f0|| + projection), and (keep != 0) the
-// semi-major axis A and the bound M on its ellipse.
-template <class Real>
-bool kept_factors(const panel_geometry<Real>& g, const speed_zeros<Real>& z, int keep, const Real& cap_axis, Real& fixed, Real& A,
-                  Real& M) {
+// For each g that keeps the factors in `keep` (bit k: factor k) and projects the others onto the
+// real axis, keep = 0 .. 3, branch-free: whether it applies on the panel (keep < 2^count, and
+// A > 1 where it keeps a factor), its fixed part 4 h (||f - f0|| + projection), and (keep != 0)
+// the semi-major axis A and the bound M on its ellipse.  The zeros as geometry_lane takes them.
+template <class Real, class Count>
+[[gnu::always_inline]] inline void kept_factors(const panel_geometry<Real>& g, Count count, const Real& scale, const Real& x0,
+                                                const Real& y0, const Real& x1, const Real& y1, const Real& cap_axis, Real (&fixed)[4],
+                                                Real (&A)[4], Real (&M)[4], Count (&applies)[4]) {
     using std::abs;
-    Real projection(0);
-    A = cap_axis;
-    for (int k = 0; k < z.count; ++k) {
-        if (keep & (1 << k)) {
-            A = g.axis[k] < A ? g.axis[k] : A;
-        } else {
-            Real others = z.scale;
-            for (int j = 0; j < z.count; ++j)
-                if (j != k) others *= g.sup[j];
-            projection += others * (z.im[k] + Real(2) * g.inside[k]);
-        }
+    const bool has0 = count > 0, has1 = count > 1;
+    const Real h = g.h;
+    // Each factor projected: its `others` (the other factors' sups) times its distance to the axis.
+    const Real off0 = (has1 ? scale * g.sup[1] : scale) * (y0 + Real(2) * g.inside[0]);
+    const Real off1 = scale * g.sup[0] * (y1 + Real(2) * g.inside[1]);
+    const Real none = has0 ? Real(0) + off0 : Real(0);
+    Real projection[4];
+    projection[0] = has1 ? none + off1 : none;
+    projection[1] = has1 ? Real(0) + off1 : Real(0);
+    projection[2] = Real(0) + off0;
+    projection[3] = Real(0);
+    A[0] = cap_axis;
+    A[1] = g.axis[0] < cap_axis ? g.axis[0] : cap_axis;
+    A[2] = g.axis[1] < cap_axis ? g.axis[1] : cap_axis;
+    A[3] = g.axis[1] < A[1] ? g.axis[1] : A[1];
+    M[0] = Real(0);
+    M[1] = scale * (g.dist[0] + h * A[1]);
+    M[1] = has1 ? M[1] * (abs(g.c - x1) + h * A[1]) : M[1];
+    M[2] = scale * (abs(g.c - x0) + h * A[2]) * (g.dist[1] + h * A[2]);
+    M[3] = scale * (g.dist[0] + h * A[3]) * (g.dist[1] + h * A[3]);
+#pragma GCC unroll 4
+    for (int keep = 0; keep < 4; ++keep) {
+        fixed[keep] = Real(4) * h * (g.residual + projection[keep]);
+        applies[keep] = (keep == 0 || ((keep == 1 ? has0 : has1) & (A[keep] > Real(1)))) ? Count(1) : Count(0);
     }
-    fixed = Real(4) * g.h * (g.residual + projection);
-    if (keep == 0) return true;
-    if (!(A > Real(1))) return false;
-    M = z.scale;
-    for (int k = 0; k < z.count; ++k) M *= (keep & (1 << k)) ? g.dist[k] + g.h * A : abs(g.c - z.re[k]) + g.h * A;
-    return true;
 }
 
-// The double-pair bound a |u - m|^2 of the file comment (z.count == 2).
+// The double-pair bound a |u - m|^2 of the file comment (count == 2).
 template <class Real>
-Real double_pair_bound(const panel_geometry<Real>& g, const speed_zeros<Real>& z) {
-    const Real dx = (z.re[0] - z.re[1]) / Real(2), dy = (z.im[0] - z.im[1]) / Real(2);
-    return Real(4) * g.h * (g.residual + z.scale * (dx * dx + dy * dy));
+[[gnu::always_inline]] inline Real double_pair_bound(const panel_geometry<Real>& g, const Real& scale, const Real& x0, const Real& y0,
+                                                     const Real& x1, const Real& y1) {
+    const Real dx = (x0 - x1) / Real(2), dy = (y0 - y1) / Real(2);
+    return Real(4) * g.h * (g.residual + scale * (dx * dx + dy * dy));
+}
+
+// A kept candidate's rho and coef = 8 M h / (rho - 1) from its A and M.
+template <class Real>
+[[gnu::always_inline]] inline void kept_ellipse(const Real& A, const Real& M, const Real& h, Real& rho, Real& coef) {
+    using std::sqrt;
+    rho = A + sqrt((A - Real(1)) * (A + Real(1)));
+    coef = Real(8) * M * h / (rho - Real(1));
+}
+
+// The least fixed part of a polynomial g of degree 2 (every factor projected, or the double
+// pair), which any rule exact to degree 2 integrates and any interpolant of degree 2 or more
+// reproduces (infinite if none).
+template <class Real, class Count>
+[[gnu::always_inline]] inline Real polynomial_part(const panel_geometry<Real>& g, Count count, const Real& scale, const Real& x0,
+                                                   const Real& y0, const Real& x1, const Real& y1, const Real& projected) {
+    const Real pair = double_pair_bound(g, scale, x0, y0, x1, y1);
+    Real polynomial = projected < std::numeric_limits<Real>::infinity() ? projected : std::numeric_limits<Real>::infinity();
+    return ((count > 1) & (pair < polynomial)) ? pair : polynomial;
 }
 
 // The candidates with kept factors (keep != 0, those that apply): their fixed parts, coef =
-// 8 M h / (rho - 1) and rho; returns their count.  `polynomial` receives the least fixed part of
-// a polynomial g of degree 2 (every factor projected, or the double pair), which any rule exact
-// to degree 2 integrates and any interpolant of degree 2 or more reproduces (infinite if none).
+// 8 M h / (rho - 1) and rho; returns their count.  `polynomial` receives polynomial_part.
 template <class Real>
 int kept_candidates(const panel_geometry<Real>& g, const speed_zeros<Real>& z, const Real& cap_axis, Real (&fixed)[4], Real (&coef)[4],
                     Real (&rho)[4], Real& polynomial) {
-    using std::sqrt;
+    Real part[4], A[4], M[4];
+    int applies[4];
+    kept_factors(g, z.count, z.scale, z.re[0], z.im[0], z.re[1], z.im[1], cap_axis, part, A, M, applies);
     int count = 0;
-    polynomial = std::numeric_limits<Real>::infinity();
-    for (int keep = 0; keep < (1 << z.count); ++keep) {
-        Real part(0), A(0), M(0);
-        if (!kept_factors(g, z, keep, cap_axis, part, A, M)) continue;
-        if (keep == 0) {
-            polynomial = part < polynomial ? part : polynomial;
-            continue;
-        }
-        const Real r = A + sqrt((A - Real(1)) * (A + Real(1)));
-        fixed[count] = part;
-        coef[count] = Real(8) * M * g.h / (r - Real(1));
-        rho[count] = r;
+    for (int keep = 1; keep < 4; ++keep) {
+        if (applies[keep] == 0) continue;
+        fixed[count] = part[keep];
+        kept_ellipse(A[keep], M[keep], g.h, rho[count], coef[count]);
         ++count;
     }
-    if (z.count == 2) {
-        const Real candidate = double_pair_bound(g, z);
-        polynomial = candidate < polynomial ? candidate : polynomial;
-    }
+    polynomial = polynomial_part(g, z.count, z.scale, z.re[0], z.im[0], z.re[1], z.im[1], part[0]);
     return count;
 }
 
@@ -837,15 +859,16 @@ Real speed_error_bound(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real 
     const bool variation = detail::variation_term(g, z, (variation_cap + Real(1) / variation_cap) / Real(2), rho, coef, lead);
     const Real by_variation = variation ? detail::symmetric_rule_variation_bound(rho, coef, j) : std::numeric_limits<Real>::infinity();
     Real bound = g.flat;
-    for (int keep = 0; keep < (1 << z.count); ++keep) {
-        if (keep != 0 && variation) continue;
-        Real fixed(0), A(0), M(0);
-        if (!detail::kept_factors(g, z, keep, cap_axis, fixed, A, M)) continue;
-        const Real candidate = fixed + (keep != 0 ? detail::ellipse_bound(A, M, g.h, degree) : Real(0));
+    Real fixed[4], A[4], M[4];
+    int applies[4];
+    detail::kept_factors(g, z.count, z.scale, z.re[0], z.im[0], z.re[1], z.im[1], cap_axis, fixed, A, M, applies);
+    for (int keep = 0; keep < 4; ++keep) {
+        if (applies[keep] == 0 || (keep != 0 && variation)) continue;
+        const Real candidate = fixed[keep] + (keep != 0 ? detail::ellipse_bound(A[keep], M[keep], g.h, degree) : Real(0));
         bound = candidate < bound ? candidate : bound;
     }
     if (z.count == 2) {
-        const Real candidate = detail::double_pair_bound(g, z);
+        const Real candidate = detail::double_pair_bound(g, z.scale, z.re[0], z.im[0], z.re[1], z.im[1]);
         bound = candidate < bound ? candidate : bound;
     }
     // The variation bound has no residual: halving reduces all of it.
@@ -922,78 +945,33 @@ speed_bound_terms<Real> speed_bound_terms_of(const Real (&d1)[Dim], const Real (
 
 namespace detail {
 
-// speed_bound_terms_of's candidates other than the variation bound (geometry_of and
-// kept_candidates), branch-free, so that a plan computes them one SIMD lane per panel where the
-// variation bound does not apply (gauss_legendre.hpp): the same operations on the same operands,
-// so the same bits.  The zeros are x_k + i y_k, k < count (count <= 2); `squared` and `residual`
-// are speed_zeros'.  The candidates that keep factors are in slots keep - 1 (keep = 1, 2, 3),
-// valid[keep - 1] where kept_candidates keeps them, which it does in that order.  `Count` is the
-// lane integer type (variation_of_geometry says why).
+// speed_bound_terms_of's candidates other than the variation bound, branch-free (geometry_lane,
+// kept_factors, kept_ellipse, polynomial_part: what geometry_of and kept_candidates compute, so
+// the same bits), so that a plan computes them one SIMD lane per panel where the variation bound
+// does not apply (gauss_legendre.hpp).  The candidates that keep factors are in slots keep - 1
+// (keep = 1, 2, 3), valid[keep - 1] where kept_candidates keeps them, which it does in that
+// order.  The zeros as geometry_lane takes them.
 template <class Real, class Count, int Dim>
 [[gnu::always_inline]] inline void candidates_lane(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim], Count count,
                                                    Count squared, const Real& scale, const Real& x0, const Real& y0, const Real& x1,
                                                    const Real& y1, const Real (&residual)[5], const Real& a, const Real& b,
                                                    const Real& cap_axis, Real& flat, Real& sup_bound, Real& residual_part,
                                                    Real (&fixed)[3], Real (&coef)[3], Real (&rho)[3], Count (&valid)[3]) {
-    using std::abs;
-    using std::sqrt;
-    const Real eps = std::numeric_limits<Real>::epsilon();
-    const Real inf = std::numeric_limits<Real>::infinity();
-    const bool has0 = count > 0, has1 = count > 1;
-    // geometry_of
-    const Real c = (a + b) / Real(2), h = (b - a) / Real(2);
-    Real dist0, axis0, dist1, axis1;
-    zero_distance_and_axis(c, h, x0, y0, dist0, axis0);
-    zero_distance_and_axis(c, h, x1, y1, dist1, axis1);
-    dist0 = has0 ? dist0 : Real(0), axis0 = has0 ? axis0 : Real(0);
-    dist1 = has1 ? dist1 : Real(0), axis1 = has1 ? axis1 : Real(0);
-    const Real whole = Real(2) * h * speed_sup_bound<Real, Dim>(d1, d2, d3, c, h);
-    const Real sup0 = dist0 + h, sup1 = dist1 + h;
-    const Real inside0 = ((x0 > a) & (x0 < b)) ? (x0 - a < b - x0 ? x0 - a : b - x0) : Real(0);
-    const Real inside1 = ((x1 > a) & (x1 < b)) ? (x1 - a < b - x1 ? x1 - a : b - x1) : Real(0);
-    const Real gap0 = x0 < a ? a - x0 : (x0 > b ? x0 - b : Real(0)), gap1 = x1 < a ? a - x1 : (x1 > b ? x1 - b : Real(0));
-    const Real low0 = sqrt(gap0 * gap0 + y0 * y0), low1 = sqrt(gap1 * gap1 + y1 * y1);
-    Real sup_f0 = scale, min_f0 = scale;
-    sup_f0 = has0 ? sup_f0 * sup0 : sup_f0, min_f0 = has0 ? min_f0 * low0 : min_f0;
-    sup_f0 = has1 ? sup_f0 * sup1 : sup_f0, min_f0 = has1 ? min_f0 * low1 : min_f0;
-    const Real r = abs(c) + h;
-    const Real R = (((residual[4] * r + residual[3]) * r + residual[2]) * r + residual[1]) * r + residual[0];
-    const Real root = sqrt(R), by_min = R / min_f0;
-    Real res = squared != 0 ? (((min_f0 > Real(0)) & (by_min < root)) ? by_min : root) : R;
-    res += Real(2) * eps * sup_f0;
-    // kept_factors, keep = 0 .. 3: the projection of each factor not kept (`others`, the kept
-    // factors' sups), A and M of those kept.
-    const Real part0 = has0 ? Real(0) + (has1 ? scale * sup1 : scale) * (y0 + Real(2) * inside0) : Real(0);
-    const Real part1 = has1 ? Real(0) + scale * sup0 * (y1 + Real(2) * inside1) : Real(0);
-    const Real projected = has1 ? part0 + part1 : part0;
-    const Real polynomial_part = Real(4) * h * (res + projected);
-    Real A[3], M[3], projection[3];
-    A[0] = axis0 < cap_axis ? axis0 : cap_axis;
-    projection[0] = has1 ? Real(0) + scale * sup0 * (y1 + Real(2) * inside1) : Real(0);
-    A[1] = axis1 < cap_axis ? axis1 : cap_axis;
-    projection[1] = Real(0) + scale * sup1 * (y0 + Real(2) * inside0);
-    A[2] = axis1 < A[0] ? axis1 : A[0];
-    projection[2] = Real(0);
-    M[0] = scale * (dist0 + h * A[0]);
-    M[0] = has1 ? M[0] * (abs(c - x1) + h * A[0]) : M[0];
-    M[1] = scale * (abs(c - x0) + h * A[1]) * (dist1 + h * A[1]);
-    M[2] = scale * (dist0 + h * A[2]) * (dist1 + h * A[2]);
+    panel_geometry<Real> g;
+    geometry_lane<Real, Count, Dim>(d1, d2, d3, count, squared, scale, x0, y0, x1, y1, residual, a, b, g);
+    Real part[4], A[4], M[4];
+    Count applies[4];
+    kept_factors(g, count, scale, x0, y0, x1, y1, cap_axis, part, A, M, applies);
 #pragma GCC unroll 3
     for (int k = 0; k < 3; ++k) {
-        const Real rk = A[k] + sqrt((A[k] - Real(1)) * (A[k] + Real(1)));
-        fixed[k] = Real(4) * h * (res + projection[k]);
-        coef[k] = Real(8) * M[k] * h / (rk - Real(1));
-        rho[k] = rk;
-        valid[k] = ((k == 0 ? has0 : has1) & (A[k] > Real(1))) ? Count(1) : Count(0);
+        fixed[k] = part[k + 1];
+        kept_ellipse(A[k + 1], M[k + 1], g.h, rho[k], coef[k]);
+        valid[k] = applies[k + 1];
     }
-    // The double pair (count == 2), and the least polynomial g.
-    const Real dx = (x0 - x1) / Real(2), dy = (y0 - y1) / Real(2);
-    const Real pair = Real(4) * h * (res + scale * (dx * dx + dy * dy));
-    Real polynomial = polynomial_part < inf ? polynomial_part : inf;
-    polynomial = (has1 & (pair < polynomial)) ? pair : polynomial;
-    flat = polynomial < whole ? polynomial : whole;
-    sup_bound = whole;
-    residual_part = Real(4) * h * res;
+    const Real polynomial = polynomial_part(g, count, scale, x0, y0, x1, y1, part[0]);
+    flat = polynomial < g.flat ? polynomial : g.flat;
+    sup_bound = g.flat;
+    residual_part = residual_share(g);
 }
 
 // speed_bound_terms::bound(degree) for candidates_lane's slots and no variation bound, degree >=
