@@ -1,6 +1,7 @@
 // The factorization across curves (speed_factorization.hpp): the same bits as one curve at a time
-// in any company, residual majorants that bound the exact residuals, and the resolvent's
-// starting polynomial within its stated error.
+// in any company, residual majorants that bound the exact residuals, the near pair certified
+// where a second pair lies far out, and the resolvent's starting polynomial within its stated
+// error.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -167,6 +168,67 @@ void check_residuals() {
                 sizeof(Real) == 8 ? "double" : "float", checked, median, p99, worst);
     EXPECT_LE(median, 1.0);
     EXPECT_LE(p99, 8.0);
+}
+
+// A second pair of zeros far out leaves the near pair certified.  A curve in space that is nearly
+// quadratic has a tiny leading coefficient of |Q'|^2 and a second pair of zeros far beyond the
+// first: a quadratic Bezier raised to a cubic in a tilted plane, with the cubic term left at the
+// raise's rounding (about 1e-16 of the rest) or set to 1e-14 to 1e-4 of it, and hairpins in a
+// tilted plane with gaps 1e-3 and 1e-5.  In double and float, the near zero's certified disk holds
+// the zero that Newton's method on the exact |Q'|^2, in 50 digits, reaches from it, and is small:
+// for the raised quadratic (its zeros about 0.25 from the axis), a radius under 1e-12 in double
+// and 1e-6 in float (a few hundred eps of the zeros' size: what the evaluation's rounding term
+// leaves, over |P'| at a simple zero); for the hairpins, under a quarter of the zero's distance
+// from the axis, so that the variation bound applies.
+template <class Real>
+void check_far_pairs() {
+    using R = reference_real;
+    using Z = std::complex<R>;
+    const vec<double, 3> q0{0.1, -0.3, 0.7}, q1{0.9, 0.4, -0.2}, q2{-0.5, 0.8, 0.3};
+    const cubic<double, 3> raised = bezier(q0, q0 + (2.0 / 3.0) * (q1 - q0), q2 + (2.0 / 3.0) * (q1 - q2), q2);
+    std::vector<std::pair<cubic<double, 3>, bool>> cases;  // (curve, a hairpin)
+    for (double e : {0.0, 1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4}) {
+        cubic<double, 3> c = raised;
+        c.p[3] = c.p[3] + e * vec<double, 3>{0.3, -0.5, 0.8};
+        cases.push_back({c, false});
+    }
+    for (double gap : {1e-3, 1e-5}) {
+        const double cs = std::cos(0.3), sn = std::sin(0.3);
+        cases.push_back({bezier({0, 0, 0}, {1, 0, 0}, {1, gap * cs, gap * sn}, {0, gap * cs, gap * sn}), true});
+    }
+    for (const auto& [curve, hairpin] : cases) {
+        speed_curve<Real> c;
+        for (int k = 0; k < 3; ++k)
+            c.d1[k] = Real(curve.p[1][k]), c.d2[k] = Real(2 * Real(curve.p[2][k])), c.d3[k] = Real(3 * Real(curve.p[3][k]));
+        c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
+        const auto& z = c.zeros;
+        ASSERT_EQ(z.count, 2);
+        R p[5] = {0, 0, 0, 0, 0};
+        for (int k = 0; k < 3; ++k) {
+            const R e1 = c.d1[k], e2 = c.d2[k], e3 = c.d3[k];
+            p[4] += e3 * e3, p[3] += 2 * e3 * e2, p[2] += e2 * e2 + 2 * e3 * e1, p[1] += 2 * e2 * e1, p[0] += e1 * e1;
+        }
+        const int near = std::abs(z.re[0]) + z.im[0] <= std::abs(z.re[1]) + z.im[1] ? 0 : 1;
+        const Z start(R(z.re[near]), R(z.im[near]));
+        Z w = start;
+        for (int it = 0; it < 60; ++it) {
+            Z v(p[4]), dv(0);
+            for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[j]);
+            w -= v / dv;
+        }
+        const double radius = double(z.radius[near]), distance = double(abs(w - start));
+        EXPECT_LE(distance, radius) << (hairpin ? "hairpin" : "raised quadratic") << " " << curve.p[3][0];
+        if (hairpin) {
+            EXPECT_LT(radius, double(z.im[near]) / 4) << "hairpin " << curve.p[3][1];
+        } else {
+            EXPECT_LT(radius, sizeof(Real) == 8 ? 1e-12 : 1e-6) << "raised quadratic " << curve.p[3][0];
+        }
+    }
+}
+
+TEST(speed_factorization_test, a_far_pair_leaves_the_near_pair_certified) {
+    check_far_pairs<double>();
+    check_far_pairs<float>();
 }
 
 TEST(speed_factorization_test, residual_majorants_bound_the_exact_residuals) {

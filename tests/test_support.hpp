@@ -75,6 +75,21 @@ inline std::vector<named_cubic> adversarial_curves(std::uint64_t seed) {
         out.push_back({"hairpin_" + std::to_string(gap), bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0})});
     // A hairpin out of the plane: the quartic's zeros from Ferrari, not the closed form.
     out.push_back({"hairpin_3d_1e-4", bezier({0, 0, 0}, {1, 0, 0.3}, {1, 1e-4, 0.3}, {0, 1e-4, 0})});
+    // Nearly quadratic curves in space, whose |Q'|^2 has a tiny leading coefficient and a second
+    // pair of zeros far out: a quadratic Bezier raised to a cubic in a tilted plane (d3 about
+    // 1e-16 of the rest, from the raise's rounding), the same with a twist out of the plane of
+    // 1e-10, and a hairpin in a tilted plane with a gap of 1e-5 (in float, its resolvent's terms
+    // pass float's range).
+    {
+        const vec<double, 3> q0{0.1, -0.3, 0.7}, q1{0.9, 0.4, -0.2}, q2{-0.5, 0.8, 0.3};
+        const cubic<double, 3> raised = bezier(q0, q0 + (2.0 / 3.0) * (q1 - q0), q2 + (2.0 / 3.0) * (q1 - q2), q2);
+        out.push_back({"raised_quadratic_3d", raised});
+        cubic<double, 3> twisted = raised;
+        twisted.p[3] = twisted.p[3] + 1e-10 * vec<double, 3>{0.3, -0.5, 0.8};
+        out.push_back({"nearly_quadratic_3d_1e-10", twisted});
+        const double gap = 1e-5, c = std::cos(0.3), s = std::sin(0.3);
+        out.push_back({"hairpin_tilted_1e-5", bezier({0, 0, 0}, {1, 0, 0}, {1, gap * c, gap * s}, {0, gap * c, gap * s})});
+    }
     for (double t0 : {0.3, 1.0 / 3.0, 0.7123}) out.push_back({"cusp_at_" + std::to_string(t0), near_cusp(t0, 0)});
     for (double eps : {1e-3, 1e-6, 1e-9}) out.push_back({"near_cusp_" + std::to_string(eps), near_cusp(0.41, eps)});
     const auto r3 = random_beziers(seed, 24);

@@ -261,11 +261,44 @@ template <class Real, class Coefficients>
     shift = -B / Real(4);
 }
 
+// Ferrari's two pairs z0, z1 (Im >= 0), where one lies far beyond the other: a curve in space
+// that is nearly quadratic or nearly straight (a quadratic Bezier raised to a cubic has d3 of
+// about 1e-16 of its other coefficients), whose c4 is tiny next to c3 and c2.  Ferrari's shift
+// -c3 / (4 c4) is then of the far pair's size, and the near pair keeps only the digits that the
+// shift leaves: none, on the raised quadratic.  The near pair is taken instead from the quadratic
+// factor q2 u^2 + q1 u + q0 that remains when the far pair's u^2 + t1 u + t0 (t1 = -2 Re, t0 =
+// its |z|^2) is divided out of the quartic from the constant term,
+//   q0 = c0 / t0,  q1 = (c1 - t1 q0) / t0,  q2 = (c2 - t1 q1 - q0) / t0,
+// in which each subtracted term is about |near| / |far| of the other, so nothing cancels
+// (deflation from the constant term is the stable one when the roots divided out are the
+// largest: G. Peters and J. H. Wilkinson, "Practical problems arising in the solution of
+// polynomial equations", J. Inst. Maths Applics 8, 1971); its root with Im >= 0, or the midpoint
+// of two real roots, as for Ferrari's factors.  Where |far| > 256 |near| and that root is finite;
+// the far pair, of the size the shift resolves, is kept.  Branch-free (selects), for the lanes.
+template <class Real, class Coefficients>
+[[gnu::always_inline]] inline void separate_near_pair(const Coefficients& c, cplx<Real>& z0, cplx<Real>& z1) {
+    using std::sqrt;
+    const Real n0 = z0.x * z0.x + z0.y * z0.y, n1 = z1.x * z1.x + z1.y * z1.y;
+    const bool first_far = n0 >= n1;
+    const Real t0 = first_far ? n0 : n1, near_norm = first_far ? n1 : n0;
+    const Real t1 = Real(-2) * (first_far ? z0.x : z1.x);
+    const Real r = Real(1) / t0;
+    const Real q0 = c[0] * r, q1 = (c[1] - t1 * q0) * r, q2 = (c[2] - t1 * q1 - q0) * r;
+    const Real disc = Real(4) * q0 * q2 - q1 * q1, half = Real(1) / (Real(2) * q2);
+    const Real x = -q1 * half, y = sqrt(disc > Real(0) ? disc : Real(0)) * half;
+    // x - x is 0 for a finite x and NaN otherwise
+    const bool use = (t0 > Real(65536) * near_norm) & (q2 > Real(0)) & ((x - x) + (y - y) == Real(0));
+    const bool near0 = use & !first_far, near1 = use & first_far;
+    z0 = {near0 ? x : z0.x, near0 ? y : z0.y};
+    z1 = {near1 ? x : z1.x, near1 ? y : z1.y};
+}
+
 // One zero of each conjugate pair (Im >= 0) of the real quartic sum_k c[k] z^k, c[4] > 0, which
 // is >= 0 on the real line: Ferrari's factorization into two real quadratics through the largest
 // root of the resolvent cubic (M. Abramowitz and I. A. Stegun, "Handbook of Mathematical
-// Functions", 1964, 3.8.3), then a Newton step on the quartic.  A quadratic factor with real
-// roots (the two halves of a double real zero, a cusp, split by rounding) gives their midpoint.
+// Functions", 1964, 3.8.3), the near pair from the far one where they lie far apart
+// (separate_near_pair), then a Newton step on the quartic.  A quadratic factor with real roots
+// (the two halves of a double real zero, a cusp, split by rounding) gives their midpoint.
 template <class Real>
 void quartic_pair_zeros(const std::array<Real, 5>& c, cplx<Real>* rep) {
     using std::abs;
@@ -293,6 +326,7 @@ void quartic_pair_zeros(const std::array<Real, 5>& c, cplx<Real>* rep) {
         rep[0] = pair_of(-s, h + g);
         rep[1] = pair_of(s, h - g);
     }
+    separate_near_pair(c, rep[0], rep[1]);
     for (int k = 0; k < 2; ++k) {
         rep[k] = polish_zero(c, rep[k], 1);
         rep[k].y = abs(rep[k].y);
@@ -306,18 +340,38 @@ Real round_up(const W& x) {
     return Real(x) * (Real(1) + Real(2) * std::numeric_limits<Real>::epsilon()) + std::numeric_limits<Real>::denorm_min();
 }
 
+// The arithmetic of P's zeros and radii where P is squared (not planar): double for float
+// curves.  Ferrari's resolvent holds terms up to the twelfth power of the zeros' size (its
+// discriminant), past float's range once one pair lies about 1e3 beyond the other (a nearly
+// quadratic curve: a hairpin in space with a gap of 1e-5).  And Smith's radius of a near-double
+// pair (that hairpin's zeros 0.5 +- 2.5e-6 i) is its rounding term over the pair's distance:
+// in float, larger than the curve's parameter range, so that no ellipse could be certified.  The
+// zeros are rounded to Real, and the radii are computed at the rounded zeros in double, then
+// rounded up (radius_in), so they certify the zeros actually stored.
+template <class Real>
+using quartic_zero_type = std::conditional_t<std::is_same_v<Real, float>, double, Real>;
+
+// A radius computed in quartic_zero_type<Real>, as a Real no smaller.
+template <class Real, class Z>
+[[gnu::always_inline]] inline Real radius_in(const Z& r) {
+    if constexpr (std::is_same_v<Real, Z>) return r;
+    else return round_up<Real>(r);
+}
+
 // Smith's radius of each stored zero of the real polynomial sum_j coefficients[j] z^j (degree
 // N = 2 out.count), among the approximations z_k, conj z_k (a real polynomial's conjugate
-// approximations have the same radius), in Real: the coefficients rounded to Real are off by at
-// most eps of their sizes, which Smith's rounding term (16 N eps of the sizes) covers with the
-// evaluation's own rounding.
+// approximations have the same radius), in Z = quartic_zero_type<Real>: the coefficients rounded
+// to Z are off by at most eps of their sizes, which Smith's rounding term (16 N eps of the
+// sizes) covers with the evaluation's own rounding.
 template <class Real, class W, int N>
 void pair_radii(const std::array<W, N + 1>& coefficients, const std::array<Real, N + 1>& sizes, speed_zeros<Real>& out) {
-    std::array<cplx<Real>, N + 1> cc;
-    for (int j = 0; j <= N; ++j) cc[std::size_t(j)] = {Real(coefficients[std::size_t(j)]), Real(0)};
-    cplx<Real> zs[N];
-    for (int k = 0; k < N / 2; ++k) zs[2 * k] = {out.re[k], out.im[k]}, zs[2 * k + 1] = {out.re[k], -out.im[k]};
-    for (int k = 0; k < N / 2; ++k) out.radius[std::size_t(k)] = smith_radius<Real, N>(cc, sizes, zs, 2 * k);
+    using Z = quartic_zero_type<Real>;
+    std::array<cplx<Z>, N + 1> cc;
+    std::array<Z, N + 1> cm;
+    for (int j = 0; j <= N; ++j) cc[std::size_t(j)] = {Z(coefficients[std::size_t(j)]), Z(0)}, cm[std::size_t(j)] = Z(sizes[std::size_t(j)]);
+    cplx<Z> zs[N];
+    for (int k = 0; k < N / 2; ++k) zs[2 * k] = {Z(out.re[k]), Z(out.im[k])}, zs[2 * k + 1] = {Z(out.re[k]), -Z(out.im[k])};
+    for (int k = 0; k < N / 2; ++k) out.radius[std::size_t(k)] = radius_in<Real>(smith_radius<Z, N>(cc, cm, zs, 2 * k));
 }
 
 // The factored speed: zeros in Real, residuals in W (wider than Real where possible).
@@ -395,12 +449,13 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     std::array<Real, 5> qm{Real(1)};
     W lead = c[0];
     if (c[4] > W(0)) {
-        std::array<Real, 5> cr;
-        for (int j = 0; j < 5; ++j) cr[j] = Real(c[j]);
-        cplx<Real> z[2];
+        using Z = quartic_zero_type<Real>;
+        std::array<Z, 5> cr;
+        for (int j = 0; j < 5; ++j) cr[j] = Z(c[j]);
+        cplx<Z> z[2];
         quartic_pair_zeros(cr, z);
-        store(0, z[0]);
-        store(1, z[1]);
+        store(0, {Real(z[0].x), Real(z[0].y)});
+        store(1, {Real(z[1].x), Real(z[1].y)});
         const W a1 = W(-2) * W(out.re[0]), b1 = W(out.re[0]) * W(out.re[0]) + W(out.im[0]) * W(out.im[0]);
         const W a2 = W(-2) * W(out.re[1]), b2 = W(out.re[1]) * W(out.re[1]) + W(out.im[1]) * W(out.im[1]);
         q = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)};

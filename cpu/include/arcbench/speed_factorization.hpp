@@ -10,13 +10,16 @@
 //       planar: those of the complex quadratic F = (d1x + i d1y) + (d2x + i d2y) u + (d3x + i d3y) u^2
 //         in closed form, by speed_singularities.hpp's complex_quadratic_zeros itself;
 //       others: P's coefficients first, in the residual arithmetic R below, then the quartic's
-//         zeros as quartic_pair_zeros finds them (Ferrari's resolvent cubic, a Newton step per
-//         zero), except that the resolvent's largest root starts from a polynomial in place of
-//         cos(acos(x) / 3) (resolvent_cosine: no transcendental function, so the lanes stay
-//         vectors) and takes three Newton steps;
-//   - Smith's radii in the working precision, by speed_singularities.hpp's smith_radius itself
-//     (that file's complex_sqrt, complex_quadratic_zeros and smith_radius are branch-free, so the
-//     scalar path and the lanes share them);
+//         zeros (in double for float curves: quartic_zero_type) as quartic_pair_zeros finds
+//         them (Ferrari's resolvent cubic, the near pair by separate_near_pair where the pairs
+//         lie far apart, a Newton step per zero), except that the resolvent's largest root
+//         starts from a polynomial in place of cos(acos(x) / 3) (resolvent_cosine: no
+//         transcendental function, so the lanes stay vectors) and takes three Newton steps;
+//   - Smith's radii in the working precision (for float curves' quartics in double, at the
+//     stored zeros, rounded up; their P coefficients in double are each within 3 eps of their
+//     sizes, inside Smith's rounding term as well), by speed_singularities.hpp's smith_radius
+//     itself (that file's complex_sqrt, complex_quadratic_zeros and smith_radius are
+//     branch-free, so the scalar path and the lanes share them);
 //   - the residual (F - F2 (u - w0)(u - w1), or P - a^2 prod (u - z_k)(u - conj z_k)) in R from
 //     the rounded zeros: double words (double_word.hpp) for double curves, double for float ones.
 //     Products of two working-precision numbers are exact in R, and each other operation errs by
@@ -71,6 +74,7 @@ struct residual_arithmetic<float> {
     static float nearest(double x) { return float(x); }
     static double twice(double x) { return 2.0 * x; }
     static float majorant(double x) { return round_up<float>(std::fabs(x)); }
+    static double for_zeros(double x) { return x; }  // quartic_zero_type<float>
 };
 
 template <>
@@ -80,6 +84,7 @@ struct residual_arithmetic<double> {
     static double_word product(double a, double b) { return two_prod(a, b); }
     static double_word of(double a) { return {a, 0.0}; }
     static double nearest(const double_word& x) { return x.hi; }
+    static double for_zeros(const double_word& x) { return x.hi; }  // quartic_zero_type<double>
     static double_word twice(const double_word& x) { return times_power_of_two(x, 2.0); }
     static double majorant(const double_word& x) {
         return round_up<double>(magnitude(x)) + 64.0 * std::numeric_limits<double>::denorm_min();
@@ -189,6 +194,7 @@ template <class Real>
     const cplx<Real> y0 = upper(complex_sqrt(w[0])), y1 = upper(complex_sqrt(w[1]));
     f0 = {biquadratic ? y0.x + shift : f0.x, biquadratic ? y0.y : f0.y};
     f1 = {biquadratic ? y1.x + shift : f1.x, biquadratic ? y1.y : f1.y};
+    separate_near_pair(c, f0, f1);
     z0 = polish_lane(c, f0), z1 = polish_lane(c, f1);
     z0.y = abs(z0.y), z1.y = abs(z1.y);
     return ok;
@@ -259,17 +265,20 @@ template <class Real>
         m[1] += Real(2) * abs(d2[i] * d1[i]);
         m[0] += d1[i] * d1[i];
     }
-    Real cr[5];
+    quartic_zero_type<Real> cz[5];
 #pragma GCC unroll 8
-    for (int j = 0; j < 5; ++j) cr[j] = A::nearest(c[j]);
-    cplx<Real> z0, z1;
-    const bool ok = quartic_pair_lane(cr, z0, z1);
+    for (int j = 0; j < 5; ++j) cz[j] = A::for_zeros(c[j]);
+    cplx<quartic_zero_type<Real>> y0, y1;
+    const bool ok = quartic_pair_lane(cz, y0, y1);
+    const cplx<Real> z0{Real(y0.x), Real(y0.y)}, z1{Real(y1.x), Real(y1.y)};
     zre[0] = z0.x, zim[0] = z0.y, zre[1] = z1.x, zim[1] = z1.y;
-    const cplx<Real> all[4] = {z0, {z0.x, -z0.y}, z1, {z1.x, -z1.y}};
-    const std::array<cplx<Real>, 5> cc{cplx<Real>{cr[0], Real(0)}, {cr[1], Real(0)}, {cr[2], Real(0)}, {cr[3], Real(0)}, {cr[4], Real(0)}};
-    const std::array<Real, 5> cm{m[0], m[1], m[2], m[3], m[4]};
-    radius[0] = smith_radius<Real, 4>(cc, cm, all, 0);
-    radius[1] = smith_radius<Real, 4>(cc, cm, all, 2);
+    // The radii at the stored zeros, in quartic_zero_type<Real> (speed_error_bound.hpp).
+    using Z = quartic_zero_type<Real>;
+    const cplx<Z> all[4] = {{Z(z0.x), Z(z0.y)}, {Z(z0.x), -Z(z0.y)}, {Z(z1.x), Z(z1.y)}, {Z(z1.x), -Z(z1.y)}};
+    const std::array<cplx<Z>, 5> cc{cplx<Z>{cz[0], Z(0)}, {cz[1], Z(0)}, {cz[2], Z(0)}, {cz[3], Z(0)}, {cz[4], Z(0)}};
+    const std::array<Z, 5> cm{Z(m[0]), Z(m[1]), Z(m[2]), Z(m[3]), Z(m[4])};
+    radius[0] = radius_in<Real>(smith_radius<Z, 4>(cc, cm, all, 0));
+    radius[1] = radius_in<Real>(smith_radius<Z, 4>(cc, cm, all, 2));
     // (u - z)(u - conj z) = u^2 + a u + b, a = -2 x, b = |z|^2; their product q, in R.
     const W a1 = A::of(Real(-2) * z0.x), b1 = A::product(z0.x, z0.x) + A::product(z0.y, z0.y);
     const W a2 = A::of(Real(-2) * z1.x), b2 = A::product(z1.x, z1.x) + A::product(z1.y, z1.y);
