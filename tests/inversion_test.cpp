@@ -318,12 +318,11 @@ TEST(inversion_test, ends_and_out_of_range) {
 }
 
 // A curve that nearly retraces itself (a closed Bezier whose inner control points are 1e-5
-// apart: the speed nearly vanishes at the turn, where the power-basis terms cancel): at 1e-12
-// the set-up's node integrals near the turn cannot meet their shares, and their error estimates
-// (rounding bounds) exceed T.  No answer may claim the tolerance unless the estimates bound its
-// error within T; every answer that claims it is within T of the 50-digit distance, for Newton,
-// bisection and ITP, clamped ones too (with the estimates ignored, 12 of the 21 unclamped
-// answers claimed 1e-12 with errors of 2.2 T to 3.0 T).
+// apart: the speed nearly vanishes at the turn, where the power-basis terms cancel, and |Q'|^2
+// has a second pair of zeros far out).  At 1e-12 the set-up's node integrals meet their shares
+// and every answer that claims the tolerance is within T of the 50-digit distance, for Newton,
+// bisection and ITP, clamped ones too; at 1e-15, below what their rounding bounds resolve (the
+// length's own estimate is about 5e-15 of it), their estimates exceed T, so no answer may claim it.
 TEST(inversion_test, answers_claim_the_tolerance_only_within_their_estimates) {
     cubic<double, 3> c;  // power basis: p0 + p1 u + p2 u^2 + p3 u^3, p1 + p2 + p3 about 0
     c.p[0] = {-0.11333819461762085, -0.20991785801842577, -0.0085836250356265964};
@@ -332,24 +331,30 @@ TEST(inversion_test, answers_claim_the_tolerance_only_within_their_estimates) {
     c.p[3] = {-1.0173355254883276e-05, -7.0978835811086327e-06, 2.3677550040623885e-06};
     const spline<double, 3> sp{{c}};
     const reference_real L = checked_reference_arclength(c);
-    int claimed = 0, refused = 0;
-    for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::itp}) {
-        const arclength_inverse<double, 3> inv(sp, with(m, 1e-12));
-        // (1 - 1e-9 and 1.5 of the length: clamped to the computed length, whose own error counts)
-        for (double f : {0.1, 0.3, 0.49, 0.51, 0.7, 0.9, 0.999, 1 - 1e-9, 1.5}) {
-            const double s = f * double(L);
-            const auto r = inv(s);
-            const double err = std::fabs(double(reference_distance(sp, r.U) - reference_real(r.s)));
-            if (r.met_tolerance) {
-                ++claimed;
-                EXPECT_LE(err, inv.absolute_tolerance()) << to_string(m) << " fraction " << f;
-            } else {
-                ++refused;
+    for (double tol : {1e-12, 1e-15}) {
+        int claimed = 0, refused = 0;
+        for (auto m : {inversion_method::bisection, inversion_method::newton, inversion_method::itp}) {
+            const arclength_inverse<double, 3> inv(sp, with(m, tol));
+            // (1 - 1e-9 and 1.5 of the length: clamped to the computed length, whose own error counts)
+            for (double f : {0.1, 0.3, 0.49, 0.51, 0.7, 0.9, 0.999, 1 - 1e-9, 1.5}) {
+                const double s = f * double(L);
+                const auto r = inv(s);
+                const double err = std::fabs(double(reference_distance(sp, r.U) - reference_real(r.s)));
+                if (r.met_tolerance) {
+                    ++claimed;
+                    EXPECT_LE(err, inv.absolute_tolerance()) << to_string(m) << " tol " << tol << " fraction " << f;
+                } else {
+                    ++refused;
+                }
             }
         }
+        std::printf("nearly retraced curve at %g: %d answers claim the tolerance, %d do not\n", tol, claimed, refused);
+        if (tol == 1e-15) {
+            EXPECT_EQ(claimed, 0);
+        } else {
+            EXPECT_GT(claimed, 0);
+        }
     }
-    std::printf("nearly retraced curve at 1e-12: %d answers claim the tolerance, %d do not\n", claimed, refused);
-    EXPECT_GT(refused, 0);
     // The price on the random benchmark set (256 curves, the four distances of the other tests):
     // the answers whose estimates are above T, at most 1 in 1000.  (The node integrals' own
     // bounds decide it: a bound carrying the factorization's residual, which is proportional to
