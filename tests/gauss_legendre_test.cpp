@@ -239,6 +239,45 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_where_the_factorization_give
     EXPECT_EQ(cases, 540);
 }
 
+// A panel at its floor (what no split reduces, the factorization's residual, is above its share)
+// is still split while its bound is far above that floor.  Straight lines in space that stop and
+// turn back twice, Q' = v (u - t0)(u - t1) (real double zeros of |Q'|^2, whose disks are not
+// finite, and a residual of about eps whose square root is the floor near them), of random
+// direction, stops and size (scaled by 2^-20 to 2^20): a root panel holding both stops, and its
+// halves split at a fifth from the end, each holding one, can bound no better than the trivial
+// 2 h sup f, and a plan that stopped at the floor there returned that bound (about half the
+// length) where the next splits, at the stops, bound far better.  At 1e-6 and 1e-9 every
+// estimate bounds the true error against the 50-digit reference and is at most 1e-5 of the
+// length.
+TEST(gauss_legendre_test, panels_at_their_floor_split_on_while_their_bound_falls) {
+    std::mt19937_64 rng(23);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    int cases = 0, converged = 0;
+    for (int k = 0; k < 12; ++k) {
+        const vec<double, 3> v{U(-1, 1), U(-1, 1), U(-1, 1)};
+        const double t0 = U(0.05, 0.45), t1 = U(0.55, 0.95), scale = std::ldexp(1.0, int(U(-20, 20)));
+        cubic<double, 3> c;
+        c.p[0] = scale * vec<double, 3>{U(-1, 1), U(-1, 1), U(-1, 1)};
+        c.p[1] = (scale * t0 * t1) * v;
+        c.p[2] = (scale * -(t0 + t1) / 2) * v;
+        c.p[3] = (scale / 3) * v;
+        const reference_real ref = checked_reference_arclength(c);
+        const double L = double(ref);
+        for (double tol : {1e-6, 1e-9}) {
+            const auto r = segment_arclength(c, with_tolerance({tol, 0}));
+            const double err = std::fabs(double(reference_real(r.value) - ref));
+            EXPECT_LE(err, r.error_estimate) << "line " << k << " tol " << tol;
+            EXPECT_LE(r.error_estimate, 1e-5 * L) << "line " << k << " tol " << tol << ": " << to_string(r.status);
+            if (r.status == quadrature_status::converged) {
+                EXPECT_LE(err, tol * L) << "line " << k << " tol " << tol;
+            }
+            ++cases;
+            converged += r.status == quadrature_status::converged;
+        }
+    }
+    std::printf("%d cases, %d converged\n", cases, converged);
+}
+
 // The plan: panels tile [a, b] in increasing order, each with an order of the ladder, and the
 // method's value is the same bits for any sub-interval call as segment_arclength's.
 TEST(gauss_legendre_test, the_plan_tiles_the_interval) {

@@ -590,12 +590,16 @@ private:
     // A split panel p and its halves, their terms known: the halves go on when together they bound
     // better than p; else every candidate, first for p (which may then meet its share), then for
     // the halves; p is at its floor when even they do not bound better, no split can separate a
-    // zero from it (splits_separate), and what no split reduces is not below its share: the
-    // factorization's residual, 4 h ||f - f0||, which like the share is proportional to the width
-    // (the variation bound, where it applies, has none).  Otherwise the halves go on even when
-    // they bound no better: a panel that holds zeros near the real axis well inside it (two, or
-    // one that the split leaves inside a half) bounds little better until a split passes close to
-    // them, and the grading gets there within the caps.
+    // zero from it (splits_separate), what no split reduces is not below its share (the
+    // factorization's residual, 4 h ||f - f0||, which like the share is proportional to the width;
+    // the variation bound, where it applies, has none), and p's bound is within twice that: a
+    // panel whose bound is the trivial 2 h sup f, two real double zeros inside it, bounds no
+    // better in halves that each keep one, and far better once the splits reach them (the
+    // residual over the smaller panels away from the zeros is |E| / min f0, not sqrt|E|;
+    // gauss_legendre_test.panels_at_their_floor_split_on_while_their_bound_falls).  Otherwise the
+    // halves go on even when they bound no better: a panel that holds zeros near the real axis well
+    // inside it (two, or one that the split leaves inside a half) bounds little better until a
+    // split passes close to them, and the grading gets there within the caps.
     void resolve(node& p, node& left, node& right) {
         const auto better = [&] { return left.best + right.best < Real(0.9) * p.best; };
         if (!better()) {
@@ -610,7 +614,8 @@ private:
             if (left.full < 0) full_terms(left);
             if (right.full < 0) full_terms(right);
             const auto& terms = full_[std::size_t(p.full)];
-            if (!better() && !(terms.variation || terms.residual_part < share(p) || splits_separate(p))) {
+            const bool reducible = terms.variation || terms.residual_part < share(p) || splits_separate(p) || p.best > Real(2) * terms.residual_part;
+            if (!better() && !reducible) {
                 --s.live;
                 if (s.outcome == plan_outcome::met) s.outcome = plan_outcome::floor;
                 return accept(p, last_rule);
