@@ -2,7 +2,8 @@
 // estimate that bounds its true error against the 50-digit reference on every curve of a class
 // chosen to defeat estimates (the hard set, hairpins with legs 1e-2 to 1e-8 apart, one out of the
 // plane, exact cusps at non-dyadic parameters, near-cusps, scales 1e-9 to 1e6, random curves in
-// 2D and 3D), for relative and absolute tolerances from 1e-3 to 1e-14, in double and float; it
+// 2D and 3D, and curves drawn from those families in any orientation, size and offset), for
+// relative and absolute tolerances from 1e-3 to 1e-14, in double and float; it
 // converges wherever the tolerance is 1e-10 or looser; its plan tiles [a, b] in order; and it
 // needs fewer evaluations than adaptive Gauss-Kronrod on random curves (the point of planning).
 #include <gtest/gtest.h>
@@ -237,6 +238,105 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_where_the_factorization_give
     for (int g = 0; g < 7; ++g) std::printf(" %d", limited[g]);
     std::printf("; of 120 on the collinear curves: %d\n", limited[7]);
     EXPECT_EQ(cases, 540);
+}
+
+// Curves drawn from the families the method must hold on, in any orientation and size: random
+// Beziers, hairpins (gaps 1e-1 to 1e-9), cusps at random parameters, near-cusps (1e-2 to 1e-12),
+// lines that stop and turn back, nearly quadratic or nearly straight curves (cubic and quadratic
+// terms scaled down by up to 1e-14) and wide loops; half of each family in the xy-plane (rotated
+// within it, and integrated in the 2D form), half rotated into space, each scaled by 2^-30 to
+// 2^20, offset (a third of them by 1e3 times their size), on [0, 1] or a random sub-interval, in
+// double and rounded to float.  At relative tolerances 1e-3 to 1e-12 (float: 1e-3) every estimate bounds the true
+// error against the 50-digit reference and `converged` means the tolerance is met; and the
+// families whose zeros the factorization certifies (all but cusps, near-cusps and stops in
+// space) converge in double, and in float at 1e-3.
+TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
+    std::mt19937_64 g(29);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); };
+    struct drawn {
+        std::string family;
+        cubic<double, 3> c;
+        double a, b;
+        bool planar, certified;
+    };
+    std::vector<drawn> curves;
+    const auto from_derivative = [](const vec<double, 3>& d1, const vec<double, 3>& d2, const vec<double, 3>& d3) {
+        cubic<double, 3> c;
+        c.p[1] = d1, c.p[2] = 0.5 * d2, c.p[3] = (1.0 / 3.0) * d3;
+        return c;
+    };
+    for (int i = 0; i < 8; ++i) {
+        const bool planar = i % 2 == 0;
+        const auto point = [&] { return vec<double, 3>{U(-1, 1), U(-1, 1), planar ? 0.0 : U(-1, 1)}; };
+        const auto add = [&](std::string family, cubic<double, 3> c, bool certified) {
+            const double th = U(0, 6.283), ph = planar ? 0.0 : U(0, 3.1416);
+            const double size = std::ldexp(U(0.5, 1.5), int(U(-30, 20)));
+            const vec<double, 3> offset = (U(0, 1) < 0.3 ? 1e3 * size : size) * point();
+            for (int k = 0; k < 4; ++k) {
+                const vec<double, 3> q = c.p[k];
+                const double x = std::cos(th) * q[0] - std::sin(th) * q[1], y = std::sin(th) * q[0] + std::cos(th) * q[1];
+                c.p[k] = size * vec<double, 3>{x, std::cos(ph) * y - std::sin(ph) * q[2], std::sin(ph) * y + std::cos(ph) * q[2]};
+            }
+            c.p[0] = c.p[0] + offset;
+            double a = 0, b = 1;
+            if (U(0, 1) < 0.25) a = U(0, 0.5), b = U(0.5, 1);
+            curves.push_back({family, c, a, b, planar, certified || planar});
+        };
+        add("random", bezier(point(), point(), point(), point()), true);
+        const double gap = std::pow(10.0, U(-9, -1));
+        add("hairpin", bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0}), true);
+        const double t0 = U(0, 1), t1 = U(0, 1), eps = std::pow(10.0, U(-12, -2));
+        const vec<double, 3> al = point(), be = point(), ga = point();
+        add("cusp", from_derivative(-t0 * al, al - t0 * be, be), false);
+        add("near_cusp", from_derivative(-t0 * al + eps * ga, al - t0 * be, be), false);
+        add("stops", from_derivative((t0 * t1) * al + (U(0, 1) < 0.5 ? 0.0 : eps) * ga, -(t0 + t1) * al, al), false);
+        cubic<double, 3> flat = bezier(point(), point(), point(), point());
+        flat.p[3] = std::pow(10.0, U(-14, 0)) * flat.p[3];
+        if (U(0, 1) < 0.5) flat.p[2] = std::pow(10.0, U(-14, 0)) * flat.p[2];
+        add("flat", flat, true);
+        add("loop", bezier({0, 0, 0}, {1.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {-0.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {1, 0, 0}), true);
+    }
+    int cases = 0, below = 0, unmet = 0, unconverged = 0;
+    for (const auto& d : curves) {
+        for (bool single : {false, true}) {
+            const cubic<float, 3> cf = d.c.cast<float>();
+            const cubic<double, 3> c = single ? cf.cast<double>() : d.c;
+            const double a = single ? double(float(d.a)) : d.a, b = single ? double(float(d.b)) : d.b;
+            const reference_real ref = checked_reference_arclength(c, a, b);
+            const double L = double(ref);
+            for (double tol : {1e-3, 1e-6, 1e-9, 1e-12}) {
+                if (single && tol < 1e-3) continue;
+                quadrature_result<double> r;
+                if (single) {
+                    arclength_options<float> o;
+                    o.method = arclength_method::gauss_legendre_bounded;
+                    o.tol = {float(tol), 0.0f};
+                    const auto rf = segment_arclength(cf, float(a), float(b), o);
+                    r = {double(rf.value), double(rf.error_estimate), rf.evaluations, rf.subdivisions, rf.status};
+                } else if (d.planar) {
+                    cubic<double, 2> c2;
+                    for (int k = 0; k < 4; ++k) c2.p[k] = {c.p[k][0], c.p[k][1]};
+                    r = segment_arclength(c2, a, b, with_tolerance({tol, 0}));
+                } else {
+                    r = segment_arclength(c, a, b, with_tolerance({tol, 0}));
+                }
+                const double err = std::fabs(double(reference_real(r.value) - ref));
+                char tol_text[16];
+                std::snprintf(tol_text, sizeof tol_text, "%g", tol);
+                const std::string what = d.family + (d.planar ? " 2d" : " 3d") + (single ? " float" : " double") + " tol " + tol_text;
+                ++cases;
+                if (!(err <= r.error_estimate) && below++ < 10) ADD_FAILURE() << what << ": error " << err << " above " << r.error_estimate;
+                if (r.status == quadrature_status::converged && !(err <= tol * L) && unmet++ < 10)
+                    ADD_FAILURE() << what << ": converged with error " << err;
+                if (d.certified && r.status != quadrature_status::converged && unconverged++ < 10)
+                    ADD_FAILURE() << what << ": " << to_string(r.status) << ", estimate " << r.error_estimate << " of " << L;
+            }
+        }
+    }
+    std::printf("%zu curves, %d cases\n", curves.size(), cases);
+    EXPECT_EQ(below, 0);
+    EXPECT_EQ(unmet, 0);
+    EXPECT_EQ(unconverged, 0);
 }
 
 // A panel at its floor (what no split reduces, the factorization's residual, is above its share)
