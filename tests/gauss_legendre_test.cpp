@@ -345,8 +345,8 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
 // finite, and a residual of about eps whose square root is the floor near them), of random
 // direction, stops and size (scaled by 2^-20 to 2^20): a root panel holding both stops, and its
 // halves split at a fifth from the end, each holding one, can bound no better than the trivial
-// 2 h sup f, and a plan that stopped at the floor there returned that bound (about half the
-// length) where the next splits, at the stops, bound far better.  At 1e-6 and 1e-9 every
+// 2 h sup f, and a plan that stopped at the floor there returned that bound, where the next
+// splits, at the stops, bound far better.  At 1e-6 and 1e-9 every
 // estimate bounds the true error against the 50-digit reference and is at most 1e-5 of the
 // length.
 TEST(gauss_legendre_test, panels_at_their_floor_split_on_while_their_bound_falls) {

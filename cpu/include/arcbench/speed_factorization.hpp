@@ -84,7 +84,7 @@ struct residual_arithmetic<double> {
     static double_word product(double a, double b) { return two_prod(a, b); }
     static double_word of(double a) { return {a, 0.0}; }
     static double nearest(const double_word& x) { return x.hi; }
-    static double for_zeros(const double_word& x) { return x.hi; }  // quartic_zero_type<double>
+    static double for_zeros(const double_word& x) { return nearest(x); }  // quartic_zero_type<double>
     static double_word twice(const double_word& x) { return times_power_of_two(x, 2.0); }
     static double majorant(const double_word& x) {
         return round_up<double>(magnitude(x)) + 64.0 * std::numeric_limits<double>::denorm_min();
