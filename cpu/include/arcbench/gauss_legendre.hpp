@@ -340,15 +340,24 @@ private:
     // --benchmark_min_time=0.2 --benchmark_repetitions=3`, three rounds, medians), the hard set
     // went from 3.21-3.65 M curves/s, those candidates one panel at a time, to 3.94-4.30 M; the
     // same plans, bit for bit, on the random and hard sets, near-cusps and both precisions.
+    // A group is two vectors wide: a lane's two dozen square roots and divisions form one chain
+    // of dependent operations, and two independent vectors in one loop let the second's run
+    // while the first's wait (in `perf annotate` of the one-vector groups, the samples lay on
+    // the operations after each square root).  In three alternated rounds of the builds before
+    // and after (`--benchmark_filter='gauss_legendre_plan/set:(random|random2d|hard)$'
+    // --benchmark_min_time=0.3`, curves/s), the plan ran 1.13x, 1.18x and 1.07x (medians of
+    // the per-round ratios) on the random, planar and hard sets; four vectors were no faster
+    // than two.  Each lane's operations are the same, so the same bits.
     void terms_of_round() {
-        constexpr int widest = int(64 / sizeof(Real));
+        constexpr int vector = int(64 / sizeof(Real)), widest = 2 * vector;
         const auto in_groups = [](std::size_t size, auto&& group) {
             for (std::size_t g = 0; g < size; g += widest) {
                 const int used = int(std::min<std::size_t>(widest, size - g));
                 if (used == 1) group.template operator()<1>(g, used);
                 else if (used <= 2) group.template operator()<2>(g, used);
                 else if (used <= 4) group.template operator()<4>(g, used);
-                else if (used <= 8 || widest == 8) group.template operator()<8>(g, used);
+                else if (used <= 8) group.template operator()<8>(g, used);
+                else if (used <= 16 || vector == 8) group.template operator()<16>(g, used);
                 else group.template operator()<widest>(g, used);
             }
         };

@@ -6,10 +6,10 @@
 //   plan     every curve is prepared as segment_arclength prepares it (scaled_segment), and all
 //            of them are planned together (gauss_legendre_planner, one SIMD lane per panel); the
 //            panels of all of them go into one flat list of (curve, a, b, rule);
-//   evaluate the flat list is grouped by rule, and each group is evaluated lane_width panels at
-//            a time: at node k, lane l computes panel l's f(c_l + h_l x_k) and adds w_k f to its
-//            own compensated sum.  One vector register holds a node of lane_width panels (8
-//            doubles or 16 floats on AVX-512: `objdump -d` of arcbench_benchmarks shows vsqrtpd
+//   evaluate the flat list is grouped by rule, and each group is evaluated two vectors of
+//            panels at a time: at node k, lane l computes panel l's f(c_l + h_l x_k) and adds
+//            w_k f to its own compensated sum.  One vector register holds a node of 8 panels in
+//            double or 16 in float on AVX-512 (`objdump -d` of arcbench_benchmarks shows vsqrtpd
 //            and vsqrtps on zmm registers in evaluate_panel_group), so the square roots, the
 //            Horner forms and the sums run full width whatever the panels' orders, where the
 //            scalar form (gauss_legendre_panel_sum) vectorizes over the nodes of one panel only;
@@ -76,14 +76,18 @@ struct planned_curve {
     bool invalid = false, empty = false;
 };
 
-// The panels panels[index[g]] (all of rule `rule`), lane_width at a time (file comment).  A vector
-// whose curves are all planar skips the third coordinate: its terms are +0, and adding +0 to a
-// sum of squares leaves its bits as they are.
+// The panels panels[index[g]] (all of rule `rule`), two vectors of them at a time (file
+// comment): each node's compensated sum waits on the one before, and a second, independent
+// vector in the same loop fills that wait (in three alternated rounds with the planner's
+// two-vector groups, gauss_legendre.hpp's terms_of_round, the method ran 1.01x to 1.05x the
+// one-vector form on the random, planar and hard sets).  A group whose curves are all planar
+// skips the third coordinate: its terms are +0, and adding +0 to a sum of squares leaves its
+// bits as they are.
 template <class Real>
 void evaluate_panel_group(const std::vector<planned_curve<Real>>& curves, const std::vector<std::uint32_t>& owner,
                           const std::vector<gauss_legendre_panel<Real>>& panels, const std::vector<std::uint32_t>& index,
                           int rule_index, std::vector<gauss_legendre_sum<Real>>& sums) {
-    constexpr int lanes = int(64 / sizeof(Real));
+    constexpr int lanes = int(128 / sizeof(Real));
     const auto& rule = gauss_legendre_ladder<Real>()[std::size_t(rule_index)];
     for (std::size_t g = 0; g < index.size(); g += lanes) {
         const int used = int(std::min<std::size_t>(lanes, index.size() - g));
