@@ -240,16 +240,65 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_where_the_factorization_give
     EXPECT_EQ(cases, 540);
 }
 
+// A near-cusp in space costs about what it costs in the plane.  Planar near-cusps, Q'(u) = (u - t0)
+// (alpha + beta u) + e gamma in the xy-plane with e = 1e-4 to 1e-12, integrated in the 2D form
+// (the closed-form zeros of x' + i y') and tilted into space by a rotation about the x-axis (the
+// same curve, whose |Q'|^2 the quartic factors, with its conjugate pair about e from the real
+// axis): at relative tolerances 1e-6, 1e-9 and 1e-12 every result in space converges, its
+// estimate bounds the true error against the 50-digit reference, and at each tolerance they take
+// at most 1.5 times the planar form's evaluations (1.00, 1.24 and 1.03 times on these curves; with
+// the pair and its radius from the quartic's rounded coefficients alone, 1.07, 7.1 and 7.4
+// times).  The planar form's residual is linear in the
+// coefficients' rounding and the squared form's its square root, so where a panel's share is
+// large enough for a cusp's panel to be bounded by the residual alone (at 1e-9, on some of these
+// curves), only the plane gets away with it.
+TEST(gauss_legendre_test, near_cusps_tilted_into_space_cost_about_what_the_plane_costs) {
+    std::mt19937_64 g(43);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); };
+    std::size_t planar_evaluations[3] = {}, space_evaluations[3] = {};
+    int cases = 0;
+    for (int e = 4; e <= 12; e += 2)
+        for (int k = 0; k < 4; ++k) {
+            const double eps = std::pow(10.0, -e), t0 = U(0.05, 0.95), th = U(0.2, 1.3);
+            const vec<double, 3> al{U(-1, 1), U(-1, 1), 0}, be{U(-1, 1), U(-1, 1), 0}, ga{U(-1, 1), U(-1, 1), 0};
+            cubic<double, 3> tilted;
+            cubic<double, 2> flat;
+            const vec<double, 3> p[4] = {{0, 0, 0}, -t0 * al + eps * ga, 0.5 * (al - t0 * be), (1.0 / 3.0) * be};
+            for (int j = 0; j < 4; ++j) {
+                flat.p[j] = {p[j][0], p[j][1]};
+                tilted.p[j] = {p[j][0], std::cos(th) * p[j][1], std::sin(th) * p[j][1]};
+            }
+            const reference_real ref = checked_reference_arclength(tilted);
+            const double L = double(ref);
+            for (int t = 0; t < 3; ++t) {
+                const double tol = std::pow(10.0, -6 - 3 * t);
+                const auto r2 = segment_arclength(flat, with_tolerance({tol, 0}));
+                const auto r3 = segment_arclength(tilted, with_tolerance({tol, 0}));
+                const double err = std::fabs(double(reference_real(r3.value) - ref));
+                EXPECT_EQ(r3.status, quadrature_status::converged) << "e " << eps << " tol " << tol;
+                EXPECT_LE(err, r3.error_estimate) << "e " << eps << " tol " << tol;
+                EXPECT_LE(err, tol * L) << "e " << eps << " tol " << tol;
+                planar_evaluations[t] += r2.evaluations, space_evaluations[t] += r3.evaluations;
+                ++cases;
+            }
+        }
+    for (int t = 0; t < 3; ++t) {
+        std::printf("tol 1e-%d: %zu evaluations in space, %zu in the plane\n", 6 + 3 * t, space_evaluations[t], planar_evaluations[t]);
+        EXPECT_LE(double(space_evaluations[t]), 1.5 * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
+    }
+    EXPECT_EQ(cases, 60);
+}
+
 // Curves drawn from the families the method must hold on, in any orientation and size: random
 // Beziers, hairpins (gaps 1e-1 to 1e-9), cusps at random parameters, near-cusps (1e-2 to 1e-12),
-// lines that stop and turn back, nearly quadratic or nearly straight curves (cubic and quadratic
+// lines that stop and turn back, exactly or nearly (1e-2 to 1e-12 from a stop), nearly quadratic or nearly straight curves (cubic and quadratic
 // terms scaled down by up to 1e-14) and wide loops; half of each family in the xy-plane (rotated
 // within it, and integrated in the 2D form), half rotated into space, each scaled by 2^-30 to
 // 2^20, offset (a third of them by 1e3 times their size), on [0, 1] or a random sub-interval, in
 // double and rounded to float.  At relative tolerances 1e-3 to 1e-12 (float: 1e-3) every estimate bounds the true
 // error against the 50-digit reference and `converged` means the tolerance is met; and the
-// families whose zeros the factorization certifies (all but cusps, near-cusps and stops in
-// space) converge in double, and in float at 1e-3.
+// families whose zeros the factorization certifies (all but exact cusps and exact stops in
+// space, whose double zeros have no finite disk) converge in double, and in float at 1e-3.
 TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
     std::mt19937_64 g(29);
     const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); };
@@ -288,8 +337,10 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
         const double t0 = U(0, 1), t1 = U(0, 1), eps = std::pow(10.0, U(-12, -2));
         const vec<double, 3> al = point(), be = point(), ga = point();
         add("cusp", from_derivative(-t0 * al, al - t0 * be, be), false);
-        add("near_cusp", from_derivative(-t0 * al + eps * ga, al - t0 * be, be), false);
-        add("stops", from_derivative((t0 * t1) * al + (U(0, 1) < 0.5 ? 0.0 : eps) * ga, -(t0 + t1) * al, al), false);
+        add("near_cusp", from_derivative(-t0 * al + eps * ga, al - t0 * be, be), true);
+        const bool exact_stops = U(0, 1) < 0.5;
+        add(exact_stops ? "stops" : "near_stops", from_derivative((t0 * t1) * al + (exact_stops ? 0.0 : eps) * ga, -(t0 + t1) * al, al),
+            !exact_stops);
         cubic<double, 3> flat = bezier(point(), point(), point(), point());
         flat.p[3] = std::pow(10.0, U(-14, 0)) * flat.p[3];
         if (U(0, 1) < 0.5) flat.p[2] = std::pow(10.0, U(-14, 0)) * flat.p[2];

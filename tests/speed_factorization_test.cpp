@@ -1,7 +1,7 @@
 // The factorization across curves (speed_factorization.hpp): the same bits as one curve at a time
 // in any company, residual majorants that bound the exact residuals, the near pair certified
-// where a second pair lies far out, and the resolvent's starting polynomial within its stated
-// error.
+// where a second pair lies far out and at near-stops in space, and the resolvent's starting
+// polynomial within its stated error.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -229,6 +229,72 @@ void check_far_pairs() {
 TEST(speed_factorization_test, a_far_pair_leaves_the_near_pair_certified) {
     check_far_pairs<double>();
     check_far_pairs<float>();
+}
+
+// A near-stop of a curve in space is certified.  Near-cusps, Q'(u) = (u - t0)(alpha + beta u) +
+// e gamma, and lines that nearly stop twice and turn back, Q'(u) = alpha (u - t0)(u - t1) +
+// e gamma, with alpha, beta, gamma random in [-1, 1]^3 and e = 1e-2 to 1e-12: |Q'|^2 has a
+// conjugate pair about e from the real axis at t0 (and at t1), nearly a double zero, which a
+// solve of its rounded coefficients resolves only to about the square root of eps.  In double (and
+// in float to e = 1e-4), each such pair's certified disk holds the zero that Newton's method on the exact |Q'|^2,
+// in 50 digits, reaches from it, and its radius is at most an eighth of the pair's distance from
+// the axis (so that the variation bound applies: the planner's ellipses pass between the disk and
+// the axis).  With the pairs and their radii from the quartic's rounded coefficients alone
+// (no zero_near_stop, no radius from the components), it fails in double from e = 1e-6 on the
+// lines that stop twice and from 1e-8 on the near-cusps.
+template <class Real>
+void check_near_stops() {
+    using R = reference_real;
+    using Z = std::complex<R>;
+    std::mt19937_64 rng(41);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const auto point = [&] { return vec<double, 3>{U(-1, 1), U(-1, 1), U(-1, 1)}; };
+    int checked = 0;
+    for (int e = 2; e <= 12; e += 2)
+        for (int k = 0; k < 8; ++k) {
+            const double gap = std::pow(10.0, -e), t0 = U(0.05, 0.45), t1 = U(0.55, 0.95);
+            const vec<double, 3> al = point(), be = point(), ga = point();
+            // (in float only to 1e-4: a zero stored in float is off by up to 3e-8 of its size, and
+            // its radius covers that, so that pairs much nearer the axis cannot be told from it)
+            if (sizeof(Real) < 8 && e > 4) continue;
+            const bool twice = k % 2 == 1;
+            vec<double, 3> d1, d2, d3;
+            for (int i = 0; i < 3; ++i) {
+                if (twice) d1[i] = t0 * t1 * al[i] + gap * ga[i], d2[i] = -(t0 + t1) * al[i], d3[i] = al[i];
+                else d1[i] = -t0 * al[i] + gap * ga[i], d2[i] = al[i] - t0 * be[i], d3[i] = be[i];
+            }
+            speed_curve<Real> c;
+            for (int i = 0; i < 3; ++i) c.d1[i] = Real(d1[i]), c.d2[i] = Real(d2[i]), c.d3[i] = Real(d3[i]);
+            c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
+            const auto& z = c.zeros;
+            ASSERT_EQ(z.count, 2);
+            R p[5] = {0, 0, 0, 0, 0};
+            for (int i = 0; i < 3; ++i) {
+                const R e1 = c.d1[i], e2 = c.d2[i], e3 = c.d3[i];
+                p[4] += e3 * e3, p[3] += 2 * e3 * e2, p[2] += e2 * e2 + 2 * e3 * e1, p[1] += 2 * e2 * e1, p[0] += e1 * e1;
+            }
+            for (double stop : twice ? std::vector<double>{t0, t1} : std::vector<double>{t0}) {
+                const int near = std::abs(z.re[0] - stop) <= std::abs(z.re[1] - stop) ? 0 : 1;
+                const Z start(R(z.re[near]), R(z.im[near]));
+                Z w = start;
+                for (int it = 0; it < 80; ++it) {
+                    Z v(p[4]), dv(0);
+                    for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[j]);
+                    w -= v / dv;
+                }
+                const double radius = double(z.radius[near]), distance = double(abs(w - start));
+                const std::string what = std::string(twice ? "stops twice" : "near-cusp") + (sizeof(Real) == 8 ? " double" : " float");
+                EXPECT_LE(distance, radius) << what << " e " << gap << " at " << stop;
+                EXPECT_LE(8 * radius, double(z.im[near])) << what << " e " << gap << " at " << stop << ": radius " << radius;
+                ++checked;
+            }
+        }
+    EXPECT_EQ(checked, sizeof(Real) == 8 ? 72 : 24);
+}
+
+TEST(speed_factorization_test, near_stops_in_space_are_certified) {
+    check_near_stops<double>();
+    check_near_stops<float>();
 }
 
 TEST(speed_factorization_test, residual_majorants_bound_the_exact_residuals) {

@@ -22,6 +22,10 @@
 // or double in speed_factorization.hpp's SIMD lanes, long double in find_speed_zeros_in below), as
 // majorants with nonnegative coefficients that include their own rounding (16 ulps of that
 // arithmetic, twice, of the sizes of the terms involved); 2 eps f0 covers the rounding of a.
+// Near a stop of a curve in space (a near-cusp), a pair lies very near the real axis, nearly a
+// double zero of P, which P's rounded coefficients resolve only to about sqrt(eps): there the
+// pair comes from Q' expanded about it (zero_near_stop) and its radius from P evaluated through
+// Q''s components (component_smith_radius; refine_near_stops).
 // find_speed_zeros and find_speed_zeros_of (speed_factorization.hpp) are the entries.
 //
 // The bound on a panel [a, b], centre c, half-width h.  For a rule with positive weights summing
@@ -374,6 +378,123 @@ void pair_radii(const std::array<W, N + 1>& coefficients, const std::array<Real,
     for (int k = 0; k < N / 2; ++k) out.radius[std::size_t(k)] = radius_in<Real>(smith_radius<Z, N>(cc, cm, zs, 2 * k));
 }
 
+// P(z) = Q'(z) . Q'(z) from the components of Q'(z) = d1 + d2 z + d3 z^2 (d1, d2, d3 exact in Z),
+// with P'(z), and a bound on the rounding of the computed P: each component X_i by Horner errs
+// by at most 8 eps S_i, S_i = |d1_i| + |z| |d2_i| + |z|^2 |d3_i| (a real coefficient times a complex
+// number rounds each part once, a complex product by at most 2 sqrt 2 u of |a| |b|, with u =
+// eps / 2), so |x_i^2 - X_i^2| <= e_i (2 |X_i| + e_i), and the squares and their sum err by at
+// most 8 eps sum |X_i|^2; |x| + |y| stands for |z| throughout (no smaller), and the bound is
+// raised by 16 eps for its own rounding.  Near a stop of the curve the components are small, so
+// this bound is small with them, where the one from P's coefficients (smith_radius's rounding
+// term, 16 n eps of their sizes) is not: the coefficients' own rounding stays at eps of their
+// sizes however small P is.
+template <class Z, int Dim>
+struct component_value {
+    cplx<Z> p, dp;
+    Z rounding;
+};
+template <class Z, int Dim>
+component_value<Z, Dim> speed_square_of_components(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], const cplx<Z>& z) {
+    using std::abs;
+    const Z eps = std::numeric_limits<Z>::epsilon();
+    const Z az = abs(z.x) + abs(z.y);
+    component_value<Z, Dim> out{{Z(0), Z(0)}, {Z(0), Z(0)}, Z(0)};
+    Z cross(0), squares(0);
+    for (int i = 0; i < Dim; ++i) {
+        const cplx<Z> inner{d2[i] + z.x * d3[i], z.y * d3[i]};
+        const cplx<Z> X = cplx<Z>{d1[i], Z(0)} + z * inner;
+        const cplx<Z> dX{d2[i] + Z(2) * z.x * d3[i], Z(2) * z.y * d3[i]};
+        out.p = out.p + X * X;
+        out.dp = out.dp + cplx<Z>{Z(2), Z(0)} * X * dX;
+        const Z size = abs(X.x) + abs(X.y);
+        const Z e = Z(8) * eps * (abs(d1[i]) + az * (abs(d2[i]) + az * abs(d3[i])));
+        cross += e * (Z(2) * size + e);
+        squares += size * size;
+    }
+    out.rounding = (cross + Z(8) * eps * squares) * (Z(1) + Z(16) * eps);
+    return out;
+}
+
+// Smith's radius (speed_singularities.hpp) of approximation zs[i] among zs[0 .. N), N = 2 count,
+// of a zero of P (degree N: the lead coefficient is |d3|^2, or |d2|^2 where d3 = 0), with |P(zs[i])|
+// bounded from the components (speed_square_of_components).  The lead coefficient's computed
+// value errs by at most Dim u of it and the product of the differences by a few u: 64 eps covers
+// both and the division.  Infinite where two approximations coincide.
+template <class Z, int Dim, int N>
+Z component_smith_radius(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], const cplx<Z> (&zs)[N], int i) {
+    const Z eps = std::numeric_limits<Z>::epsilon();
+    const auto v = speed_square_of_components<Z, Dim>(d1, d2, d3, zs[i]);
+    Z lead(0);
+    for (int k = 0; k < Dim; ++k) lead += N == 4 ? d3[k] * d3[k] : d2[k] * d2[k];
+    cplx<Z> prod{lead, Z(0)};
+    for (int j = 0; j < N; ++j)
+        if (j != i) prod = prod * (zs[i] - zs[j]);
+    const Z denominator = modulus(prod);
+    const Z radius = Z(N) * (modulus(v.p) + v.rounding) / denominator * (Z(1) + Z(64) * eps);
+    return denominator > Z(0) && radius == radius ? radius : std::numeric_limits<Z>::infinity();
+}
+
+// The zero of P near the real point t0 (the one with Im >= 0), from Q' expanded about t0:
+// Q'(t0 + s) = v + w s + d3 s^2 with v = Q'(t0), w = Q''(t0), so that P(t0 + s) = |v|^2 +
+// 2 (v . w) s + (|w|^2 + 2 v . d3) s^2 + O(s^3), whose near zeros are
+//   s = (-(v . w) +- i sqrt(|v x w|^2 + 2 |v|^2 (v . d3))) / (|w|^2 + 2 v . d3),
+// by Lagrange's identity |v|^2 |w|^2 - (v . w)^2 = |v x w|^2, with nothing left to cancel: at a
+// near-stop of a curve in space (a near-cusp, or a line that almost stops and turns back), the
+// conjugate pair near t0 is as accurate as v (eps of the sizes of Q''s terms), where a solve of
+// P's rounded coefficients resolves it only to about the square root of eps (a nearly double
+// zero); then two Newton steps on P from its components (speed_square_of_components), each
+// kept only where it lowers |P|, for the s^3 and s^4 terms.  Where the expansion has no such
+// pair (its s^2 coefficient not positive), t0 + 0 i.
+template <class Z, int Dim>
+cplx<Z> zero_near_stop(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], const Z& t0) {
+    using std::abs;
+    using std::sqrt;
+    Z v[Dim], w[Dim];
+    Z vw(0), vv(0), ww(0), va(0), cross(0);
+    for (int i = 0; i < Dim; ++i) {
+        v[i] = d1[i] + t0 * (d2[i] + t0 * d3[i]);
+        w[i] = d2[i] + Z(2) * t0 * d3[i];
+        vw += v[i] * w[i], vv += v[i] * v[i], ww += w[i] * w[i], va += v[i] * d3[i];
+    }
+    for (int i = 0; i < Dim; ++i)
+        for (int j = i + 1; j < Dim; ++j) cross += (v[i] * w[j] - v[j] * w[i]) * (v[i] * w[j] - v[j] * w[i]);
+    const Z second = ww + Z(2) * va, disc = cross + Z(2) * vv * va;
+    cplx<Z> z{t0, Z(0)};
+    if (!(second > Z(0))) return z;
+    z = {t0 - vw / second, sqrt(disc > Z(0) ? disc : Z(0)) / second};
+    auto at = speed_square_of_components<Z, Dim>(d1, d2, d3, z);
+    for (int step = 0; step < 2; ++step) {
+        if (!(abs(at.dp.x) + abs(at.dp.y) > Z(0))) break;
+        const cplx<Z> next = z - at.p / at.dp;
+        const auto there = speed_square_of_components<Z, Dim>(d1, d2, d3, next);
+        if (!(modulus(there.p) < modulus(at.p))) break;
+        z = next, at = there;
+    }
+    z.y = abs(z.y);
+    return z;
+}
+
+// Each pair z[k] (Im >= 0) of P's zeros replaced by zero_near_stop from its real part where that
+// gives it a smaller radius from the components (component_smith_radius, among the four
+// approximations) and lies nearer it than the other pair (so that both pairs are not taken to
+// the same zero).  A radius from P's coefficients cannot certify a pair nearer the real axis
+// than about the square root of eps; this one can, down to a few eps of the sizes of Q''s terms.
+template <class Z, int Dim>
+void refine_near_stops(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], cplx<Z> (&z)[2]) {
+    const auto radius_of = [&](const cplx<Z>& a, const cplx<Z>& b) {
+        const cplx<Z> zs[4] = {a, {a.x, -a.y}, b, {b.x, -b.y}};
+        return component_smith_radius<Z, Dim, 4>(d1, d2, d3, zs, 0);
+    };
+    for (int k = 0; k < 2; ++k) {
+        const cplx<Z>& other = z[1 - k];
+        const cplx<Z> refined = zero_near_stop<Z, Dim>(d1, d2, d3, z[k].x);
+        const cplx<Z> other_conj{other.x, -other.y};
+        const Z own = modulus(refined - z[k]);
+        const bool nearer = own < modulus(refined - other) && own < modulus(refined - other_conj);
+        if (nearer && radius_of(refined, other) < radius_of(z[k], other)) z[k] = refined;
+    }
+}
+
 // The factored speed: zeros in Real, residuals in W (wider than Real where possible).
 template <class Real, class W, int Dim>
 speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim]) {
@@ -454,24 +575,49 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         for (int j = 0; j < 5; ++j) cr[j] = Z(c[j]);
         cplx<Z> z[2];
         quartic_pair_zeros(cr, z);
+        Z e1[Dim], e2[Dim], e3[Dim];
+        for (int i = 0; i < Dim; ++i) e1[i] = Z(d1[i]), e2[i] = Z(d2[i]), e3[i] = Z(d3[i]);
+        refine_near_stops<Z, Dim>(e1, e2, e3, z);
         store(0, {Real(z[0].x), Real(z[0].y)});
         store(1, {Real(z[1].x), Real(z[1].y)});
         const W a1 = W(-2) * W(out.re[0]), b1 = W(out.re[0]) * W(out.re[0]) + W(out.im[0]) * W(out.im[0]);
         const W a2 = W(-2) * W(out.re[1]), b2 = W(out.re[1]) * W(out.re[1]) + W(out.im[1]) * W(out.im[1]);
         q = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)};
         pair_radii<Real, W, 4>(c, m, out);
+        // (the smaller of the two radii, each true, at the stored zeros)
+        const cplx<Z> zs[4] = {{Z(out.re[0]), Z(out.im[0])}, {Z(out.re[0]), -Z(out.im[0])}, {Z(out.re[1]), Z(out.im[1])},
+                               {Z(out.re[1]), -Z(out.im[1])}};
+        for (int k = 0; k < 2; ++k) {
+            const Real r = radius_in<Real>(component_smith_radius<Z, Dim, 4>(e1, e2, e3, zs, 2 * k));
+            out.radius[std::size_t(k)] = r < out.radius[std::size_t(k)] ? r : out.radius[std::size_t(k)];
+        }
         const Real A1 = Real(abs(a1)), B1 = Real(b1), A2 = Real(abs(a2)), B2 = Real(b2);
         qm = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
         out.count = 2;
         lead = c[4];
     } else if (c[2] > W(0)) {
-        // d3 = 0: P = c2 u^2 + c1 u + c0 with c1^2 <= 4 c0 c2 (Cauchy-Schwarz).
-        const W disc = W(4) * c[0] * c[2] - c[1] * c[1];
-        const cplx<Real> z{Real(-c[1] / (W(2) * c[2])), Real(sqrt(disc > W(0) ? disc : W(0)) / (W(2) * c[2]))};
+        // d3 = 0: P = c2 u^2 + c1 u + c0 = |d1 + d2 u|^2, whose zeros are
+        // (-(d1 . d2) +- i |d1 x d2|) / |d2|^2 (Lagrange's identity, as in zero_near_stop: no
+        // cancellation where the line through the derivative's values nearly passes 0).
+        W cross(0);
+        for (int i = 0; i < Dim; ++i)
+            for (int j = i + 1; j < Dim; ++j) {
+                const W x = W(d1[i]) * W(d2[j]) - W(d1[j]) * W(d2[i]);
+                cross += x * x;
+            }
+        const cplx<Real> z{Real(-c[1] / (W(2) * c[2])), Real(sqrt(cross) / c[2])};
         store(0, z);
         const W a1 = W(-2) * W(z.x), b1 = W(z.x) * W(z.x) + W(z.y) * W(z.y);
         q = {b1, a1, W(1), W(0), W(0)};
         pair_radii<Real, W, 2>(std::array<W, 3>{c[0], c[1], c[2]}, std::array<Real, 3>{m[0], m[1], m[2]}, out);
+        {
+            using Z = quartic_zero_type<Real>;
+            Z e1[Dim], e2[Dim], e3[Dim];
+            for (int i = 0; i < Dim; ++i) e1[i] = Z(d1[i]), e2[i] = Z(d2[i]), e3[i] = Z(d3[i]);
+            const cplx<Z> zs[2] = {{Z(out.re[0]), Z(out.im[0])}, {Z(out.re[0]), -Z(out.im[0])}};
+            const Real r = radius_in<Real>(component_smith_radius<Z, Dim, 2>(e1, e2, e3, zs, 0));
+            out.radius[0] = r < out.radius[0] ? r : out.radius[0];
+        }
         qm = {Real(b1), Real(abs(a1)), Real(1), Real(0), Real(0)};
         out.count = 1;
         lead = c[2];

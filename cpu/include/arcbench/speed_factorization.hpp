@@ -31,8 +31,10 @@
 //     covers what underflow can lose (there two_prod is not exact).
 // The zeros need no certificate of their own: the radii and the residual are computed from the
 // rounded zeros, so a less accurate zero gives a larger radius or residual, never a false one.
-// A lane whose resolvent cubic has a single real root (a cusp's double zero, split by rounding)
-// or whose results are not finite is factored again by speed_error_bound.hpp's scalar
+// A lane whose resolvent cubic has a single real root (a cusp's double zero, split by rounding),
+// whose results are not finite, or whose quartic has a pair with a disk reaching past an eighth
+// of the pair's height (a near-stop in space, which the scalar path certifies from Q''s
+// components: refine_near_stops) is factored again by speed_error_bound.hpp's scalar
 // find_speed_zeros_in (residuals in long double), as are the curves with d3 = 0 (P quadratic,
 // F linear) and other precisions.  speed_factorization_test checks the bits in any company, the
 // residuals against 50 digits and that every random 3D curve takes the lanes.
@@ -355,7 +357,10 @@ void find_speed_zeros_of(std::size_t n, Curve&& curve) {
                     return detail::quartic_lane(e1, e2, e3, zre, zim, rad, res, sc);
                 });
             for (int l = 0; l < g.used; ++l) {
-                if (!ok[l]) {
+                // A quartic's pair whose disk reaches past an eighth of its height (a near-stop
+                // in space: refine_near_stops) is factored again by the scalar path.
+                const bool near_stop = !planar && !((Real(8) * radius[0][l] <= im[0][l]) & (Real(8) * radius[1][l] <= im[1][l]));
+                if (!ok[l] || near_stop) {
                     scalar(g.member[l]);
                     continue;
                 }
