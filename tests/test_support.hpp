@@ -54,8 +54,8 @@ struct named_cubic {
     cubic<double, 3> c;
 };
 
-// x = (t - t0)^2 + eps t, y = (t - t0)^3: minimum speed about eps near t0 (a cusp for eps = 0,
-// up to the rounding of the coefficients).
+// x = (t - t0)^2 + eps t, y = (t - t0)^3: x' vanishes at t0 - eps / 2, where the speed is y' =
+// 3 eps^2 / 4 (a cusp for eps = 0, up to the rounding of the coefficients).
 inline cubic<double, 3> near_cusp(double t0, double eps) {
     cubic<double, 3> c;
     c.p[0] = {t0 * t0, -t0 * t0 * t0, 0};
@@ -67,7 +67,8 @@ inline cubic<double, 3> near_cusp(double t0, double eps) {
 
 // The curves chosen to defeat error estimates, for the error-bound suites: the hard set,
 // hairpins with legs 1e-2 to 1e-8 apart and one out of the plane, exact cusps at non-dyadic
-// parameters, near-cusps, and 24 random cubics (seed `seed`) in 3D and flattened to 2D.
+// parameters, near-cusps (one out of the plane), and 24 random cubics (seed `seed`) in 3D and
+// flattened to 2D.
 inline std::vector<named_cubic> adversarial_curves(std::uint64_t seed) {
     std::vector<named_cubic> out;
     for (const auto& h : hard_curves()) out.push_back({h.name, h.curve.segments[0]});
@@ -92,6 +93,16 @@ inline std::vector<named_cubic> adversarial_curves(std::uint64_t seed) {
     }
     for (double t0 : {0.3, 1.0 / 3.0, 0.7123}) out.push_back({"cusp_at_" + std::to_string(t0), near_cusp(t0, 0)});
     for (double eps : {1e-3, 1e-6, 1e-9}) out.push_back({"near_cusp_" + std::to_string(eps), near_cusp(0.41, eps)});
+    // A near-cusp whose offset is across the cusp's direction, x = (t - t0)^2, y = (t - t0)^3 +
+    // 1e-9 t (minimum speed about 1e-9, a conjugate pair of |Q'|^2 about 5e-10 from the real
+    // axis; near_cusp's offset along x leaves a speed of about eps^2), tilted out of the xy-plane
+    // about the x-axis, so that the quartic factors it.
+    {
+        cubic<double, 3> tilted = near_cusp(0.41, 0);
+        tilted.p[1] = tilted.p[1] + vec<double, 3>{0, 1e-9, 0};
+        for (auto& p : tilted.p) p = {p[0], std::cos(0.7) * p[1], std::sin(0.7) * p[1]};
+        out.push_back({"near_cusp_3d_1e-9", tilted});
+    }
     const auto r3 = random_beziers(seed, 24);
     for (std::size_t i = 0; i < r3.size(); ++i) {
         out.push_back({"random3_" + std::to_string(i), r3[i]});
