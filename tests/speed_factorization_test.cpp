@@ -170,6 +170,26 @@ void check_residuals() {
     EXPECT_LE(p99, 8.0);
 }
 
+// The zero of the exact |Q'|^2 of c's coefficients, in 50 digits, that Newton's method reaches
+// from the stored zero k (re, im) in `steps` steps.
+template <class Real>
+std::complex<reference_real> exact_zero_from(const speed_curve<Real>& c, int k, int steps) {
+    using R = reference_real;
+    using Z = std::complex<R>;
+    R p[5] = {0, 0, 0, 0, 0};
+    for (int i = 0; i < 3; ++i) {
+        const R e1 = c.d1[i], e2 = c.d2[i], e3 = c.d3[i];
+        p[4] += e3 * e3, p[3] += 2 * e3 * e2, p[2] += e2 * e2 + 2 * e3 * e1, p[1] += 2 * e2 * e1, p[0] += e1 * e1;
+    }
+    Z w(R(c.zeros.re[std::size_t(k)]), R(c.zeros.im[std::size_t(k)]));
+    for (int it = 0; it < steps; ++it) {
+        Z v(p[4]), dv(0);
+        for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[j]);
+        w -= v / dv;
+    }
+    return w;
+}
+
 // A second pair of zeros far out leaves the near pair certified.  A curve in space that is nearly
 // quadratic has a tiny leading coefficient of |Q'|^2 and a second pair of zeros far beyond the
 // first: a quadratic Bezier raised to a cubic in a tilted plane, with the cubic term left at the
@@ -203,20 +223,9 @@ void check_far_pairs() {
         c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
         const auto& z = c.zeros;
         ASSERT_EQ(z.count, 2);
-        R p[5] = {0, 0, 0, 0, 0};
-        for (int k = 0; k < 3; ++k) {
-            const R e1 = c.d1[k], e2 = c.d2[k], e3 = c.d3[k];
-            p[4] += e3 * e3, p[3] += 2 * e3 * e2, p[2] += e2 * e2 + 2 * e3 * e1, p[1] += 2 * e2 * e1, p[0] += e1 * e1;
-        }
         const int near = std::abs(z.re[0]) + z.im[0] <= std::abs(z.re[1]) + z.im[1] ? 0 : 1;
         const Z start(R(z.re[near]), R(z.im[near]));
-        Z w = start;
-        for (int it = 0; it < 60; ++it) {
-            Z v(p[4]), dv(0);
-            for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[j]);
-            w -= v / dv;
-        }
-        const double radius = double(z.radius[near]), distance = double(abs(w - start));
+        const double radius = double(z.radius[near]), distance = double(abs(exact_zero_from(c, near, 60) - start));
         EXPECT_LE(distance, radius) << (hairpin ? "hairpin" : "raised quadratic") << " " << curve.p[3][0];
         if (hairpin) {
             EXPECT_LT(radius, double(z.im[near]) / 4) << "hairpin " << curve.p[3][1];
@@ -268,21 +277,10 @@ void check_near_stops() {
             c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
             const auto& z = c.zeros;
             ASSERT_EQ(z.count, 2);
-            R p[5] = {0, 0, 0, 0, 0};
-            for (int i = 0; i < 3; ++i) {
-                const R e1 = c.d1[i], e2 = c.d2[i], e3 = c.d3[i];
-                p[4] += e3 * e3, p[3] += 2 * e3 * e2, p[2] += e2 * e2 + 2 * e3 * e1, p[1] += 2 * e2 * e1, p[0] += e1 * e1;
-            }
             for (double stop : twice ? std::vector<double>{t0, t1} : std::vector<double>{t0}) {
                 const int near = std::abs(z.re[0] - stop) <= std::abs(z.re[1] - stop) ? 0 : 1;
                 const Z start(R(z.re[near]), R(z.im[near]));
-                Z w = start;
-                for (int it = 0; it < 80; ++it) {
-                    Z v(p[4]), dv(0);
-                    for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[j]);
-                    w -= v / dv;
-                }
-                const double radius = double(z.radius[near]), distance = double(abs(w - start));
+                const double radius = double(z.radius[near]), distance = double(abs(exact_zero_from(c, near, 80) - start));
                 const std::string what = std::string(twice ? "stops twice" : "near-cusp") + (sizeof(Real) == 8 ? " double" : " float");
                 EXPECT_LE(distance, radius) << what << " e " << gap << " at " << stop;
                 EXPECT_LE(8 * radius, double(z.im[near])) << what << " e " << gap << " at " << stop << ": radius " << radius;
