@@ -388,17 +388,17 @@ void pair_radii(const std::array<W, N + 1>& coefficients, const std::array<Real,
 // this bound is small with them, where the one from P's coefficients (smith_radius's rounding
 // term, 16 n eps of their sizes) is not: the coefficients' own rounding stays at eps of their
 // sizes however small P is.
-template <class Z, int Dim>
+template <class Z>
 struct component_value {
     cplx<Z> p, dp;
     Z rounding;
 };
 template <class Z, int Dim>
-component_value<Z, Dim> speed_square_of_components(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], const cplx<Z>& z) {
+component_value<Z> speed_square_of_components(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], const cplx<Z>& z) {
     using std::abs;
     const Z eps = std::numeric_limits<Z>::epsilon();
     const Z az = abs(z.x) + abs(z.y);
-    component_value<Z, Dim> out{{Z(0), Z(0)}, {Z(0), Z(0)}, Z(0)};
+    component_value<Z> out{{Z(0), Z(0)}, {Z(0), Z(0)}, Z(0)};
     Z cross(0), squares(0);
     for (int i = 0; i < Dim; ++i) {
         const cplx<Z> inner{d2[i] + z.x * d3[i], z.y * d3[i]};
