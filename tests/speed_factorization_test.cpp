@@ -244,10 +244,10 @@ TEST(speed_factorization_test, a_far_pair_leaves_the_near_pair_certified) {
 // e gamma, and lines that nearly stop twice and turn back, Q'(u) = alpha (u - t0)(u - t1) +
 // e gamma, with alpha, beta, gamma random in [-1, 1]^3 and e = 1e-2 to 1e-12: |Q'|^2 has a
 // conjugate pair about e from the real axis at t0 (and at t1), nearly a double zero, which a
-// solve of its rounded coefficients resolves only to about the square root of eps.  In double (and
-// in float to e = 1e-4), each such pair's certified disk holds the zero that Newton's method on the exact |Q'|^2,
-// in 50 digits, reaches from it, and its radius is at most an eighth of the pair's distance from
-// the axis (so that the variation bound applies: the planner's ellipses pass between the disk and
+// solve of its rounded coefficients resolves only to about the square root of eps.  In double
+// (and in float to e = 1e-4), each such pair's certified disk holds the zero that Newton's method
+// on the exact |Q'|^2, in 50 digits, reaches from it, and its radius is at most an eighth of the
+// pair's distance from the axis (so that the variation bound applies: the planner's ellipses pass between the disk and
 // the axis).  With the pairs and their radii from the quartic's rounded coefficients alone
 // (no zero_near_stop, no radius from the components), it fails in double from e = 1e-6 on the
 // lines that stop twice and from 1e-8 on the near-cusps.

@@ -342,12 +342,13 @@ private:
     // same plans, bit for bit, on the random and hard sets, near-cusps and both precisions.
     // A group is two vectors wide: a lane's two dozen square roots and divisions form one chain
     // of dependent operations, and two independent vectors in one loop let the second's run
-    // while the first's wait (in `perf annotate` of the one-vector groups, the samples lay on
-    // the operations after each square root).  In three alternated rounds of the builds before
-    // and after (`--benchmark_filter='gauss_legendre_plan/set:(random|random2d|hard)$'
+    // while the first's wait (in `perf annotate` of the one-vector groups, the hottest
+    // instructions were the additions and products that take a square root's result).  In three
+    // alternated rounds of the builds before and after (`--benchmark_filter='gauss_legendre_plan/set:(random|random2d|hard)$'
     // --benchmark_min_time=0.3`, curves/s), the plan ran 1.13x, 1.18x and 1.07x (medians of
-    // the per-round ratios) on the random, planar and hard sets; four vectors were no faster
-    // than two.  Each lane's operations are the same, so the same bits.
+    // the per-round ratios) on the random, planar and hard sets; four vectors ran 0.99x to 1.05x
+    // two (two alternated rounds, the same rows).  Each lane's operations are the same, so the
+    // same bits.
     void terms_of_round() {
         constexpr int vector = int(64 / sizeof(Real)), widest = 2 * vector;
         const auto in_groups = [](std::size_t size, auto&& group) {
@@ -357,8 +358,8 @@ private:
                 else if (used <= 2) group.template operator()<2>(g, used);
                 else if (used <= 4) group.template operator()<4>(g, used);
                 else if (used <= 8) group.template operator()<8>(g, used);
-                else if (used <= 16 || vector == 8) group.template operator()<16>(g, used);
-                else group.template operator()<widest>(g, used);
+                else if (used <= 16) group.template operator()<16>(g, used);
+                else group.template operator()<widest>(g, used);  // (float: 32)
             }
         };
         unbounded_.clear();

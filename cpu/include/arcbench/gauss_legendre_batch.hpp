@@ -78,9 +78,11 @@ struct planned_curve {
 
 // The panels panels[index[g]] (all of rule `rule`), two vectors of them at a time (file
 // comment): each node's compensated sum waits on the one before, and a second, independent
-// vector in the same loop fills that wait (in two alternated rounds with the planner's
-// two-vector groups, gauss_legendre.hpp's terms_of_round, the method ran 1.01x to 1.05x the
-// one-vector form on the random, planar and hard sets).  A group whose curves are all planar
+// vector in the same loop fills that wait (in two alternated rounds of
+// `arcbench_benchmarks --benchmark_filter='^arclength/method:gauss-legendre-bounded/tol:1e-12/set:(random|random2d|hard)/threads:1/'
+// --benchmark_min_time=0.3`, both builds with the planner's two-vector groups of
+// gauss_legendre.hpp's terms_of_round, the method ran 1.01x to 1.05x the one-vector form on the
+// random, planar and hard sets).  A group whose curves are all planar
 // skips the third coordinate: its terms are +0, and adding +0 to a sum of squares leaves its
 // bits as they are.
 template <class Real>

@@ -434,6 +434,19 @@ Z component_smith_radius(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[D
     return denominator > Z(0) && radius == radius ? radius : std::numeric_limits<Z>::infinity();
 }
 
+// |v x w|^2 = sum over i < j of (v_i w_j - v_j w_i)^2 (Lagrange's identity: |v|^2 |w|^2 - (v . w)^2,
+// without the cancellation).
+template <class T, int Dim>
+T squared_cross(const T (&v)[Dim], const T (&w)[Dim]) {
+    T cross(0);
+    for (int i = 0; i < Dim; ++i)
+        for (int j = i + 1; j < Dim; ++j) {
+            const T x = v[i] * w[j] - v[j] * w[i];
+            cross += x * x;
+        }
+    return cross;
+}
+
 // The zero of P near the real point t0 (the one with Im >= 0), from Q' expanded about t0:
 // Q'(t0 + s) = v + w s + d3 s^2 with v = Q'(t0), w = Q''(t0), so that P(t0 + s) = |v|^2 +
 // 2 (v . w) s + (|w|^2 + 2 v . d3) s^2 + O(s^3), whose near zeros are
@@ -450,15 +463,13 @@ cplx<Z> zero_near_stop(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim
     using std::abs;
     using std::sqrt;
     Z v[Dim], w[Dim];
-    Z vw(0), vv(0), ww(0), va(0), cross(0);
+    Z vw(0), vv(0), ww(0), va(0);
     for (int i = 0; i < Dim; ++i) {
         v[i] = d1[i] + t0 * (d2[i] + t0 * d3[i]);
         w[i] = d2[i] + Z(2) * t0 * d3[i];
         vw += v[i] * w[i], vv += v[i] * v[i], ww += w[i] * w[i], va += v[i] * d3[i];
     }
-    for (int i = 0; i < Dim; ++i)
-        for (int j = i + 1; j < Dim; ++j) cross += (v[i] * w[j] - v[j] * w[i]) * (v[i] * w[j] - v[j] * w[i]);
-    const Z second = ww + Z(2) * va, disc = cross + Z(2) * vv * va;
+    const Z second = ww + Z(2) * va, disc = squared_cross(v, w) + Z(2) * vv * va;
     cplx<Z> z{t0, Z(0)};
     if (!(second > Z(0))) return z;
     z = {t0 - vw / second, sqrt(disc > Z(0) ? disc : Z(0)) / second};
@@ -492,6 +503,18 @@ void refine_near_stops(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim
         const Z own = modulus(refined - z[k]);
         const bool nearer = own < modulus(refined - other) && own < modulus(refined - other_conj);
         if (nearer && radius_of(refined, other) < radius_of(z[k], other)) z[k] = refined;
+    }
+}
+
+// Each stored pair's radius lowered to component_smith_radius's at the stored zeros (N = 2 count)
+// where that is smaller: both are true, so the smaller is.
+template <class Real, class Z, int Dim, int N>
+void take_component_radii(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], speed_zeros<Real>& out) {
+    cplx<Z> zs[N];
+    for (int k = 0; k < N / 2; ++k) zs[2 * k] = {Z(out.re[k]), Z(out.im[k])}, zs[2 * k + 1] = {Z(out.re[k]), -Z(out.im[k])};
+    for (int k = 0; k < N / 2; ++k) {
+        const Real r = radius_in<Real>(component_smith_radius<Z, Dim, N>(d1, d2, d3, zs, 2 * k));
+        if (r < out.radius[std::size_t(k)]) out.radius[std::size_t(k)] = r;
     }
 }
 
@@ -569,14 +592,15 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     std::array<W, 5> q{W(1)};
     std::array<Real, 5> qm{Real(1)};
     W lead = c[0];
+    // Q''s coefficients in the arithmetic of the zeros and radii (exactly: Z is at least Real).
+    using Z = quartic_zero_type<Real>;
+    Z e1[Dim], e2[Dim], e3[Dim];
+    for (int i = 0; i < Dim; ++i) e1[i] = Z(d1[i]), e2[i] = Z(d2[i]), e3[i] = Z(d3[i]);
     if (c[4] > W(0)) {
-        using Z = quartic_zero_type<Real>;
         std::array<Z, 5> cr;
         for (int j = 0; j < 5; ++j) cr[j] = Z(c[j]);
         cplx<Z> z[2];
         quartic_pair_zeros(cr, z);
-        Z e1[Dim], e2[Dim], e3[Dim];
-        for (int i = 0; i < Dim; ++i) e1[i] = Z(d1[i]), e2[i] = Z(d2[i]), e3[i] = Z(d3[i]);
         refine_near_stops<Z, Dim>(e1, e2, e3, z);
         store(0, {Real(z[0].x), Real(z[0].y)});
         store(1, {Real(z[1].x), Real(z[1].y)});
@@ -584,13 +608,7 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         const W a2 = W(-2) * W(out.re[1]), b2 = W(out.re[1]) * W(out.re[1]) + W(out.im[1]) * W(out.im[1]);
         q = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)};
         pair_radii<Real, W, 4>(c, m, out);
-        // (the smaller of the two radii, each true, at the stored zeros)
-        const cplx<Z> zs[4] = {{Z(out.re[0]), Z(out.im[0])}, {Z(out.re[0]), -Z(out.im[0])}, {Z(out.re[1]), Z(out.im[1])},
-                               {Z(out.re[1]), -Z(out.im[1])}};
-        for (int k = 0; k < 2; ++k) {
-            const Real r = radius_in<Real>(component_smith_radius<Z, Dim, 4>(e1, e2, e3, zs, 2 * k));
-            out.radius[std::size_t(k)] = r < out.radius[std::size_t(k)] ? r : out.radius[std::size_t(k)];
-        }
+        take_component_radii<Real, Z, Dim, 4>(e1, e2, e3, out);
         const Real A1 = Real(abs(a1)), B1 = Real(b1), A2 = Real(abs(a2)), B2 = Real(b2);
         qm = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
         out.count = 2;
@@ -599,25 +617,14 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         // d3 = 0: P = c2 u^2 + c1 u + c0 = |d1 + d2 u|^2, whose zeros are
         // (-(d1 . d2) +- i |d1 x d2|) / |d2|^2 (Lagrange's identity, as in zero_near_stop: no
         // cancellation where the line through the derivative's values nearly passes 0).
-        W cross(0);
-        for (int i = 0; i < Dim; ++i)
-            for (int j = i + 1; j < Dim; ++j) {
-                const W x = W(d1[i]) * W(d2[j]) - W(d1[j]) * W(d2[i]);
-                cross += x * x;
-            }
-        const cplx<Real> z{Real(-c[1] / (W(2) * c[2])), Real(sqrt(cross) / c[2])};
+        W v[Dim], w[Dim];
+        for (int i = 0; i < Dim; ++i) v[i] = d1[i], w[i] = d2[i];
+        const cplx<Real> z{Real(-c[1] / (W(2) * c[2])), Real(sqrt(squared_cross(v, w)) / c[2])};
         store(0, z);
         const W a1 = W(-2) * W(z.x), b1 = W(z.x) * W(z.x) + W(z.y) * W(z.y);
         q = {b1, a1, W(1), W(0), W(0)};
         pair_radii<Real, W, 2>(std::array<W, 3>{c[0], c[1], c[2]}, std::array<Real, 3>{m[0], m[1], m[2]}, out);
-        {
-            using Z = quartic_zero_type<Real>;
-            Z e1[Dim], e2[Dim], e3[Dim];
-            for (int i = 0; i < Dim; ++i) e1[i] = Z(d1[i]), e2[i] = Z(d2[i]), e3[i] = Z(d3[i]);
-            const cplx<Z> zs[2] = {{Z(out.re[0]), Z(out.im[0])}, {Z(out.re[0]), -Z(out.im[0])}};
-            const Real r = radius_in<Real>(component_smith_radius<Z, Dim, 2>(e1, e2, e3, zs, 0));
-            out.radius[0] = r < out.radius[0] ? r : out.radius[0];
-        }
+        take_component_radii<Real, Z, Dim, 2>(e1, e2, e3, out);
         qm = {Real(b1), Real(abs(a1)), Real(1), Real(0), Real(0)};
         out.count = 1;
         lead = c[2];
