@@ -336,11 +336,11 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
         add("hairpin", bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0}), true);
         const double t0 = U(0, 1), t1 = U(0, 1), eps = std::pow(10.0, U(-12, -2));
         const vec<double, 3> al = point(), be = point(), ga = point();
-        add("cusp", from_derivative(-t0 * al, al - t0 * be, be), false);
+        add("cusp", from_derivative(-t0 * al, al - t0 * be, be), true);
         add("near_cusp", from_derivative(-t0 * al + eps * ga, al - t0 * be, be), true);
         const bool exact_stops = U(0, 1) < 0.5;
         add(exact_stops ? "stops" : "near_stops", from_derivative((t0 * t1) * al + (exact_stops ? 0.0 : eps) * ga, -(t0 + t1) * al, al),
-            !exact_stops);
+            true);
         cubic<double, 3> flat = bezier(point(), point(), point(), point());
         flat.p[3] = std::pow(10.0, U(-14, 0)) * flat.p[3];
         if (U(0, 1) < 0.5) flat.p[2] = std::pow(10.0, U(-14, 0)) * flat.p[2];

@@ -26,11 +26,51 @@ struct speed_curve {
     speed_zeros<Real> zeros;
 };
 
-// Random 3D cubics, planar ones, ones with d3 = 0 (P quadratic), straight lines (double zeros)
-// and the hard set (cusps, hairpins, Pythagorean-hodograph curves, extreme scales), shuffled.
+// c rotated by z(a) x(b) z(c) with angles drawn by rng (the tilt b in [0.2, 1.3], so that c
+// leaves the xy-plane).
+cubic<double, 3> tilted(const cubic<double, 3>& c, std::mt19937_64& rng) {
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const double a = U(0, 6.283), b = U(0.2, 1.3), g = U(0, 6.283);
+    const auto turn = [](const vec<double, 3>& p, double t, int i, int j) {
+        vec<double, 3> q = p;
+        q[i] = std::cos(t) * p[i] - std::sin(t) * p[j], q[j] = std::sin(t) * p[i] + std::cos(t) * p[j];
+        return q;
+    };
+    cubic<double, 3> out;
+    for (int k = 0; k < 4; ++k) out.p[k] = turn(turn(turn(c.p[k], g, 0, 1), b, 1, 2), a, 0, 1);
+    return out;
+}
+
+// Curves with a stop in a tilted plane (their derivatives lie in that plane): Beziers with a
+// repeated control point (P1 = P0 or P2 = P3), exact cusps at a random parameter, and lines that
+// stop twice, drawn in the xy-plane and rotated out of it.
+std::vector<cubic<double, 3>> stops_in_tilted_planes(unsigned seed, int n) {
+    std::mt19937_64 rng(seed);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const auto point = [&] { return vec<double, 3>{U(-1, 1), U(-1, 1), 0}; };
+    std::vector<cubic<double, 3>> out;
+    for (int i = 0; i < n; ++i) {
+        cubic<double, 3> c;
+        const double t0 = U(0.05, 0.45), t1 = U(0.55, 0.95);
+        const vec<double, 3> al = point(), be = point();
+        switch (i % 4) {
+            case 0: c = bezier(al, al, be, point()); break;
+            case 1: c = bezier(point(), al, be, be); break;
+            case 2: c.p[1] = -t0 * al, c.p[2] = 0.5 * (al - t0 * be), c.p[3] = (1.0 / 3.0) * be; break;  // Q' = (u - t0)(al + be u)
+            default: c.p[1] = (t0 * t1) * al, c.p[2] = (-(t0 + t1) / 2) * al, c.p[3] = (1.0 / 3.0) * al;  // al (u - t0)(u - t1)
+        }
+        out.push_back(tilted(c, rng));
+    }
+    return out;
+}
+
+// Random 3D cubics, planar ones, ones with d3 = 0 (P quadratic), straight lines (double zeros),
+// curves with a stop in a tilted plane and the hard set (cusps, hairpins, Pythagorean-hodograph
+// curves, extreme scales), shuffled.
 template <class Real>
 std::vector<speed_curve<Real>> mixed_curves() {
     std::vector<cubic<double, 3>> cs = random_beziers(31, 200);
+    for (const auto& c : stops_in_tilted_planes(36, 40)) cs.push_back(c);
     for (auto c : random_beziers(32, 60)) {
         for (auto& p : c.p) p[2] = 0;
         cs.push_back(c);
@@ -98,12 +138,47 @@ TEST(speed_factorization_test, lanes_give_each_curve_the_bits_it_gets_alone) {
     check_same_bits<float>();
 }
 
+// The planar form of a curve in a tilted plane (factor_in_plane): at 201 points of [-0.5, 1.5]
+// and at each zero's real part, |f(u) - f0(u)| <= R(|u|) with f = |Q'(u)| and f0 = scale prod
+// |u - z_k| in 50 digits (R alone: its majorant includes the scale's own rounding), and R(1) is
+// rounding, at most 64 eps of the sizes of Q''s coefficients (the part out of the plane may be
+// 16 eps of them, and each other term a few).
+template <class Real>
+void check_residual_in_plane(const speed_curve<Real>& c, const std::string& what) {
+    using R = reference_real;
+    const auto& z = c.zeros;
+    std::vector<R> us;
+    for (int i = 0; i <= 200; ++i) us.push_back(R(-0.5) + R(i) / 100);
+    for (int k = 0; k < z.count; ++k) us.push_back(R(z.re[std::size_t(k)]));
+    for (const R& u : us) {
+        R q = 0;
+        for (int i = 0; i < 3; ++i) {
+            const R x = R(c.d1[i]) + u * (R(c.d2[i]) + u * R(c.d3[i]));
+            q += x * x;
+        }
+        R f0 = R(z.scale), bound = 0;
+        for (int k = 0; k < z.count; ++k) {
+            const R x = u - R(z.re[std::size_t(k)]), y = R(z.im[std::size_t(k)]);
+            f0 *= sqrt(x * x + y * y);
+        }
+        for (int j = 4; j >= 0; --j) bound = bound * abs(u) + R(z.residual[std::size_t(j)]);
+        EXPECT_TRUE(abs(sqrt(q) - f0) <= bound) << what << " at u = " << double(u) << ": " << double(abs(sqrt(q) - f0)) << " above "
+                                                << double(bound);
+    }
+    double sizes = 0, at_one = 0;
+    for (int i = 0; i < 3; ++i) sizes += std::fabs(double(c.d1[i])) + std::fabs(double(c.d2[i])) + std::fabs(double(c.d3[i]));
+    for (double r : z.residual) at_one += double(r);
+    EXPECT_LE(at_one, 64 * double(std::numeric_limits<Real>::epsilon()) * sizes) << what;
+}
+
 // Every residual coefficient bounds the exact one (planar curves: those of the complex quadratic),
 // c_j - lead q_j in 50 digits (P's coefficients
 // from the curve's own, the product q from the stored zeros), and is not loose: a median of at
 // most 1 eps of the sizes of its terms and a 99th percentile of at most 8 (what the zeros' own
 // rounding leaves is a few eps of them; more where two zeros nearly coincide and are found less
-// accurately).  The scale is sqrt(lead) within the 2 eps the bound allows for it.
+// accurately).  The scale is sqrt(lead) within the 2 eps the bound allows for it.  Curves in a
+// tilted plane, whose planar form's F is not the curve's own, are checked point by point
+// (check_residual_in_plane).
 template <class Real>
 void check_residuals() {
     using R = reference_real;
@@ -111,12 +186,19 @@ void check_residuals() {
     find_speed_zeros_of<Real, 3>(curves.size(), [&](std::size_t i) -> speed_curve<Real>& { return curves[i]; });
     const double eps = double(std::numeric_limits<Real>::epsilon());
     double worst = 0;
-    int checked = 0, planar = 0;
+    int checked = 0, planar = 0, in_plane = 0;
     std::vector<double> ratios;
     for (std::size_t i = 0; i < curves.size(); ++i) {
         const auto& c = curves[i];
         const auto& z = c.zeros;
         if (z.count != 2) continue;
+        if (!z.squared && (c.d1[2] != Real(0) || c.d2[2] != Real(0) || c.d3[2] != Real(0))) {
+            check_residual_in_plane(c, "curve " + std::to_string(i));
+            const R lead = sqrt(R(c.d3[0]) * R(c.d3[0]) + R(c.d3[1]) * R(c.d3[1]) + R(c.d3[2]) * R(c.d3[2]));
+            EXPECT_TRUE(abs(R(z.scale) - lead) <= 2 * eps * lead) << "curve in a plane " << i;
+            ++in_plane;
+            continue;
+        }
         if (!z.squared) {
             // Planar: e0 = F0 - F2 w0 w1, e1 = F1 + F2 (w0 + w1), F's coefficients the curve's
             // own (w_k = re_k + i im_k or its conjugate: the stored im is |Im w_k|, so each
@@ -162,6 +244,7 @@ void check_residuals() {
     }
     EXPECT_GE(checked, 200);
     EXPECT_GE(planar, 60);
+    EXPECT_GE(in_plane, 60);  // the lines, the stops in tilted planes, and the hard set's
     std::sort(ratios.begin(), ratios.end());
     const double median = ratios[ratios.size() / 2], p99 = ratios[ratios.size() * 99 / 100];
     std::printf("%s: %d quartics, residual coefficients in eps of their terms' sizes: median %.2f, 99th percentile %.2f, worst %.2f\n",
@@ -293,6 +376,43 @@ void check_near_stops() {
 TEST(speed_factorization_test, near_stops_in_space_are_certified) {
     check_near_stops<double>();
     check_near_stops<float>();
+}
+
+// A curve with a stop in a tilted plane (stops_in_tilted_planes: |Q'|^2 has a double zero, or a
+// pair nearer the real axis than eps where the rotation rounds) takes the planar form in its
+// plane, in double and float: its residual bounds |f - f0| point by point and is rounding
+// (check_residual_in_plane), and each pair's disk, where it is finite, holds the zero (or its
+// conjugate) that Newton's method on the exact |Q'|^2, in 50 digits, reaches from it.
+template <class Real>
+void check_stops_in_tilted_planes() {
+    using R = reference_real;
+    using Z = std::complex<R>;
+    int in_plane = 0, finite = 0, count = 0;
+    for (const auto& cd : stops_in_tilted_planes(37, 48)) {
+        speed_curve<Real> c;
+        for (int i = 0; i < 3; ++i) c.d1[i] = Real(cd.p[1][i]), c.d2[i] = Real(2 * cd.p[2][i]), c.d3[i] = Real(3 * cd.p[3][i]);
+        c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
+        const auto& z = c.zeros;
+        const std::string what = std::string(sizeof(Real) == 8 ? "double" : "float") + " curve " + std::to_string(count++);
+        EXPECT_FALSE(z.squared) << what;
+        if (z.squared) continue;
+        ++in_plane;
+        check_residual_in_plane(c, what);
+        for (int k = 0; k < z.count; ++k) {
+            if (!(z.radius[std::size_t(k)] < std::numeric_limits<Real>::infinity())) continue;
+            const Z zero = exact_zero_from(c, k, 200), w(R(z.re[std::size_t(k)]), R(z.im[std::size_t(k)]));
+            const double distance = std::min(double(abs(zero - w)), double(abs(zero - std::conj(w))));
+            EXPECT_LE(distance, double(z.radius[std::size_t(k)])) << what << " zero " << k;
+            ++finite;
+        }
+    }
+    EXPECT_EQ(in_plane, 48);
+    std::printf("%s: %d of %d disks finite\n", sizeof(Real) == 8 ? "double" : "float", finite, 2 * in_plane);
+}
+
+TEST(speed_factorization_test, stops_in_tilted_planes_take_the_planar_form) {
+    check_stops_in_tilted_planes<double>();
+    check_stops_in_tilted_planes<float>();
 }
 
 TEST(speed_factorization_test, residual_majorants_bound_the_exact_residuals) {

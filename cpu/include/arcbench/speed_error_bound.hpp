@@ -518,6 +518,211 @@ void take_component_radii(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[
     }
 }
 
+// The planar form's residual e = F - F2 (u - w0)(u - w1) (count 2) or F - F1 (u - w0) (count 1)
+// of the complex quadratic F = f[0] + f[1] u + f[2] u^2 at the zeros w: the coefficients of a
+// majorant of |e(u)| in |u|, in W, with their rounding (16 ulps of W of the terms' sizes; |x| + |y|
+// >= |z|, a majorant without a square root).
+template <class Real, class W>
+std::array<W, 2> planar_residual(const cplx<Real> (&f)[3], const cplx<Real> (&w)[2], int count) {
+    using std::abs;
+    const W ulp16 = W(16) * std::numeric_limits<W>::epsilon();
+    const auto widen = [](const cplx<Real>& z) { return cplx<W>{W(z.x), W(z.y)}; };
+    const auto size = [](const cplx<W>& z) { return abs(z.x) + abs(z.y); };
+    const cplx<W> F0 = widen(f[0]), F1 = widen(f[1]), w0 = widen(w[0]);
+    if (count == 2) {
+        const cplx<W> F2 = widen(f[2]), w1 = widen(w[1]);
+        const cplx<W> e0 = F0 - F2 * (w0 * w1), e1 = F1 + F2 * (w0 + w1);
+        const W a = size(F2);
+        return {size(e0) + ulp16 * (size(F0) + a * size(w0) * size(w1)), size(e1) + ulp16 * (size(F1) + a * (size(w0) + size(w1)))};
+    }
+    const cplx<W> e0 = F0 + F1 * w0;
+    return {size(e0) + ulp16 * (size(F0) + size(F1) * size(w0)), W(0)};
+}
+
+// The planar form of the complex quadratic F = f[0] + f[1] u + f[2] u^2 (file comment): its zeros
+// w (Im of either sign; w[k] unset past the count), stored with Im >= 0, the count, the scale |F's
+// lead coefficient|, the residual and Smith's radii from F's coefficients, which are exact.
+template <class Real, class W>
+void factor_complex_quadratic(const cplx<Real> (&f)[3], speed_zeros<Real>& out, cplx<Real> (&w)[2]) {
+    using std::abs;
+    const auto store = [&](int k, const cplx<Real>& z) {
+        out.re[k] = z.x;
+        out.im[k] = abs(z.y);
+    };
+    if (f[2].x != Real(0) || f[2].y != Real(0)) {
+        complex_quadratic_zeros(f[0], f[1], f[2], w);
+        out.count = 2;
+        out.scale = modulus(f[2]);
+        store(0, w[0]);
+        store(1, w[1]);
+        // The radii in Real: F's coefficients are exact, and Smith's rounding term covers the
+        // working precision's evaluation (long double would cost as much as the rest).
+        const std::array<cplx<Real>, 3> cc{f[0], f[1], f[2]};
+        const std::array<Real, 3> cm{modulus(f[0]), modulus(f[1]), modulus(f[2])};
+        for (int k = 0; k < 2; ++k) out.radius[k] = smith_radius<Real, 2>(cc, cm, w, k);
+    } else if (f[1].x != Real(0) || f[1].y != Real(0)) {
+        w[0] = cplx<Real>{-f[0].x, -f[0].y} / f[1];
+        out.count = 1;
+        out.scale = modulus(f[1]);
+        store(0, w[0]);
+        out.radius[0] = smith_radius<Real, 1>(std::array<cplx<Real>, 2>{f[0], f[1]}, std::array<Real, 2>{modulus(f[0]), modulus(f[1])}, w, 0);
+    } else {
+        out.scale = modulus(f[0]);
+        return;
+    }
+    const std::array<W, 2> e = planar_residual<Real, W>(f, w, out.count);
+    out.residual[0] = round_up<Real>(e[0]);
+    out.residual[1] = round_up<Real>(e[1]);
+}
+
+// The planar form for a curve in space whose derivative lies in a plane to within a few units of
+// rounding of its coefficients.  An exact cusp or stop makes it one (Q'(t0) = 0 gives Q'(u) =
+// (u - t0)(w + d3 (u - t0)), in the plane of w and d3; a line is in every plane through it), and
+// so does a Bezier curve with a repeated control point.  There P has a double zero, or a pair
+// nearer the real axis than eps, where the squared form's residual is sqrt |E|, the square root
+// of the rounding; the planar form's is the rounding itself.  With the rows e1, e2, n of an
+// almost orthonormal frame M (in W, taken as exact), g(u) = n . Q'(u) the part out of the plane,
+// G(u) = e1 . Q'(u) + i e2 . Q'(u) and F its coefficients rounded to Real, for real u
+//   |f - f0| <= | |Q'| - |M Q'| | + | |M Q'| - |G| | + | |G| - |F| | + | |F| - f0 |
+//            <= delta |Q'(u)| + |g(u)| + |G(u) - F(u)| + |e(u)| + | |F2| - a | prod |u - z_k|,
+// since |M v|^2 = |v|^2 + v^T (M^T M - I) v with ||M^T M - I||_2 = ||M M^T - I||_2 <= delta (the
+// sum of |M M^T - I|'s entries, so 1 - sqrt(1 - delta) <= delta), |M Q'|^2 = |G|^2 + g^2, and
+// f0 = a prod |u - z_k| with a = sqrt(P's lead coefficient), which the variation bound takes as
+// a.  Each term is a majorant in |u| of degree 2 at most, added to the residual.  The zeros are
+// F's, refined from Q''s components where that certifies them better (refine_near_stops), and
+// their radii are from P's components (component_smith_radius: F's own coefficients are not
+// exact, so its Smith radii say nothing of P).  Taken only where the part out of the plane is
+// within 16 eps of the coefficients' sizes (so the residual stays a few times the rounding
+// bound), where F keeps P's degree, and where d3 = 0 only with a linear F; false otherwise, and
+// `out` is left alone.
+template <class Real, class W>
+bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[3], speed_zeros<Real>& out) {
+    using std::abs;
+    using std::sqrt;
+    const W ulp16 = W(16) * std::numeric_limits<W>::epsilon();
+    const Real eps = std::numeric_limits<Real>::epsilon();
+    const Real* d[3] = {d1, d2, d3};
+    W v[3][3], size[3]{};
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i) v[k][i] = W(d[k][i]), size[k] += abs(v[k][i]);
+    const auto dot = [](const W (&x)[3], const W (&y)[3]) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+    const auto normalized = [&](W (&x)[3]) {
+        const W s = sqrt(dot(x, x));
+        for (auto& c : x) c /= s;
+    };
+    const auto cross = [](const W (&x)[3], const W (&y)[3], W (&z)[3]) {
+        z[0] = x[1] * y[2] - x[2] * y[1], z[1] = x[2] * y[0] - x[0] * y[2], z[2] = x[0] * y[1] - x[1] * y[0];
+    };
+    int longest = 0;
+    for (int k = 1; k < 3; ++k)
+        if (dot(v[k], v[k]) > dot(v[longest], v[longest])) longest = k;
+    if (!(dot(v[longest], v[longest]) > W(0))) return false;
+    W e1[3] = {v[longest][0], v[longest][1], v[longest][2]};
+    normalized(e1);
+    // The normal: of the pair of coefficients with the largest cross product, or, where that gives
+    // too much out of the plane (nearly parallel coefficients: a line), across e1 and the axis
+    // along which e1 is shortest.
+    W n[3], g[3], out_of_plane[3];
+    const auto part_out_of_plane = [&] {
+        W total(0);
+        for (int k = 0; k < 3; ++k) {
+            g[k] = dot(n, v[k]);
+            out_of_plane[k] = abs(g[k]) + ulp16 * (abs(n[0] * v[k][0]) + abs(n[1] * v[k][1]) + abs(n[2] * v[k][2]));
+            total += out_of_plane[k];
+        }
+        return total;
+    };
+    const W allowed = W(16) * W(eps) * (size[0] + size[1] + size[2]);
+    W best(0);
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j) {
+            W c[3];
+            cross(v[i], v[j], c);
+            if (dot(c, c) > best) best = dot(c, c), n[0] = c[0], n[1] = c[1], n[2] = c[2];
+        }
+    bool flat = false;
+    if (best > W(0)) {
+        normalized(n);
+        flat = part_out_of_plane() <= allowed;
+    }
+    if (!flat) {
+        int axis = 0;
+        for (int i = 1; i < 3; ++i)
+            if (abs(e1[i]) < abs(e1[axis])) axis = i;
+        W unit[3] = {W(0), W(0), W(0)};
+        unit[axis] = W(1);
+        cross(e1, unit, n);
+        normalized(n);
+        flat = part_out_of_plane() <= allowed;
+    }
+    if (!flat) return false;
+    W e2[3];
+    cross(n, e1, e2);
+    normalized(e2);
+    // delta >= ||M M^T - I||_2, with the rounding of the products (each entry's terms sum to at
+    // most about 1 in size).
+    const W* rows[3] = {e1, e2, n};
+    W delta(0);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const W x = rows[i][0] * rows[j][0] + rows[i][1] * rows[j][1] + rows[i][2] * rows[j][2];
+            delta += abs(x - W(i == j ? 1 : 0)) + ulp16;
+        }
+    cplx<Real> f[3];
+    W extra[3];
+    for (int k = 0; k < 3; ++k) {
+        const W x = dot(e1, v[k]), y = dot(e2, v[k]);
+        f[k] = {Real(x), Real(y)};
+        W sizes(0);
+        for (int i = 0; i < 3; ++i) sizes += abs(e1[i] * v[k][i]) + abs(e2[i] * v[k][i]);
+        extra[k] = out_of_plane[k] + abs(x - W(f[k].x)) + abs(y - W(f[k].y)) + ulp16 * sizes + delta * size[k];
+    }
+    const bool cubic_term = d3[0] != Real(0) || d3[1] != Real(0) || d3[2] != Real(0);
+    const bool f2 = f[2].x != Real(0) || f[2].y != Real(0), f1 = f[1].x != Real(0) || f[1].y != Real(0);
+    if (cubic_term ? !f2 : (f2 || !f1)) return false;
+    speed_zeros<Real> in;
+    cplx<Real> w[2];
+    factor_complex_quadratic<Real, W>(f, in, w);
+    using Z = quartic_zero_type<Real>;
+    Z z1[3], z2[3], z3[3];
+    for (int i = 0; i < 3; ++i) z1[i] = Z(d1[i]), z2[i] = Z(d2[i]), z3[i] = Z(d3[i]);
+    cplx<Z> z[2] = {{Z(in.re[0]), Z(in.im[0])}, {Z(in.re[1]), Z(in.im[1])}};
+    if (in.count == 2) {
+        refine_near_stops<Z, 3>(z1, z2, z3, z);
+    } else {
+        const cplx<Z> refined = zero_near_stop<Z, 3>(z1, z2, z3, z[0].x);
+        const auto radius_of = [&](const cplx<Z>& a) {
+            const cplx<Z> zs[2] = {a, {a.x, -a.y}};
+            return component_smith_radius<Z, 3, 2>(z1, z2, z3, zs, 0);
+        };
+        if (radius_of(refined) < radius_of(z[0])) z[0] = refined;
+    }
+    // The refined zeros, on F's side of the real axis, for its residual.
+    for (int k = 0; k < in.count; ++k) {
+        in.re[k] = Real(z[k].x), in.im[k] = Real(abs(z[k].y));
+        w[k] = {in.re[k], w[k].y < Real(0) ? -in.im[k] : in.im[k]};
+        in.radius[k] = std::numeric_limits<Real>::infinity();
+    }
+    if (in.count == 2) take_component_radii<Real, Z, 3, 4>(z1, z2, z3, in);
+    else take_component_radii<Real, Z, 3, 2>(z1, z2, z3, in);
+    const std::array<W, 2> e = planar_residual<Real, W>(f, w, in.count);
+    const W lead = in.count == 2 ? dot(v[2], v[2]) : dot(v[1], v[1]);
+    in.scale = Real(sqrt(lead));
+    const cplx<Real>& top = f[in.count];
+    const W top_modulus = sqrt(W(top.x) * W(top.x) + W(top.y) * W(top.y));
+    const W scale_gap = abs(W(in.scale) - top_modulus) + ulp16 * (W(in.scale) + top_modulus);
+    // prod |u - z_k| <= prod (|u| + |z_k|), |z_k| <= |Re| + |Im|.
+    const W m0 = abs(W(in.re[0])) + W(in.im[0]), m1 = in.count == 2 ? abs(W(in.re[1])) + W(in.im[1]) : W(0);
+    const W gap[3] = {in.count == 2 ? scale_gap * m0 * m1 : scale_gap * m0, in.count == 2 ? scale_gap * (m0 + m1) : scale_gap,
+                      in.count == 2 ? scale_gap : W(0)};
+    for (int j = 0; j < 3; ++j) {
+        const W total = (j < 2 ? e[std::size_t(j)] : W(0)) + extra[j] + gap[j];
+        in.residual[std::size_t(j)] = round_up<Real>(total * (W(1) + ulp16));
+    }
+    out = in;
+    return true;
+}
+
 // The factored speed: zeros in Real, residuals in W (wider than Real where possible).
 template <class Real, class W, int Dim>
 speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim]) {
@@ -527,47 +732,19 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
     const W ulp16 = W(16) * std::numeric_limits<W>::epsilon();
     bool planar = true;
     for (int i = 2; i < Dim; ++i) planar = planar && d1[i] == Real(0) && d2[i] == Real(0) && d3[i] == Real(0);
-    auto widen = [](const cplx<Real>& z) { return cplx<W>{W(z.x), W(z.y)}; };
-    // |x| + |y| >= |z|: a majorant without a square root.
-    auto size = [](const cplx<W>& z) { return abs(z.x) + abs(z.y); };
     auto store = [&](int k, const cplx<Real>& z) {
         out.re[k] = z.x;
         out.im[k] = abs(z.y);
     };
     if (planar) {
         const Real y1 = Dim > 1 ? d1[1] : Real(0), y2 = Dim > 1 ? d2[1] : Real(0), y3 = Dim > 1 ? d3[1] : Real(0);
-        const cplx<Real> f0{d1[0], y1}, f1{d2[0], y2}, f2{d3[0], y3};
-        const cplx<W> F0 = widen(f0), F1 = widen(f1), F2 = widen(f2);
-        if (f2.x != Real(0) || f2.y != Real(0)) {
-            cplx<Real> w[2];
-            complex_quadratic_zeros(f0, f1, f2, w);
-            const cplx<W> w0 = widen(w[0]), w1 = widen(w[1]);
-            const cplx<W> e0 = F0 - F2 * (w0 * w1), e1 = F1 + F2 * (w0 + w1);
-            const W a = size(F2);
-            out.residual[0] = round_up<Real>(size(e0) + ulp16 * (size(F0) + a * size(w0) * size(w1)));
-            out.residual[1] = round_up<Real>(size(e1) + ulp16 * (size(F1) + a * (size(w0) + size(w1))));
-            out.count = 2;
-            out.scale = modulus(f2);
-            store(0, w[0]);
-            store(1, w[1]);
-            // The radii in Real: F's coefficients are exact, and Smith's rounding term covers the
-            // working precision's evaluation (long double would cost as much as the rest).
-            const std::array<cplx<Real>, 3> cc{f0, f1, f2};
-            const std::array<Real, 3> cm{modulus(f0), modulus(f1), modulus(f2)};
-            for (int k = 0; k < 2; ++k) out.radius[k] = smith_radius<Real, 2>(cc, cm, w, k);
-        } else if (f1.x != Real(0) || f1.y != Real(0)) {
-            const cplx<Real> w = cplx<Real>{-f0.x, -f0.y} / f1;
-            const cplx<W> w0 = widen(w);
-            const cplx<W> e0 = F0 + F1 * w0;
-            out.residual[0] = round_up<Real>(size(e0) + ulp16 * (size(F0) + size(F1) * size(w0)));
-            out.count = 1;
-            out.scale = modulus(f1);
-            store(0, w);
-            out.radius[0] = smith_radius<Real, 1>(std::array<cplx<Real>, 2>{f0, f1}, std::array<Real, 2>{modulus(f0), modulus(f1)}, &w, 0);
-        } else {
-            out.scale = modulus(f0);
-        }
+        const cplx<Real> f[3] = {{d1[0], y1}, {d2[0], y2}, {d3[0], y3}};
+        cplx<Real> w[2];
+        factor_complex_quadratic<Real, W>(f, out, w);
         return out;
+    }
+    if constexpr (Dim == 3) {
+        if (factor_in_plane<Real, W>(d1, d2, d3, out)) return out;
     }
     out.squared = true;
     // P's coefficients in W; the sizes of the products that make them up, for the rounding
