@@ -289,6 +289,41 @@ TEST(gauss_legendre_test, near_cusps_tilted_into_space_cost_about_what_the_plane
     EXPECT_EQ(cases, 60);
 }
 
+// Stops in a tilted plane cost what they cost in the xy-plane (speed_error_bound.hpp's
+// factor_in_plane): Beziers with a repeated control point, exact cusps and lines that stop twice
+// (test::stops_in_tilted_planes), each integrated in the xy-plane (the 2D form) and rotated out of
+// it, at relative tolerances 1e-6, 1e-9 and 1e-12.  Every result in space converges, bounds its
+// error against the 50-digit reference and meets the tolerance, and its evaluations total at most
+// 1.25 times the plane's.  In the squared form, whose residual near a stop is the square root of
+// the rounding, these curves in space take 1.08, 4.4 and 8.6 times the plane's evaluations
+// (this test compiled against the headers without factor_in_plane).
+TEST(gauss_legendre_test, stops_in_tilted_planes_cost_what_the_plane_costs) {
+    std::size_t planar_evaluations[3] = {}, space_evaluations[3] = {};
+    int cases = 0;
+    for (const auto& pair : test::stops_in_tilted_planes(47, 16)) {
+        cubic<double, 2> flat;
+        for (int k = 0; k < 4; ++k) flat.p[k] = {pair.flat.p[k][0], pair.flat.p[k][1]};
+        const reference_real ref = checked_reference_arclength(pair.tilted);
+        const double L = double(ref);
+        for (int t = 0; t < 3; ++t) {
+            const double tol = std::pow(10.0, -6 - 3 * t);
+            const auto r2 = segment_arclength(flat, with_tolerance({tol, 0}));
+            const auto r3 = segment_arclength(pair.tilted, with_tolerance({tol, 0}));
+            const double err = std::fabs(double(reference_real(r3.value) - ref));
+            EXPECT_EQ(r3.status, quadrature_status::converged) << "curve " << cases / 3 << " tol " << tol;
+            EXPECT_LE(err, r3.error_estimate) << "curve " << cases / 3 << " tol " << tol;
+            EXPECT_LE(err, tol * L) << "curve " << cases / 3 << " tol " << tol;
+            planar_evaluations[t] += r2.evaluations, space_evaluations[t] += r3.evaluations;
+            ++cases;
+        }
+    }
+    for (int t = 0; t < 3; ++t) {
+        std::printf("tol 1e-%d: %zu evaluations in space, %zu in the plane\n", 6 + 3 * t, space_evaluations[t], planar_evaluations[t]);
+        EXPECT_LE(double(space_evaluations[t]), 1.25 * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
+    }
+    EXPECT_EQ(cases, 48);
+}
+
 // Curves drawn from the families the method must hold on, in any orientation and size: random
 // Beziers, hairpins (gaps 1e-1 to 1e-9), cusps at random parameters, near-cusps (1e-2 to 1e-12),
 // lines that stop and turn back, exactly or nearly (1e-2 to 1e-12 from a stop), nearly quadratic or nearly straight curves (cubic and quadratic

@@ -11,6 +11,7 @@
 #include "arcbench/curve_sets.hpp"
 #include "arcbench/gpu/gpu_batch.hpp"
 #include "arcbench/reference.hpp"
+#include "test_support.hpp"
 
 using namespace arcbench;
 
@@ -111,13 +112,15 @@ TEST(gpu_test, float64_without_support_is_a_clear_error) {
 }
 
 namespace {
-// The test set of the arclength and inversion comparisons: random Beziers, the hard curves, a
-// single point and a curve with a NaN coefficient.
+// The test set of the arclength and inversion comparisons: random Beziers, the hard curves,
+// stops in tilted planes (whose factored speed takes the planar form in space), a single point
+// and a curve with a NaN coefficient.
 template <class Real>
 std::vector<curve_record<Real>> comparison_records(bool with_invalid) {
     std::vector<cubic<Real, 3>> curves;
     for (const auto& c : random_beziers(11, 61)) curves.push_back(c.cast<Real>());
     for (const auto& h : hard_curves()) curves.push_back(h.curve.segments[0].cast<Real>());
+    for (const auto& pair : test::stops_in_tilted_planes(51, 4)) curves.push_back(pair.tilted.cast<Real>());
     curves.push_back(cubic<Real, 3>{});  // a point: length exactly 0
     if (with_invalid) {
         cubic<Real, 3> bad = curves.front();

@@ -15,8 +15,10 @@
 #include "arcbench/curve_sets.hpp"
 #include "arcbench/reference.hpp"
 #include "arcbench/speed_factorization.hpp"
+#include "test_support.hpp"
 
 using namespace arcbench;
+using arcbench::test::stops_in_tilted_planes;
 
 namespace {
 
@@ -26,51 +28,13 @@ struct speed_curve {
     speed_zeros<Real> zeros;
 };
 
-// c rotated by z(a) x(b) z(c) with angles drawn by rng (the tilt b in [0.2, 1.3], so that c
-// leaves the xy-plane).
-cubic<double, 3> tilted(const cubic<double, 3>& c, std::mt19937_64& rng) {
-    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-    const double a = U(0, 6.283), b = U(0.2, 1.3), g = U(0, 6.283);
-    const auto turn = [](const vec<double, 3>& p, double t, int i, int j) {
-        vec<double, 3> q = p;
-        q[i] = std::cos(t) * p[i] - std::sin(t) * p[j], q[j] = std::sin(t) * p[i] + std::cos(t) * p[j];
-        return q;
-    };
-    cubic<double, 3> out;
-    for (int k = 0; k < 4; ++k) out.p[k] = turn(turn(turn(c.p[k], g, 0, 1), b, 1, 2), a, 0, 1);
-    return out;
-}
-
-// Curves with a stop in a tilted plane (their derivatives lie in that plane): Beziers with a
-// repeated control point (P1 = P0 or P2 = P3), exact cusps at a random parameter, and lines that
-// stop twice, drawn in the xy-plane and rotated out of it.
-std::vector<cubic<double, 3>> stops_in_tilted_planes(unsigned seed, int n) {
-    std::mt19937_64 rng(seed);
-    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-    const auto point = [&] { return vec<double, 3>{U(-1, 1), U(-1, 1), 0}; };
-    std::vector<cubic<double, 3>> out;
-    for (int i = 0; i < n; ++i) {
-        cubic<double, 3> c;
-        const double t0 = U(0.05, 0.45), t1 = U(0.55, 0.95);
-        const vec<double, 3> al = point(), be = point();
-        switch (i % 4) {
-            case 0: c = bezier(al, al, be, point()); break;
-            case 1: c = bezier(point(), al, be, be); break;
-            case 2: c.p[1] = -t0 * al, c.p[2] = 0.5 * (al - t0 * be), c.p[3] = (1.0 / 3.0) * be; break;  // Q' = (u - t0)(al + be u)
-            default: c.p[1] = (t0 * t1) * al, c.p[2] = (-(t0 + t1) / 2) * al, c.p[3] = (1.0 / 3.0) * al;  // al (u - t0)(u - t1)
-        }
-        out.push_back(tilted(c, rng));
-    }
-    return out;
-}
-
 // Random 3D cubics, planar ones, ones with d3 = 0 (P quadratic), straight lines (double zeros),
 // curves with a stop in a tilted plane and the hard set (cusps, hairpins, Pythagorean-hodograph
 // curves, extreme scales), shuffled.
 template <class Real>
 std::vector<speed_curve<Real>> mixed_curves() {
     std::vector<cubic<double, 3>> cs = random_beziers(31, 200);
-    for (const auto& c : stops_in_tilted_planes(36, 40)) cs.push_back(c);
+    for (const auto& c : stops_in_tilted_planes(36, 40)) cs.push_back(c.tilted);
     for (auto c : random_beziers(32, 60)) {
         for (auto& p : c.p) p[2] = 0;
         cs.push_back(c);
@@ -388,7 +352,8 @@ void check_stops_in_tilted_planes() {
     using R = reference_real;
     using Z = std::complex<R>;
     int in_plane = 0, finite = 0, count = 0;
-    for (const auto& cd : stops_in_tilted_planes(37, 48)) {
+    for (const auto& pair : stops_in_tilted_planes(37, 48)) {
+        const cubic<double, 3>& cd = pair.tilted;
         speed_curve<Real> c;
         for (int i = 0; i < 3; ++i) c.d1[i] = Real(cd.p[1][i]), c.d2[i] = Real(2 * cd.p[2][i]), c.d3[i] = Real(3 * cd.p[3][i]);
         c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,47 @@ inline cubic<double, 3> near_cusp(double t0, double eps) {
     c.p[2] = {1, -3 * t0, 0};
     c.p[3] = {0, 1, 0};
     return c;
+}
+
+// c rotated by z(a) x(b) z(c) with angles drawn by rng (the tilt b in [0.2, 1.3], so that c
+// leaves the xy-plane).
+inline cubic<double, 3> tilted(const cubic<double, 3>& c, std::mt19937_64& rng) {
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const double a = U(0, 6.283), b = U(0.2, 1.3), g = U(0, 6.283);
+    const auto turn = [](const vec<double, 3>& p, double t, int i, int j) {
+        vec<double, 3> q = p;
+        q[i] = std::cos(t) * p[i] - std::sin(t) * p[j], q[j] = std::sin(t) * p[i] + std::cos(t) * p[j];
+        return q;
+    };
+    cubic<double, 3> out;
+    for (int k = 0; k < 4; ++k) out.p[k] = turn(turn(turn(c.p[k], g, 0, 1), b, 1, 2), a, 0, 1);
+    return out;
+}
+
+// Curves with a stop, in the xy-plane and rotated out of it (their derivatives then lie in a
+// tilted plane): Beziers with a repeated control point (P1 = P0 or P2 = P3), exact cusps at a
+// random parameter, and lines that stop twice, in turn.
+struct planar_pair {
+    cubic<double, 3> flat, tilted;
+};
+inline std::vector<planar_pair> stops_in_tilted_planes(unsigned seed, int n) {
+    std::mt19937_64 rng(seed);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const auto point = [&] { return vec<double, 3>{U(-1, 1), U(-1, 1), 0}; };
+    std::vector<planar_pair> out;
+    for (int i = 0; i < n; ++i) {
+        cubic<double, 3> c;
+        const double t0 = U(0.05, 0.45), t1 = U(0.55, 0.95);
+        const vec<double, 3> al = point(), be = point();
+        switch (i % 4) {
+            case 0: c = bezier(al, al, be, point()); break;
+            case 1: c = bezier(point(), al, be, be); break;
+            case 2: c.p[1] = -t0 * al, c.p[2] = 0.5 * (al - t0 * be), c.p[3] = (1.0 / 3.0) * be; break;  // Q' = (u - t0)(al + be u)
+            default: c.p[1] = (t0 * t1) * al, c.p[2] = (-(t0 + t1) / 2) * al, c.p[3] = (1.0 / 3.0) * al;  // al (u - t0)(u - t1)
+        }
+        out.push_back({c, tilted(c, rng)});
+    }
+    return out;
 }
 
 // The curves chosen to defeat error estimates, for the error-bound suites: the hard set,
