@@ -246,12 +246,10 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_where_the_factorization_give
 // same curve, whose |Q'|^2 the quartic factors, with its conjugate pair about e from the real
 // axis): at relative tolerances 1e-6, 1e-9 and 1e-12 every result in space converges, its
 // estimate bounds the true error against the 50-digit reference, and at each tolerance they take
-// at most 1.5 times the planar form's evaluations (1.00, 1.24 and 1.03 times on these curves; with
-// the pair and its radius from the quartic's rounded coefficients alone, 1.07, 7.1 and 7.4
-// times).  The planar form's residual is linear in the
-// coefficients' rounding and the squared form's its square root, so where a panel's share is
-// large enough for a cusp's panel to be bounded by the residual alone (at 1e-9, on some of these
-// curves), only the plane gets away with it.
+// at most 1.05 times the planar form's evaluations: their derivative lies in the tilted plane, so
+// they take the planar form there (factor_in_plane), up to the rounding of the frame (at most
+// 1.002 times on these curves; with the pair and its radius from the quartic's rounded
+// coefficients alone, 1.07, 7.1 and 7.4 times).
 TEST(gauss_legendre_test, near_cusps_tilted_into_space_cost_about_what_the_plane_costs) {
     std::mt19937_64 g(43);
     const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); };
@@ -284,7 +282,7 @@ TEST(gauss_legendre_test, near_cusps_tilted_into_space_cost_about_what_the_plane
         }
     for (int t = 0; t < 3; ++t) {
         std::printf("tol 1e-%d: %zu evaluations in space, %zu in the plane\n", 6 + 3 * t, space_evaluations[t], planar_evaluations[t]);
-        EXPECT_LE(double(space_evaluations[t]), 1.5 * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
+        EXPECT_LE(double(space_evaluations[t]), 1.05 * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
     }
     EXPECT_EQ(cases, 60);
 }
@@ -331,9 +329,9 @@ TEST(gauss_legendre_test, stops_in_tilted_planes_cost_what_the_plane_costs) {
 // within it, and integrated in the 2D form), half rotated into space, each scaled by 2^-30 to
 // 2^20, offset (a third of them by 1e3 times their size), on [0, 1] or a random sub-interval, in
 // double and rounded to float.  At relative tolerances 1e-3 to 1e-12 (float: 1e-3) every estimate bounds the true
-// error against the 50-digit reference and `converged` means the tolerance is met; and the
-// families whose zeros the factorization certifies (all but exact cusps and exact stops in
-// space, whose double zeros have no finite disk) converge in double, and in float at 1e-3.
+// error against the 50-digit reference and `converged` means the tolerance is met, and every
+// result converges (exact cusps and stops in space too: their derivative lies in a plane, where
+// factor_in_plane takes the planar form).
 TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
     std::mt19937_64 g(29);
     const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); };
@@ -341,7 +339,7 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
         std::string family;
         cubic<double, 3> c;
         double a, b;
-        bool planar, certified;
+        bool planar;
     };
     std::vector<drawn> curves;
     const auto from_derivative = [](const vec<double, 3>& d1, const vec<double, 3>& d2, const vec<double, 3>& d3) {
@@ -352,7 +350,7 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
     for (int i = 0; i < 8; ++i) {
         const bool planar = i % 2 == 0;
         const auto point = [&] { return vec<double, 3>{U(-1, 1), U(-1, 1), planar ? 0.0 : U(-1, 1)}; };
-        const auto add = [&](std::string family, cubic<double, 3> c, bool certified) {
+        const auto add = [&](std::string family, cubic<double, 3> c) {
             const double th = U(0, 6.283), ph = planar ? 0.0 : U(0, 3.1416);
             const double size = std::ldexp(U(0.5, 1.5), int(U(-30, 20)));
             const vec<double, 3> offset = (U(0, 1) < 0.3 ? 1e3 * size : size) * point();
@@ -364,23 +362,22 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
             c.p[0] = c.p[0] + offset;
             double a = 0, b = 1;
             if (U(0, 1) < 0.25) a = U(0, 0.5), b = U(0.5, 1);
-            curves.push_back({family, c, a, b, planar, certified || planar});
+            curves.push_back({family, c, a, b, planar});
         };
-        add("random", bezier(point(), point(), point(), point()), true);
+        add("random", bezier(point(), point(), point(), point()));
         const double gap = std::pow(10.0, U(-9, -1));
-        add("hairpin", bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0}), true);
+        add("hairpin", bezier({0, 0, 0}, {1, 0, 0}, {1, gap, 0}, {0, gap, 0}));
         const double t0 = U(0, 1), t1 = U(0, 1), eps = std::pow(10.0, U(-12, -2));
         const vec<double, 3> al = point(), be = point(), ga = point();
-        add("cusp", from_derivative(-t0 * al, al - t0 * be, be), true);
-        add("near_cusp", from_derivative(-t0 * al + eps * ga, al - t0 * be, be), true);
+        add("cusp", from_derivative(-t0 * al, al - t0 * be, be));
+        add("near_cusp", from_derivative(-t0 * al + eps * ga, al - t0 * be, be));
         const bool exact_stops = U(0, 1) < 0.5;
-        add(exact_stops ? "stops" : "near_stops", from_derivative((t0 * t1) * al + (exact_stops ? 0.0 : eps) * ga, -(t0 + t1) * al, al),
-            true);
+        add(exact_stops ? "stops" : "near_stops", from_derivative((t0 * t1) * al + (exact_stops ? 0.0 : eps) * ga, -(t0 + t1) * al, al));
         cubic<double, 3> flat = bezier(point(), point(), point(), point());
         flat.p[3] = std::pow(10.0, U(-14, 0)) * flat.p[3];
         if (U(0, 1) < 0.5) flat.p[2] = std::pow(10.0, U(-14, 0)) * flat.p[2];
-        add("flat", flat, true);
-        add("loop", bezier({0, 0, 0}, {1.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {-0.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {1, 0, 0}), true);
+        add("flat", flat);
+        add("loop", bezier({0, 0, 0}, {1.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {-0.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {1, 0, 0}));
     }
     int cases = 0, below = 0, unmet = 0, unconverged = 0;
     for (const auto& d : curves) {
@@ -414,7 +411,7 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
                 if (!(err <= r.error_estimate) && below++ < 10) ADD_FAILURE() << what << ": error " << err << " above " << r.error_estimate;
                 if (r.status == quadrature_status::converged && !(err <= tol * L) && unmet++ < 10)
                     ADD_FAILURE() << what << ": converged with error " << err;
-                if (d.certified && r.status != quadrature_status::converged && unconverged++ < 10)
+                if (r.status != quadrature_status::converged && unconverged++ < 10)
                     ADD_FAILURE() << what << ": " << to_string(r.status) << ", estimate " << r.error_estimate << " of " << L;
             }
         }
@@ -426,27 +423,33 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
 }
 
 // A panel at its floor (what no split reduces, the factorization's residual, is above its share)
-// is still split while its bound is far above that floor.  Straight lines in space that stop and
-// turn back twice, Q' = v (u - t0)(u - t1) (real double zeros of |Q'|^2, whose disks are not
-// finite, and a residual of about eps whose square root is the floor near them), of random
-// direction, stops and size (scaled by 2^-20 to 2^20): a root panel holding both stops, and its
-// halves split at a fifth from the end, each holding one, can bound no better than the trivial
-// 2 h sup f, and a plan that stopped at the floor there returned that bound, where the next
-// splits, at the stops, bound far better.  At 1e-6 and 1e-9 every
+// is still split while its bound is far above that floor.  Lines in space that stop and turn
+// back twice, bent out of every plane by 2e-14 of their size, Q' = v (u - t0)(u - t1) + e (w1 +
+// w2 u) with v, w1, w2 of random direction (the part out of any plane is above what
+// factor_in_plane takes as in it on at least half of them, which take the squared form), stops
+// and size (scaled by 2^-20 to 2^20): each near-stop is a pair about e from the real axis whose
+// disk reaches across it, nearly a real double zero, with a residual of about eps whose square
+// root is the floor near it.  A root panel holding both, and its halves split at a fifth from
+// the end, each holding one, bound little better than the floor allows, and a plan that stopped
+// at the floor there returned a bound far above the length (on one of these curves at 1e-9,
+// 9e4 times it), where the next splits, at the stops, bound far better.  At 1e-6 and 1e-9 every
 // estimate bounds the true error against the 50-digit reference and is at most 1e-5 of the
 // length.
 TEST(gauss_legendre_test, panels_at_their_floor_split_on_while_their_bound_falls) {
     std::mt19937_64 rng(23);
     const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-    int cases = 0, converged = 0;
-    for (int k = 0; k < 12; ++k) {
-        const vec<double, 3> v{U(-1, 1), U(-1, 1), U(-1, 1)};
-        const double t0 = U(0.05, 0.45), t1 = U(0.55, 0.95), scale = std::ldexp(1.0, int(U(-20, 20)));
+    int cases = 0, converged = 0, squared = 0;
+    for (int k = 0; k < 48; ++k) {
+        const vec<double, 3> v{U(-1, 1), U(-1, 1), U(-1, 1)}, w1{U(-1, 1), U(-1, 1), U(-1, 1)}, w2{U(-1, 1), U(-1, 1), U(-1, 1)};
+        const double t0 = U(0.05, 0.45), t1 = U(0.55, 0.95), scale = std::ldexp(1.0, int(U(-20, 20))), e = 2e-14;
         cubic<double, 3> c;
         c.p[0] = scale * vec<double, 3>{U(-1, 1), U(-1, 1), U(-1, 1)};
-        c.p[1] = (scale * t0 * t1) * v;
-        c.p[2] = (scale * -(t0 + t1) / 2) * v;
+        c.p[1] = scale * ((t0 * t1) * v + e * w1);
+        c.p[2] = scale * ((-(t0 + t1) / 2) * v + (e / 2) * w2);
         c.p[3] = (scale / 3) * v;
+        double d1[3], d2[3], d3[3];
+        for (int i = 0; i < 3; ++i) d1[i] = c.p[1][i], d2[i] = 2 * c.p[2][i], d3[i] = 3 * c.p[3][i];
+        squared += find_speed_zeros<double, 3>(d1, d2, d3).squared;
         const reference_real ref = checked_reference_arclength(c);
         const double L = double(ref);
         for (double tol : {1e-6, 1e-9}) {
@@ -461,7 +464,8 @@ TEST(gauss_legendre_test, panels_at_their_floor_split_on_while_their_bound_falls
             converged += r.status == quadrature_status::converged;
         }
     }
-    std::printf("%d cases, %d converged\n", cases, converged);
+    std::printf("%d cases, %d converged; %d of 48 curves in the squared form\n", cases, converged, squared);
+    EXPECT_GE(squared, 24);
 }
 
 // The plan: panels tile [a, b] in increasing order, each with an order of the ladder, and the

@@ -104,11 +104,11 @@ TEST(speed_factorization_test, lanes_give_each_curve_the_bits_it_gets_alone) {
 
 // The planar form of a curve in a tilted plane (factor_in_plane): at 201 points of [-0.5, 1.5]
 // and at each zero's real part, |f(u) - f0(u)| <= R(|u|) with f = |Q'(u)| and f0 = scale prod
-// |u - z_k| in 50 digits (R alone: its majorant includes the scale's own rounding), and R(1) is
-// rounding, at most 64 eps of the sizes of Q''s coefficients (the part out of the plane may be
-// 16 eps of them, and each other term a few).
+// |u - z_k| in 50 digits (R alone: its majorant includes the scale's own rounding), and, where
+// `rounding`, R(1) is rounding, at most 64 eps of the sizes of Q''s coefficients (the part out of
+// the plane may be 16 eps of them, and each other term a few).
 template <class Real>
-void check_residual_in_plane(const speed_curve<Real>& c, const std::string& what) {
+void check_residual_in_plane(const speed_curve<Real>& c, const std::string& what, bool rounding = true) {
     using R = reference_real;
     const auto& z = c.zeros;
     std::vector<R> us;
@@ -132,7 +132,9 @@ void check_residual_in_plane(const speed_curve<Real>& c, const std::string& what
     double sizes = 0, at_one = 0;
     for (int i = 0; i < 3; ++i) sizes += std::fabs(double(c.d1[i])) + std::fabs(double(c.d2[i])) + std::fabs(double(c.d3[i]));
     for (double r : z.residual) at_one += double(r);
-    EXPECT_LE(at_one, 64 * double(std::numeric_limits<Real>::epsilon()) * sizes) << what;
+    if (rounding) {
+        EXPECT_LE(at_one, 64 * double(std::numeric_limits<Real>::epsilon()) * sizes) << what;
+    }
 }
 
 // Every residual coefficient bounds the exact one (planar curves: those of the complex quadratic),
@@ -346,33 +348,50 @@ TEST(speed_factorization_test, near_stops_in_space_are_certified) {
 // pair nearer the real axis than eps where the rotation rounds) takes the planar form in its
 // plane, in double and float: its residual bounds |f - f0| point by point and is rounding
 // (check_residual_in_plane), and each pair's disk, where it is finite, holds the zero (or its
-// conjugate) that Newton's method on the exact |Q'|^2, in 50 digits, reaches from it.
+// conjugate) that Newton's method on the exact |Q'|^2, in 50 digits, reaches from it.  So do the
+// same curves with Q'(0) moved out of the plane by 4 eps of the sizes of Q''s coefficients
+// (within what factor_in_plane takes as in the plane, and at a stop most of |f - f0|) where they
+// take the planar form (in double at least half of them; in float, whose quartics the lanes
+// solve in double, at least 4 of 48; the others' near-stops the squared form certifies), except
+// that their residual need not be rounding: a zero refined from Q''s components (the near-stop
+// of the curve in space, not the projection's stop) widens F's residual by |F2| times its
+// distance from F's zero.
 template <class Real>
 void check_stops_in_tilted_planes() {
     using R = reference_real;
     using Z = std::complex<R>;
-    int in_plane = 0, finite = 0, count = 0;
+    int in_plane[2] = {}, finite = 0, count = 0;
     for (const auto& pair : stops_in_tilted_planes(37, 48)) {
-        const cubic<double, 3>& cd = pair.tilted;
-        speed_curve<Real> c;
-        for (int i = 0; i < 3; ++i) c.d1[i] = Real(cd.p[1][i]), c.d2[i] = Real(2 * cd.p[2][i]), c.d3[i] = Real(3 * cd.p[3][i]);
-        c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
-        const auto& z = c.zeros;
-        const std::string what = std::string(sizeof(Real) == 8 ? "double" : "float") + " curve " + std::to_string(count++);
-        EXPECT_FALSE(z.squared) << what;
-        if (z.squared) continue;
-        ++in_plane;
-        check_residual_in_plane(c, what);
-        for (int k = 0; k < z.count; ++k) {
-            if (!(z.radius[std::size_t(k)] < std::numeric_limits<Real>::infinity())) continue;
-            const Z zero = exact_zero_from(c, k, 200), w(R(z.re[std::size_t(k)]), R(z.im[std::size_t(k)]));
-            const double distance = std::min(double(abs(zero - w)), double(abs(zero - std::conj(w))));
-            EXPECT_LE(distance, double(z.radius[std::size_t(k)])) << what << " zero " << k;
-            ++finite;
+        for (double moved : {0.0, 4.0}) {
+            const cubic<double, 3>& cd = pair.tilted;
+            speed_curve<Real> c;
+            double sizes = 0;
+            for (int i = 0; i < 3; ++i) sizes += std::fabs(cd.p[1][i]) + std::fabs(2 * cd.p[2][i]) + std::fabs(3 * cd.p[3][i]);
+            const double out = moved * double(std::numeric_limits<Real>::epsilon()) * sizes;
+            for (int i = 0; i < 3; ++i)
+                c.d1[i] = Real(cd.p[1][i] + out * pair.normal[i]), c.d2[i] = Real(2 * cd.p[2][i]), c.d3[i] = Real(3 * cd.p[3][i]);
+            c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
+            const auto& z = c.zeros;
+            const std::string what = std::string(sizeof(Real) == 8 ? "double" : "float") + " curve " + std::to_string(count++);
+            if (moved == 0) {
+                EXPECT_FALSE(z.squared) << what;
+            }
+            if (z.squared) continue;
+            ++in_plane[moved > 0];
+            check_residual_in_plane(c, what, moved == 0);
+            for (int k = 0; k < z.count; ++k) {
+                if (!(z.radius[std::size_t(k)] < std::numeric_limits<Real>::infinity())) continue;
+                const Z zero = exact_zero_from(c, k, 200), w(R(z.re[std::size_t(k)]), R(z.im[std::size_t(k)]));
+                const double distance = std::min(double(abs(zero - w)), double(abs(zero - std::conj(w))));
+                EXPECT_LE(distance, double(z.radius[std::size_t(k)])) << what << " zero " << k;
+                ++finite;
+            }
         }
     }
-    EXPECT_EQ(in_plane, 48);
-    std::printf("%s: %d of %d disks finite\n", sizeof(Real) == 8 ? "double" : "float", finite, 2 * in_plane);
+    EXPECT_EQ(in_plane[0], 48);
+    EXPECT_GE(in_plane[1], sizeof(Real) == 8 ? 24 : 4);
+    std::printf("%s: %d moved curves in the plane, %d of %d disks finite\n", sizeof(Real) == 8 ? "double" : "float", in_plane[1], finite,
+                2 * (in_plane[0] + in_plane[1]));
 }
 
 TEST(speed_factorization_test, stops_in_tilted_planes_take_the_planar_form) {

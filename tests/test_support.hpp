@@ -67,8 +67,8 @@ inline cubic<double, 3> near_cusp(double t0, double eps) {
 }
 
 // c rotated by z(a) x(b) z(c) with angles drawn by rng (the tilt b in [0.2, 1.3], so that c
-// leaves the xy-plane).
-inline cubic<double, 3> tilted(const cubic<double, 3>& c, std::mt19937_64& rng) {
+// leaves the xy-plane); *normal, if given, is the rotated z-axis.
+inline cubic<double, 3> tilted(const cubic<double, 3>& c, std::mt19937_64& rng, vec<double, 3>* normal = nullptr) {
     const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
     const double a = U(0, 6.283), b = U(0.2, 1.3), g = U(0, 6.283);
     const auto turn = [](const vec<double, 3>& p, double t, int i, int j) {
@@ -76,8 +76,10 @@ inline cubic<double, 3> tilted(const cubic<double, 3>& c, std::mt19937_64& rng) 
         q[i] = std::cos(t) * p[i] - std::sin(t) * p[j], q[j] = std::sin(t) * p[i] + std::cos(t) * p[j];
         return q;
     };
+    const auto rotated = [&](const vec<double, 3>& p) { return turn(turn(turn(p, g, 0, 1), b, 1, 2), a, 0, 1); };
     cubic<double, 3> out;
-    for (int k = 0; k < 4; ++k) out.p[k] = turn(turn(turn(c.p[k], g, 0, 1), b, 1, 2), a, 0, 1);
+    for (int k = 0; k < 4; ++k) out.p[k] = rotated(c.p[k]);
+    if (normal) *normal = rotated(vec<double, 3>{0, 0, 1});
     return out;
 }
 
@@ -86,6 +88,7 @@ inline cubic<double, 3> tilted(const cubic<double, 3>& c, std::mt19937_64& rng) 
 // random parameter, and lines that stop twice, in turn.
 struct planar_pair {
     cubic<double, 3> flat, tilted;
+    vec<double, 3> normal;  // of the tilted plane (rounded)
 };
 inline std::vector<planar_pair> stops_in_tilted_planes(unsigned seed, int n) {
     std::mt19937_64 rng(seed);
@@ -102,7 +105,9 @@ inline std::vector<planar_pair> stops_in_tilted_planes(unsigned seed, int n) {
             case 2: c.p[1] = -t0 * al, c.p[2] = 0.5 * (al - t0 * be), c.p[3] = (1.0 / 3.0) * be; break;  // Q' = (u - t0)(al + be u)
             default: c.p[1] = (t0 * t1) * al, c.p[2] = (-(t0 + t1) / 2) * al, c.p[3] = (1.0 / 3.0) * al;  // al (u - t0)(u - t1)
         }
-        out.push_back({c, tilted(c, rng)});
+        vec<double, 3> normal;
+        const cubic<double, 3> t = tilted(c, rng, &normal);
+        out.push_back({c, t, normal});
     }
     return out;
 }

@@ -25,7 +25,11 @@
 // Near a stop of a curve in space (a near-cusp), a pair lies very near the real axis, nearly a
 // double zero of P, which P's rounded coefficients resolve only to about sqrt(eps): there the
 // pair comes from Q' expanded about it (zero_near_stop) and its radius from P evaluated through
-// Q''s components (component_smith_radius; refine_near_stops).
+// Q''s components (component_smith_radius; refine_near_stops).  A curve in space whose
+// derivative lies in a plane (every exact stop: Q' = (u - t0)(a + b u) there) takes the planar
+// form in that plane where the parts out of it are within 16 eps of the coefficients' sizes
+// (factor_in_plane; the scalar path), its residual widened by those parts, the frame's rounding
+// and the scale's gap, so a cusp in a tilted plane costs what it costs in the xy-plane.
 // find_speed_zeros and find_speed_zeros_of (speed_factorization.hpp) are the entries.
 //
 // The bound on a panel [a, b], centre c, half-width h.  For a rule with positive weights summing

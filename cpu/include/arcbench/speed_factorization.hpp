@@ -34,8 +34,9 @@
 // A lane whose resolvent cubic has a single real root (a cusp's double zero, split by rounding),
 // whose results are not finite, or whose quartic has a pair with a disk reaching past an eighth
 // of the pair's height (a near-stop in space, which the scalar path certifies from Q''s
-// components: refine_near_stops) is factored again by speed_error_bound.hpp's scalar
-// find_speed_zeros_in (residuals in long double), as are the curves with d3 = 0 (P quadratic,
+// components: refine_near_stops, or, where Q' lies in a plane, in that plane's planar form:
+// factor_in_plane) is factored again by speed_error_bound.hpp's scalar find_speed_zeros_in
+// (residuals in long double), as are the curves with d3 = 0 (P quadratic,
 // F linear) and other precisions.  speed_factorization_test checks the bits in any company, the
 // residuals against 50 digits and that every random 3D curve takes the lanes.
 //
