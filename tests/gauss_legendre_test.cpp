@@ -292,9 +292,12 @@ TEST(gauss_legendre_test, near_cusps_tilted_into_space_cost_about_what_the_plane
 // (test::stops_in_tilted_planes), each integrated in the xy-plane (the 2D form) and rotated out of
 // it, at relative tolerances 1e-6, 1e-9 and 1e-12.  Every result in space converges, bounds its
 // error against the 50-digit reference and meets the tolerance, and its evaluations total at most
-// 1.25 times the plane's.  In the squared form, whose residual near a stop is the square root of
-// the rounding, these curves in space take 1.08, 4.4 and 8.6 times the plane's evaluations
-// (this test compiled against the headers without factor_in_plane).
+// 1.05 times the plane's (up to the frame's rounding, the same plan: on these curves the same
+// totals).  In the squared form, whose residual near a stop is the square root of the rounding,
+// these curves in space take 1.08, 4.4 and 8.6 times the plane's evaluations (this test compiled
+// against the headers without factor_in_plane); in the planar form with the radii of P's
+// approximations alone, whose two copies of an exact stop at u = 0 (P1 = P0) coincide, 1.00,
+// 1.04 and 1.03 times.
 TEST(gauss_legendre_test, stops_in_tilted_planes_cost_what_the_plane_costs) {
     std::size_t planar_evaluations[3] = {}, space_evaluations[3] = {};
     int cases = 0;
@@ -317,7 +320,7 @@ TEST(gauss_legendre_test, stops_in_tilted_planes_cost_what_the_plane_costs) {
     }
     for (int t = 0; t < 3; ++t) {
         std::printf("tol 1e-%d: %zu evaluations in space, %zu in the plane\n", 6 + 3 * t, space_evaluations[t], planar_evaluations[t]);
-        EXPECT_LE(double(space_evaluations[t]), 1.25 * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
+        EXPECT_LE(double(space_evaluations[t]), 1.05 * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
     }
     EXPECT_EQ(cases, 48);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <complex>
 #include <cmath>
 #include <cstdio>
@@ -219,21 +220,41 @@ void check_residuals() {
     EXPECT_LE(p99, 8.0);
 }
 
-// The zero of the exact |Q'|^2 of c's coefficients, in 50 digits, that Newton's method reaches
-// from the stored zero k (re, im) in `steps` steps.
+// The coefficients of the exact |Q'|^2 of c's coefficients, in 50 digits.
 template <class Real>
-std::complex<reference_real> exact_zero_from(const speed_curve<Real>& c, int k, int steps) {
+std::array<reference_real, 5> exact_speed_square(const speed_curve<Real>& c) {
     using R = reference_real;
-    using Z = std::complex<R>;
-    R p[5] = {0, 0, 0, 0, 0};
+    std::array<R, 5> p{0, 0, 0, 0, 0};
     for (int i = 0; i < 3; ++i) {
         const R e1 = c.d1[i], e2 = c.d2[i], e3 = c.d3[i];
         p[4] += e3 * e3, p[3] += 2 * e3 * e2, p[2] += e2 * e2 + 2 * e3 * e1, p[1] += 2 * e2 * e1, p[0] += e1 * e1;
     }
+    return p;
+}
+
+// |Q'|^2 and its derivative at the stored zero k, in 50 digits.
+template <class Real>
+std::array<std::complex<reference_real>, 2> exact_speed_square_at(const speed_curve<Real>& c, int k) {
+    using R = reference_real;
+    using Z = std::complex<R>;
+    const auto p = exact_speed_square(c);
+    const Z w(R(c.zeros.re[std::size_t(k)]), R(c.zeros.im[std::size_t(k)]));
+    Z v(p[4]), dv(0);
+    for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[std::size_t(j)]);
+    return {v, dv};
+}
+
+// The zero of the exact |Q'|^2, in 50 digits, that Newton's method reaches from the stored zero
+// k (re, im) in `steps` steps.
+template <class Real>
+std::complex<reference_real> exact_zero_from(const speed_curve<Real>& c, int k, int steps) {
+    using R = reference_real;
+    using Z = std::complex<R>;
+    const auto p = exact_speed_square(c);
     Z w(R(c.zeros.re[std::size_t(k)]), R(c.zeros.im[std::size_t(k)]));
     for (int it = 0; it < steps; ++it) {
         Z v(p[4]), dv(0);
-        for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[j]);
+        for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[std::size_t(j)]);
         w -= v / dv;
     }
     return w;
@@ -360,7 +381,7 @@ template <class Real>
 void check_stops_in_tilted_planes() {
     using R = reference_real;
     using Z = std::complex<R>;
-    int in_plane[2] = {}, finite = 0, count = 0;
+    int in_plane[2] = {}, finite = 0, count = 0, exact = 0;
     for (const auto& pair : stops_in_tilted_planes(37, 48)) {
         for (double moved : {0.0, 4.0}) {
             const cubic<double, 3>& cd = pair.tilted;
@@ -381,6 +402,14 @@ void check_stops_in_tilted_planes() {
             check_residual_in_plane(c, what, moved == 0);
             for (int k = 0; k < z.count; ++k) {
                 if (!(z.radius[std::size_t(k)] < std::numeric_limits<Real>::infinity())) continue;
+                if (z.radius[std::size_t(k)] == 0) {
+                    // An exact double zero (a stop at u = 0 itself): |Q'|^2 and its derivative
+                    // vanish there, in 50 digits.
+                    const auto at = exact_speed_square_at(c, k);
+                    EXPECT_TRUE(at[0] == Z(0) && at[1] == Z(0)) << what << " zero " << k;
+                    ++exact, ++finite;
+                    continue;
+                }
                 const Z zero = exact_zero_from(c, k, 200), w(R(z.re[std::size_t(k)]), R(z.im[std::size_t(k)]));
                 const double distance = std::min(double(abs(zero - w)), double(abs(zero - std::conj(w))));
                 EXPECT_LE(distance, double(z.radius[std::size_t(k)])) << what << " zero " << k;
@@ -390,6 +419,7 @@ void check_stops_in_tilted_planes() {
     }
     EXPECT_EQ(in_plane[0], 48);
     EXPECT_GE(in_plane[1], sizeof(Real) == 8 ? 24 : 4);
+    EXPECT_EQ(exact, 12);  // the Beziers with P1 = P0, as drawn
     std::printf("%s: %d moved curves in the plane, %d of %d disks finite\n", sizeof(Real) == 8 ? "double" : "float", in_plane[1], finite,
                 2 * (in_plane[0] + in_plane[1]));
 }

@@ -595,7 +595,7 @@ void factor_complex_quadratic(const cplx<Real> (&f)[3], speed_zeros<Real>& out, 
 // a.  Each term is a majorant in |u| of degree 2 at most, added to the residual.  The zeros are
 // F's, refined from Q''s components where that certifies them better (refine_near_stops), and
 // their radii are from P's components (component_smith_radius: F's own coefficients are not
-// exact, so its Smith radii say nothing of P).  Taken only where the part out of the plane is
+// exact, so its Smith radii say nothing of P), or, at an exact stop at u = 0, exact (below).  Taken only where the part out of the plane is
 // within 16 eps of the coefficients' sizes (so the residual stays a few times the rounding
 // bound), where F keeps P's degree, and where d3 = 0 only with a linear F; false otherwise, and
 // `out` is left alone.
@@ -707,8 +707,26 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
         w[k] = {in.re[k], w[k].y < Real(0) ? -in.im[k] : in.im[k]};
         in.radius[k] = std::numeric_limits<Real>::infinity();
     }
-    if (in.count == 2) take_component_radii<Real, Z, 3, 4>(z1, z2, z3, in);
-    else take_component_radii<Real, Z, 3, 2>(z1, z2, z3, in);
+    if (d1[0] == Real(0) && d1[1] == Real(0) && d1[2] == Real(0)) {
+        // An exact stop at u = 0 (Q'(u) = u (d2 + d3 u): a Bezier curve whose first two control
+        // points coincide): P = u^2 R with R = |d2 + d3 u|^2, so 0 is an exact double zero of P
+        // (radius 0, where Smith's radius from P, whose approximations of it coincide, is
+        // infinite), and P's other zeros are R's, in the disks Smith's theorem gives from R alone
+        // (component_smith_radius of the linear d2 + d3 u, at the other stored zero).  F's zero
+        // nearest 0 is taken as 0 itself, which F = u (F1 + F2 u) has too.
+        const int k0 = in.count == 2 && modulus(w[1]) < modulus(w[0]) ? 1 : 0;
+        in.re[k0] = Real(0), in.im[k0] = Real(0), w[k0] = {Real(0), Real(0)}, in.radius[k0] = Real(0);
+        if (in.count == 2) {
+            const int j = 1 - k0;
+            const Z none[3] = {Z(0), Z(0), Z(0)};
+            const cplx<Z> zs[2] = {{Z(in.re[j]), Z(in.im[j])}, {Z(in.re[j]), -Z(in.im[j])}};
+            in.radius[j] = radius_in<Real>(component_smith_radius<Z, 3, 2>(z2, z3, none, zs, 0));
+        }
+    } else if (in.count == 2) {
+        take_component_radii<Real, Z, 3, 4>(z1, z2, z3, in);
+    } else {
+        take_component_radii<Real, Z, 3, 2>(z1, z2, z3, in);
+    }
     const std::array<W, 2> e = planar_residual<Real, W>(f, w, in.count);
     const W lead = in.count == 2 ? dot(v[2], v[2]) : dot(v[1], v[1]);
     in.scale = Real(sqrt(lead));
