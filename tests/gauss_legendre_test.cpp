@@ -18,6 +18,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arcbench/arclength.hpp"
@@ -100,6 +101,36 @@ std::vector<double> rounding_bound_ratios(int& above, int& cases) {
     }
     std::sort(ratios.begin(), ratios.end());
     return ratios;
+}
+
+// Each pair (the curve in the xy-plane, integrated in the 2D form, and the same curve tilted
+// into space) at relative tolerances 1e-6, 1e-9 and 1e-12: every result in space converges,
+// bounds its true error against the 50-digit reference and meets the tolerance, and at each
+// tolerance the evaluations in space total at most `most` times the plane's.  Returns the cases.
+int expect_space_costs_what_the_plane_costs(const std::vector<std::pair<cubic<double, 2>, cubic<double, 3>>>& curves, double most) {
+    std::size_t planar_evaluations[3] = {}, space_evaluations[3] = {};
+    int cases = 0;
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const auto& [flat, tilted] = curves[i];
+        const reference_real ref = checked_reference_arclength(tilted);
+        const double L = double(ref);
+        for (int t = 0; t < 3; ++t) {
+            const double tol = std::pow(10.0, -6 - 3 * t);
+            const auto r2 = segment_arclength(flat, with_tolerance({tol, 0}));
+            const auto r3 = segment_arclength(tilted, with_tolerance({tol, 0}));
+            const double err = std::fabs(double(reference_real(r3.value) - ref));
+            EXPECT_EQ(r3.status, quadrature_status::converged) << "curve " << i << " tol " << tol;
+            EXPECT_LE(err, r3.error_estimate) << "curve " << i << " tol " << tol;
+            EXPECT_LE(err, tol * L) << "curve " << i << " tol " << tol;
+            planar_evaluations[t] += r2.evaluations, space_evaluations[t] += r3.evaluations;
+            ++cases;
+        }
+    }
+    for (int t = 0; t < 3; ++t) {
+        std::printf("tol 1e-%d: %zu evaluations in space, %zu in the plane\n", 6 + 3 * t, space_evaluations[t], planar_evaluations[t]);
+        EXPECT_LE(double(space_evaluations[t]), most * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
+    }
+    return cases;
 }
 
 }  // namespace
@@ -253,38 +284,19 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_where_the_factorization_give
 TEST(gauss_legendre_test, near_cusps_tilted_into_space_cost_about_what_the_plane_costs) {
     std::mt19937_64 g(43);
     const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); };
-    std::size_t planar_evaluations[3] = {}, space_evaluations[3] = {};
-    int cases = 0;
+    std::vector<std::pair<cubic<double, 2>, cubic<double, 3>>> curves;
     for (int e = 4; e <= 12; e += 2)
         for (int k = 0; k < 4; ++k) {
             const double eps = std::pow(10.0, -e), t0 = U(0.05, 0.95), th = U(0.2, 1.3);
             const vec<double, 3> al{U(-1, 1), U(-1, 1), 0}, be{U(-1, 1), U(-1, 1), 0}, ga{U(-1, 1), U(-1, 1), 0};
-            cubic<double, 3> tilted;
-            cubic<double, 2> flat;
+            auto& [flat, tilted] = curves.emplace_back();
             const vec<double, 3> p[4] = {{0, 0, 0}, -t0 * al + eps * ga, 0.5 * (al - t0 * be), (1.0 / 3.0) * be};
             for (int j = 0; j < 4; ++j) {
                 flat.p[j] = {p[j][0], p[j][1]};
                 tilted.p[j] = {p[j][0], std::cos(th) * p[j][1], std::sin(th) * p[j][1]};
             }
-            const reference_real ref = checked_reference_arclength(tilted);
-            const double L = double(ref);
-            for (int t = 0; t < 3; ++t) {
-                const double tol = std::pow(10.0, -6 - 3 * t);
-                const auto r2 = segment_arclength(flat, with_tolerance({tol, 0}));
-                const auto r3 = segment_arclength(tilted, with_tolerance({tol, 0}));
-                const double err = std::fabs(double(reference_real(r3.value) - ref));
-                EXPECT_EQ(r3.status, quadrature_status::converged) << "e " << eps << " tol " << tol;
-                EXPECT_LE(err, r3.error_estimate) << "e " << eps << " tol " << tol;
-                EXPECT_LE(err, tol * L) << "e " << eps << " tol " << tol;
-                planar_evaluations[t] += r2.evaluations, space_evaluations[t] += r3.evaluations;
-                ++cases;
-            }
         }
-    for (int t = 0; t < 3; ++t) {
-        std::printf("tol 1e-%d: %zu evaluations in space, %zu in the plane\n", 6 + 3 * t, space_evaluations[t], planar_evaluations[t]);
-        EXPECT_LE(double(space_evaluations[t]), 1.05 * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
-    }
-    EXPECT_EQ(cases, 60);
+    EXPECT_EQ(expect_space_costs_what_the_plane_costs(curves, 1.05), 60);
 }
 
 // Stops in a tilted plane cost what they cost in the xy-plane (speed_error_bound.hpp's
@@ -299,30 +311,13 @@ TEST(gauss_legendre_test, near_cusps_tilted_into_space_cost_about_what_the_plane
 // approximations alone, whose two copies of an exact stop at u = 0 (P1 = P0) coincide, 1.00,
 // 1.04 and 1.03 times.
 TEST(gauss_legendre_test, stops_in_tilted_planes_cost_what_the_plane_costs) {
-    std::size_t planar_evaluations[3] = {}, space_evaluations[3] = {};
-    int cases = 0;
+    std::vector<std::pair<cubic<double, 2>, cubic<double, 3>>> curves;
     for (const auto& pair : test::stops_in_tilted_planes(47, 16)) {
-        cubic<double, 2> flat;
+        auto& [flat, tilted] = curves.emplace_back();
         for (int k = 0; k < 4; ++k) flat.p[k] = {pair.flat.p[k][0], pair.flat.p[k][1]};
-        const reference_real ref = checked_reference_arclength(pair.tilted);
-        const double L = double(ref);
-        for (int t = 0; t < 3; ++t) {
-            const double tol = std::pow(10.0, -6 - 3 * t);
-            const auto r2 = segment_arclength(flat, with_tolerance({tol, 0}));
-            const auto r3 = segment_arclength(pair.tilted, with_tolerance({tol, 0}));
-            const double err = std::fabs(double(reference_real(r3.value) - ref));
-            EXPECT_EQ(r3.status, quadrature_status::converged) << "curve " << cases / 3 << " tol " << tol;
-            EXPECT_LE(err, r3.error_estimate) << "curve " << cases / 3 << " tol " << tol;
-            EXPECT_LE(err, tol * L) << "curve " << cases / 3 << " tol " << tol;
-            planar_evaluations[t] += r2.evaluations, space_evaluations[t] += r3.evaluations;
-            ++cases;
-        }
+        tilted = pair.tilted;
     }
-    for (int t = 0; t < 3; ++t) {
-        std::printf("tol 1e-%d: %zu evaluations in space, %zu in the plane\n", 6 + 3 * t, space_evaluations[t], planar_evaluations[t]);
-        EXPECT_LE(double(space_evaluations[t]), 1.05 * double(planar_evaluations[t])) << "tol 1e-" << 6 + 3 * t;
-    }
-    EXPECT_EQ(cases, 48);
+    EXPECT_EQ(expect_space_costs_what_the_plane_costs(curves, 1.05), 48);
 }
 
 // Curves drawn from the families the method must hold on, in any orientation and size: random

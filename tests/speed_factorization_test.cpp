@@ -232,29 +232,28 @@ std::array<reference_real, 5> exact_speed_square(const speed_curve<Real>& c) {
     return p;
 }
 
-// |Q'|^2 and its derivative at the stored zero k, in 50 digits.
-template <class Real>
-std::array<std::complex<reference_real>, 2> exact_speed_square_at(const speed_curve<Real>& c, int k) {
-    using R = reference_real;
-    using Z = std::complex<R>;
-    const auto p = exact_speed_square(c);
-    const Z w(R(c.zeros.re[std::size_t(k)]), R(c.zeros.im[std::size_t(k)]));
+// The polynomial p and its derivative at w (Horner).
+std::array<std::complex<reference_real>, 2> value_and_slope(const std::array<reference_real, 5>& p, const std::complex<reference_real>& w) {
+    using Z = std::complex<reference_real>;
     Z v(p[4]), dv(0);
     for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[std::size_t(j)]);
     return {v, dv};
 }
 
+// The stored zero k (re, im) as a 50-digit complex number.
+template <class Real>
+std::complex<reference_real> stored_zero(const speed_curve<Real>& c, int k) {
+    return {reference_real(c.zeros.re[std::size_t(k)]), reference_real(c.zeros.im[std::size_t(k)])};
+}
+
 // The zero of the exact |Q'|^2, in 50 digits, that Newton's method reaches from the stored zero
-// k (re, im) in `steps` steps.
+// k in `steps` steps.
 template <class Real>
 std::complex<reference_real> exact_zero_from(const speed_curve<Real>& c, int k, int steps) {
-    using R = reference_real;
-    using Z = std::complex<R>;
     const auto p = exact_speed_square(c);
-    Z w(R(c.zeros.re[std::size_t(k)]), R(c.zeros.im[std::size_t(k)]));
+    std::complex<reference_real> w = stored_zero(c, k);
     for (int it = 0; it < steps; ++it) {
-        Z v(p[4]), dv(0);
-        for (int j = 3; j >= 0; --j) dv = dv * w + v, v = v * w + Z(p[std::size_t(j)]);
+        const auto [v, dv] = value_and_slope(p, w);
         w -= v / dv;
     }
     return w;
@@ -294,7 +293,7 @@ void check_far_pairs() {
         const auto& z = c.zeros;
         ASSERT_EQ(z.count, 2);
         const int near = std::abs(z.re[0]) + z.im[0] <= std::abs(z.re[1]) + z.im[1] ? 0 : 1;
-        const Z start(R(z.re[near]), R(z.im[near]));
+        const Z start = stored_zero(c, near);
         const double radius = double(z.radius[near]), distance = double(abs(exact_zero_from(c, near, 60) - start));
         EXPECT_LE(distance, radius) << (hairpin ? "hairpin" : "raised quadratic") << " " << curve.p[3][0];
         if (hairpin) {
@@ -349,7 +348,7 @@ void check_near_stops() {
             ASSERT_EQ(z.count, 2);
             for (double stop : twice ? std::vector<double>{t0, t1} : std::vector<double>{t0}) {
                 const int near = std::abs(z.re[0] - stop) <= std::abs(z.re[1] - stop) ? 0 : 1;
-                const Z start(R(z.re[near]), R(z.im[near]));
+                const Z start = stored_zero(c, near);
                 const double radius = double(z.radius[near]), distance = double(abs(exact_zero_from(c, near, 80) - start));
                 const std::string what = std::string(twice ? "stops twice" : "near-cusp") + (sizeof(Real) == 8 ? " double" : " float");
                 EXPECT_LE(distance, radius) << what << " e " << gap << " at " << stop;
@@ -405,12 +404,12 @@ void check_stops_in_tilted_planes() {
                 if (z.radius[std::size_t(k)] == 0) {
                     // An exact double zero (a stop at u = 0 itself): |Q'|^2 and its derivative
                     // vanish there, in 50 digits.
-                    const auto at = exact_speed_square_at(c, k);
+                    const auto at = value_and_slope(exact_speed_square(c), stored_zero(c, k));
                     EXPECT_TRUE(at[0] == Z(0) && at[1] == Z(0)) << what << " zero " << k;
                     ++exact, ++finite;
                     continue;
                 }
-                const Z zero = exact_zero_from(c, k, 200), w(R(z.re[std::size_t(k)]), R(z.im[std::size_t(k)]));
+                const Z zero = exact_zero_from(c, k, 200), w = stored_zero(c, k);
                 const double distance = std::min(double(abs(zero - w)), double(abs(zero - std::conj(w))));
                 EXPECT_LE(distance, double(z.radius[std::size_t(k)])) << what << " zero " << k;
                 ++finite;

@@ -595,10 +595,10 @@ void factor_complex_quadratic(const cplx<Real> (&f)[3], speed_zeros<Real>& out, 
 // a.  Each term is a majorant in |u| of degree 2 at most, added to the residual.  The zeros are
 // F's, refined from Q''s components where that certifies them better (refine_near_stops), and
 // their radii are from P's components (component_smith_radius: F's own coefficients are not
-// exact, so its Smith radii say nothing of P), or, at an exact stop at u = 0, exact (below).  Taken only where the part out of the plane is
-// within 16 eps of the coefficients' sizes (so the residual stays a few times the rounding
-// bound), where F keeps P's degree, and where d3 = 0 only with a linear F; false otherwise, and
-// `out` is left alone.
+// exact, so its Smith radii say nothing of P), or, at an exact stop at u = 0, exact (below).
+// Taken only where the part out of the plane is within 16 eps of the coefficients' sizes (so
+// the residual stays a few times the rounding bound), where F keeps P's degree, and where d3 = 0
+// only with a linear F; false otherwise, and `out` is left alone.
 template <class Real, class W>
 bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[3], speed_zeros<Real>& out) {
     using std::abs;
