@@ -323,7 +323,9 @@ TEST(gauss_legendre_test, stops_in_tilted_planes_cost_what_the_plane_costs) {
 // Curves drawn from the families the method must hold on, in any orientation and size: random
 // Beziers, hairpins (gaps 1e-1 to 1e-9), cusps at random parameters, near-cusps (1e-2 to 1e-12),
 // lines that stop and turn back, exactly or nearly (1e-2 to 1e-12 from a stop), nearly quadratic or nearly straight curves (cubic and quadratic
-// terms scaled down by up to 1e-14) and wide loops; half of each family in the xy-plane (rotated
+// terms scaled down by up to 1e-14), quadratic Beziers raised to cubics with the cubic term moved
+// by 1e-17 to 1e-5 (within what factor_in_plane takes as in a plane, where the in-plane form's
+// far zero would not be P's: a disk from P across the panels) and wide loops; half of each family in the xy-plane (rotated
 // within it, and integrated in the 2D form), half rotated into space, each scaled by 2^-30 to
 // 2^20, offset (a third of them by 1e3 times their size), on [0, 1] or a random sub-interval, in
 // double and rounded to float.  At relative tolerances 1e-3 to 1e-12 (float: 1e-3) every estimate bounds the true
@@ -376,6 +378,10 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
         if (U(0, 1) < 0.5) flat.p[2] = std::pow(10.0, U(-14, 0)) * flat.p[2];
         add("flat", flat);
         add("loop", bezier({0, 0, 0}, {1.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {-0.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {1, 0, 0}));
+        const vec<double, 3> q0 = point(), q1 = point(), q2 = point();
+        cubic<double, 3> raised = bezier(q0, q0 + (2.0 / 3.0) * (q1 - q0), q2 + (2.0 / 3.0) * (q1 - q2), q2);
+        raised.p[3] = raised.p[3] + std::pow(10.0, U(-17, -5)) * point();
+        add("nearly_quadratic", raised);
     }
     int cases = 0, below = 0, unmet = 0, unconverged = 0;
     for (const auto& d : curves) {

@@ -268,7 +268,10 @@ std::complex<reference_real> exact_zero_from(const speed_curve<Real>& c, int k, 
 // for the raised quadratic (its zeros about 0.25 from the axis), a radius under 1e-12 in double
 // and 1e-6 in float (a few hundred eps of the zeros' size: what the evaluation's rounding term
 // leaves, over |P'| at a simple zero); for the hairpins, under a quarter of the zero's distance
-// from the axis, so that the variation bound applies.
+// from the axis, so that the variation bound applies.  And the raised quadratic's residual on [0, 1] is under 1e-12
+// (float: 1e-5) of P (squared form) or of the speed (planar form) there: the planar form in the
+// plane of the raised quadratic's Q' (factor_in_plane) had a residual of 0.2 to 0.9 of the speed,
+// its tiny F2's gap from sqrt of P's lead coefficient times the far zero.
 template <class Real>
 void check_far_pairs() {
     using R = reference_real;
@@ -296,6 +299,17 @@ void check_far_pairs() {
         const Z start = stored_zero(c, near);
         const double radius = double(z.radius[near]), distance = double(abs(exact_zero_from(c, near, 60) - start));
         EXPECT_LE(distance, radius) << (hairpin ? "hairpin" : "raised quadratic") << " " << curve.p[3][0];
+        for (double u : {0.0, 0.5, 1.0}) {
+            if (hairpin) break;  // (their speed at the turn is about the gap)
+            double P = 0, R = 0;
+            for (int k = 0; k < 3; ++k) {
+                const double v = double(c.d1[k]) + u * (double(c.d2[k]) + u * double(c.d3[k]));
+                P += v * v;
+            }
+            for (int j = 4; j >= 0; --j) R = R * u + double(z.residual[std::size_t(j)]);
+            EXPECT_LT(R / (z.squared ? P : std::sqrt(P)), sizeof(Real) == 8 ? 1e-12 : 1e-5)
+                << "raised quadratic " << curve.p[3][0] << " at " << u;
+        }
         if (hairpin) {
             EXPECT_LT(radius, double(z.im[near]) / 4) << "hairpin " << curve.p[3][1];
         } else {

@@ -597,8 +597,9 @@ void factor_complex_quadratic(const cplx<Real> (&f)[3], speed_zeros<Real>& out, 
 // their radii are from P's components (component_smith_radius: F's own coefficients are not
 // exact, so its Smith radii say nothing of P), or, at an exact stop at u = 0, exact (below).
 // Taken only where the part out of the plane is within 16 eps of the coefficients' sizes (so
-// the residual stays a few times the rounding bound), where F keeps P's degree, and where d3 = 0
-// only with a linear F; false otherwise, and `out` is left alone.
+// the residual stays a few times the rounding bound), where F keeps P's degree, where d3 = 0
+// only with a linear F, and where the residual comes out within 64 times that part's allowance
+// (below); false otherwise, and `out` is left alone.
 template <class Real, class W>
 bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[3], speed_zeros<Real>& out) {
     using std::abs;
@@ -737,10 +738,19 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
     const W m0 = abs(W(in.re[0])) + W(in.im[0]), m1 = in.count == 2 ? abs(W(in.re[1])) + W(in.im[1]) : W(0);
     const W gap[3] = {in.count == 2 ? scale_gap * m0 * m1 : scale_gap * m0, in.count == 2 ? scale_gap * (m0 + m1) : scale_gap,
                       in.count == 2 ? scale_gap : W(0)};
+    W residual_size(0);
     for (int j = 0; j < 3; ++j) {
         const W total = (j < 2 ? e[std::size_t(j)] : W(0)) + extra[j] + gap[j];
         in.residual[std::size_t(j)] = round_up<Real>(total * (W(1) + ulp16));
+        residual_size += total;
     }
+    // Not where the residual is past a few times what is taken as in the plane (at most 10
+    // times it on the tests' stops, lines and tilted curves): a nearly quadratic curve, whose d3
+    // is within that of 0, has F2 tiny and a far zero about |F1 / F2| out, where the scale's gap
+    // times prod |z_k| is of the speed's own size, and the far zero, F's rather than P's, gets a
+    // disk from P that reaches the panels.  The squared form separates its pairs instead
+    // (separate_near_pair).
+    if (!(residual_size <= W(64) * allowed)) return false;
     out = in;
     return true;
 }
