@@ -379,7 +379,7 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
         add("flat", flat);
         add("loop", bezier({0, 0, 0}, {1.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {-0.5 + U(-1, 1), 1 + U(-0.5, 0.5), 0}, {1, 0, 0}));
         const vec<double, 3> q0 = point(), q1 = point(), q2 = point();
-        cubic<double, 3> raised = bezier(q0, q0 + (2.0 / 3.0) * (q1 - q0), q2 + (2.0 / 3.0) * (q1 - q2), q2);
+        cubic<double, 3> raised = test::raised_quadratic(q0, q1, q2);
         raised.p[3] = raised.p[3] + std::pow(10.0, U(-17, -5)) * point();
         add("nearly_quadratic", raised);
     }

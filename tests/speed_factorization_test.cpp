@@ -103,6 +103,14 @@ TEST(speed_factorization_test, lanes_give_each_curve_the_bits_it_gets_alone) {
     check_same_bits<float>();
 }
 
+// The residual majorant R(r) = sum_j residual[j] r^j of c's factored speed, in 50 digits.
+template <class Real>
+reference_real residual_majorant(const speed_curve<Real>& c, const reference_real& r) {
+    reference_real bound = 0;
+    for (int j = 4; j >= 0; --j) bound = bound * r + reference_real(c.zeros.residual[std::size_t(j)]);
+    return bound;
+}
+
 // The planar form of a curve in a tilted plane (factor_in_plane): at 201 points of [-0.5, 1.5]
 // and at each zero's real part, |f(u) - f0(u)| <= R(|u|) with f = |Q'(u)| and f0 = scale prod
 // |u - z_k| in 50 digits (R alone: its majorant includes the scale's own rounding), and, where
@@ -121,12 +129,12 @@ void check_residual_in_plane(const speed_curve<Real>& c, const std::string& what
             const R x = R(c.d1[i]) + u * (R(c.d2[i]) + u * R(c.d3[i]));
             q += x * x;
         }
-        R f0 = R(z.scale), bound = 0;
+        R f0 = R(z.scale);
         for (int k = 0; k < z.count; ++k) {
             const R x = u - R(z.re[std::size_t(k)]), y = R(z.im[std::size_t(k)]);
             f0 *= sqrt(x * x + y * y);
         }
-        for (int j = 4; j >= 0; --j) bound = bound * abs(u) + R(z.residual[std::size_t(j)]);
+        const R bound = residual_majorant(c, abs(u));
         EXPECT_TRUE(abs(sqrt(q) - f0) <= bound) << what << " at u = " << double(u) << ": " << double(abs(sqrt(q) - f0)) << " above "
                                                 << double(bound);
     }
@@ -268,16 +276,17 @@ std::complex<reference_real> exact_zero_from(const speed_curve<Real>& c, int k, 
 // for the raised quadratic (its zeros about 0.25 from the axis), a radius under 1e-12 in double
 // and 1e-6 in float (a few hundred eps of the zeros' size: what the evaluation's rounding term
 // leaves, over |P'| at a simple zero); for the hairpins, under a quarter of the zero's distance
-// from the axis, so that the variation bound applies.  And the raised quadratic's residual on [0, 1] is under 1e-12
-// (float: 1e-5) of P (squared form) or of the speed (planar form) there: the planar form in the
-// plane of the raised quadratic's Q' (factor_in_plane) had a residual of 0.2 to 0.9 of the speed,
-// its tiny F2's gap from sqrt of P's lead coefficient times the far zero.
+// from the axis, so that the variation bound applies.  And the raised quadratic's residual on
+// [0, 1] is under 1e-12 (float: 1e-5) of P (squared form) or of the speed (planar form) there:
+// the planar form in the plane of its Q', which factor_in_plane declines for it, has a residual
+// of 0.21 to 0.86 of the speed on these curves (this test with that check removed), its tiny
+// F2's gap from sqrt of P's lead coefficient times the far zero.
 template <class Real>
 void check_far_pairs() {
     using R = reference_real;
     using Z = std::complex<R>;
     const vec<double, 3> q0{0.1, -0.3, 0.7}, q1{0.9, 0.4, -0.2}, q2{-0.5, 0.8, 0.3};
-    const cubic<double, 3> raised = bezier(q0, q0 + (2.0 / 3.0) * (q1 - q0), q2 + (2.0 / 3.0) * (q1 - q2), q2);
+    const cubic<double, 3> raised = test::raised_quadratic(q0, q1, q2);
     std::vector<std::pair<cubic<double, 3>, bool>> cases;  // (curve, a hairpin)
     for (double e : {0.0, 1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4}) {
         cubic<double, 3> c = raised;
@@ -299,17 +308,12 @@ void check_far_pairs() {
         const Z start = stored_zero(c, near);
         const double radius = double(z.radius[near]), distance = double(abs(exact_zero_from(c, near, 60) - start));
         EXPECT_LE(distance, radius) << (hairpin ? "hairpin" : "raised quadratic") << " " << curve.p[3][0];
-        for (double u : {0.0, 0.5, 1.0}) {
-            if (hairpin) break;  // (their speed at the turn is about the gap)
-            double P = 0, R = 0;
-            for (int k = 0; k < 3; ++k) {
-                const double v = double(c.d1[k]) + u * (double(c.d2[k]) + u * double(c.d3[k]));
-                P += v * v;
+        if (!hairpin)  // (a hairpin's speed at the turn is about the gap)
+            for (double u : {0.0, 0.5, 1.0}) {
+                const R P = value_and_slope(exact_speed_square(c), Z(u))[0].real();
+                EXPECT_LT(double(residual_majorant(c, R(u)) / (z.squared ? P : sqrt(P))), sizeof(Real) == 8 ? 1e-12 : 1e-5)
+                    << "raised quadratic " << curve.p[3][0] << " at " << u;
             }
-            for (int j = 4; j >= 0; --j) R = R * u + double(z.residual[std::size_t(j)]);
-            EXPECT_LT(R / (z.squared ? P : std::sqrt(P)), sizeof(Real) == 8 ? 1e-12 : 1e-5)
-                << "raised quadratic " << curve.p[3][0] << " at " << u;
-        }
         if (hairpin) {
             EXPECT_LT(radius, double(z.im[near]) / 4) << "hairpin " << curve.p[3][1];
         } else {

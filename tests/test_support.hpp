@@ -66,6 +66,12 @@ inline cubic<double, 3> near_cusp(double t0, double eps) {
     return c;
 }
 
+// The quadratic Bezier q0, q1, q2 raised to a cubic (its cubic term rounding to about 1e-16 of
+// the rest, or to 0).
+inline cubic<double, 3> raised_quadratic(const vec<double, 3>& q0, const vec<double, 3>& q1, const vec<double, 3>& q2) {
+    return bezier(q0, q0 + (2.0 / 3.0) * (q1 - q0), q2 + (2.0 / 3.0) * (q1 - q2), q2);
+}
+
 // c rotated by z(a) x(b) z(c) with angles drawn by rng (the tilt b in [0.2, 1.3], so that c
 // leaves the xy-plane); *normal, if given, is the rotated z-axis.
 inline cubic<double, 3> tilted(const cubic<double, 3>& c, std::mt19937_64& rng, vec<double, 3>* normal = nullptr) {
@@ -130,7 +136,7 @@ inline std::vector<named_cubic> adversarial_curves(std::uint64_t seed) {
     // pass float's range).
     {
         const vec<double, 3> q0{0.1, -0.3, 0.7}, q1{0.9, 0.4, -0.2}, q2{-0.5, 0.8, 0.3};
-        const cubic<double, 3> raised = bezier(q0, q0 + (2.0 / 3.0) * (q1 - q0), q2 + (2.0 / 3.0) * (q1 - q2), q2);
+        const cubic<double, 3> raised = raised_quadratic(q0, q1, q2);
         out.push_back({"raised_quadratic_3d", raised});
         cubic<double, 3> twisted = raised;
         twisted.p[3] = twisted.p[3] + 1e-10 * vec<double, 3>{0.3, -0.5, 0.8};

@@ -29,7 +29,8 @@
 // derivative lies in a plane (every exact stop: Q' = (u - t0)(a + b u) there) takes the planar
 // form in that plane where the parts out of it are within 16 eps of the coefficients' sizes
 // (factor_in_plane; the scalar path), its residual widened by those parts, the frame's rounding
-// and the scale's gap, so a cusp in a tilted plane costs what it costs in the xy-plane.
+// and the scale's gap, so a cusp in a tilted plane costs what it costs in the xy-plane; not where
+// that residual comes out above 64 times those parts' allowance (a nearly quadratic curve).
 // find_speed_zeros and find_speed_zeros_of (speed_factorization.hpp) are the entries.
 //
 // The bound on a panel [a, b], centre c, half-width h.  For a rule with positive weights summing
@@ -489,23 +490,29 @@ cplx<Z> zero_near_stop(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim
     return z;
 }
 
-// Each pair z[k] (Im >= 0) of P's zeros replaced by zero_near_stop from its real part where that
-// gives it a smaller radius from the components (component_smith_radius, among the four
-// approximations) and lies nearer it than the other pair (so that both pairs are not taken to
-// the same zero).  A radius from P's coefficients cannot certify a pair nearer the real axis
-// than about the square root of eps; this one can, down to a few eps of the sizes of Q''s terms.
+// Each of the `count` pairs z[k] (Im >= 0) of P's zeros (count 2: P of degree 4; count 1: d3 = 0
+// or F linear, P of degree 2) replaced by zero_near_stop from its real part where that gives it
+// a smaller radius from the components (component_smith_radius, among the 2 count
+// approximations) and, with two pairs, lies nearer it than the other pair (so that both pairs
+// are not taken to the same zero).  A radius from P's coefficients cannot certify a pair nearer
+// the real axis than about the square root of eps; this one can, down to a few eps of the sizes
+// of Q''s terms.
 template <class Z, int Dim>
-void refine_near_stops(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], cplx<Z> (&z)[2]) {
+void refine_near_stops(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], cplx<Z> (&z)[2], int count = 2) {
     const auto radius_of = [&](const cplx<Z>& a, const cplx<Z>& b) {
+        if (count == 1) {
+            const cplx<Z> zs[2] = {a, {a.x, -a.y}};
+            return component_smith_radius<Z, Dim, 2>(d1, d2, d3, zs, 0);
+        }
         const cplx<Z> zs[4] = {a, {a.x, -a.y}, b, {b.x, -b.y}};
         return component_smith_radius<Z, Dim, 4>(d1, d2, d3, zs, 0);
     };
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < count; ++k) {
         const cplx<Z>& other = z[1 - k];
         const cplx<Z> refined = zero_near_stop<Z, Dim>(d1, d2, d3, z[k].x);
         const cplx<Z> other_conj{other.x, -other.y};
         const Z own = modulus(refined - z[k]);
-        const bool nearer = own < modulus(refined - other) && own < modulus(refined - other_conj);
+        const bool nearer = count == 1 || (own < modulus(refined - other) && own < modulus(refined - other_conj));
         if (nearer && radius_of(refined, other) < radius_of(z[k], other)) z[k] = refined;
     }
 }
@@ -692,16 +699,7 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
     Z z1[3], z2[3], z3[3];
     for (int i = 0; i < 3; ++i) z1[i] = Z(d1[i]), z2[i] = Z(d2[i]), z3[i] = Z(d3[i]);
     cplx<Z> z[2] = {{Z(in.re[0]), Z(in.im[0])}, {Z(in.re[1]), Z(in.im[1])}};
-    if (in.count == 2) {
-        refine_near_stops<Z, 3>(z1, z2, z3, z);
-    } else {
-        const cplx<Z> refined = zero_near_stop<Z, 3>(z1, z2, z3, z[0].x);
-        const auto radius_of = [&](const cplx<Z>& a) {
-            const cplx<Z> zs[2] = {a, {a.x, -a.y}};
-            return component_smith_radius<Z, 3, 2>(z1, z2, z3, zs, 0);
-        };
-        if (radius_of(refined) < radius_of(z[0])) z[0] = refined;
-    }
+    refine_near_stops<Z, 3>(z1, z2, z3, z, in.count);
     // The refined zeros, on F's side of the real axis, for its residual.
     for (int k = 0; k < in.count; ++k) {
         in.re[k] = Real(z[k].x), in.im[k] = Real(abs(z[k].y));
@@ -744,11 +742,12 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
         in.residual[std::size_t(j)] = round_up<Real>(total * (W(1) + ulp16));
         residual_size += total;
     }
-    // Not where the residual is past a few times what is taken as in the plane (at most 10
-    // times it on the tests' stops, lines and tilted curves): a nearly quadratic curve, whose d3
+    // Not where the residual is past a few times what is taken as in the plane (at most 9.5
+    // times it on the curves of speed_factorization_test and gauss_legendre_test that take the
+    // form, the ratio printed from a copy of this function): a nearly quadratic curve, whose d3
     // is within that of 0, has F2 tiny and a far zero about |F1 / F2| out, where the scale's gap
-    // times prod |z_k| is of the speed's own size, and the far zero, F's rather than P's, gets a
-    // disk from P that reaches the panels.  The squared form separates its pairs instead
+    // times prod |z_k| is of the speed's own size, and the far zero, F's rather than P's, may get
+    // a disk from P that reaches the panels.  The squared form separates its pairs instead
     // (separate_near_pair).
     if (!(residual_size <= W(64) * allowed)) return false;
     out = in;
