@@ -325,7 +325,9 @@ TEST(gauss_legendre_test, stops_in_tilted_planes_cost_what_the_plane_costs) {
 // lines that stop and turn back, exactly or nearly (1e-2 to 1e-12 from a stop), nearly quadratic or nearly straight curves (cubic and quadratic
 // terms scaled down by up to 1e-14), quadratic Beziers raised to cubics with the cubic term moved
 // by 1e-17 to 1e-5 (within what factor_in_plane takes as in a plane, where the in-plane form's
-// far zero would not be P's: a disk from P across the panels) and wide loops; half of each family in the xy-plane (rotated
+// far zero would not be P's: a disk from P across the panels), wide loops and near-double stops
+// (Q' = alpha (u - t0)^2 + f beta (u - t0) + e gamma, e from 1e-11 to 1e-2, f 0 or up to sqrt(e):
+// four zeros within about sqrt(e), recentred_pair_zeros); half of each family in the xy-plane (rotated
 // within it, and integrated in the 2D form), half rotated into space, each scaled by 2^-30 to
 // 2^20, offset (a third of them by 1e3 times their size), on [0, 1] or a random sub-interval, in
 // double and rounded to float.  At relative tolerances 1e-3 to 1e-12 (float: 1e-3) every estimate bounds the true
@@ -382,6 +384,8 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
         cubic<double, 3> raised = test::raised_quadratic(q0, q1, q2);
         raised.p[3] = raised.p[3] + std::pow(10.0, U(-17, -5)) * point();
         add("nearly_quadratic", raised);
+        const double e2 = std::pow(10.0, U(-11, -2)), f2 = U(0, 1) < 0.5 ? 0.0 : std::sqrt(e2) * U(-1, 1);
+        add("near_double_stop", from_derivative((t0 * t0) * al - (f2 * t0) * be + e2 * ga, -2 * t0 * al + f2 * be, al));
     }
     int cases = 0, below = 0, unmet = 0, unconverged = 0;
     for (const auto& d : curves) {

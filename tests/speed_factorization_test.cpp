@@ -382,6 +382,55 @@ TEST(speed_factorization_test, near_stops_in_space_are_certified) {
     check_near_stops<float>();
 }
 
+// A near-double stop of a curve in space is certified.  Q'(u) = alpha (u - t0)^2 + f beta (u - t0)
+// + e gamma, alpha, beta, gamma random in [-1, 1]^3, e = 1e-3 to 1e-11 and f = 0 or sqrt(e) (a
+// line whose control points zigzag, bent): all four zeros of |Q'|^2 lie within about sqrt(e) of
+// t0, which a solve of P's rounded coefficients about 0 resolves only to about eps^(1/4) of their
+// sizes (1e-4), so that no disk could be certified there; about their mean
+// (recentred_pair_zeros) the zeros come to about eps / sqrt(e).  In double (and in float to e =
+// 1e-5: the float curve's own coefficients are the ones factored), both pairs' disks hold the
+// zeros that Newton's method on the exact |Q'|^2, in 50 digits, reaches from them, each radius at
+// most an eighth of its pair's distance from the axis.  Without the recentred solve, 1, 7 and 8 of
+// the 8 curves at e = 1e-7, 1e-9 and 1e-11 fail in double (this test against the headers without
+// it).
+template <class Real>
+void check_near_double_stops() {
+    std::mt19937_64 rng(43);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    const auto point = [&] { return vec<double, 3>{U(-1, 1), U(-1, 1), U(-1, 1)}; };
+    int checked = 0;
+    for (int e = 3; e <= 11; e += 2)
+        for (int k = 0; k < 8; ++k) {
+            const double gap = std::pow(10.0, -e), f = k % 2 == 0 ? 0.0 : std::sqrt(gap), t0 = U(0.05, 0.95);
+            const vec<double, 3> al = point(), be = point(), ga = point();
+            if (sizeof(Real) < 8 && e > 5) continue;
+            speed_curve<Real> c;
+            for (int i = 0; i < 3; ++i) {
+                c.d1[i] = Real(t0 * t0 * al[i] - f * t0 * be[i] + gap * ga[i]);
+                c.d2[i] = Real(-2 * t0 * al[i] + f * be[i]);
+                c.d3[i] = Real(al[i]);
+            }
+            c.zeros = find_speed_zeros<Real, 3>(c.d1, c.d2, c.d3);
+            const auto& z = c.zeros;
+            ASSERT_EQ(z.count, 2);
+            char what[64];
+            std::snprintf(what, sizeof what, "%s e %g f %g curve %d", sizeof(Real) == 8 ? "double" : "float", gap, f, k);
+            for (int pair = 0; pair < 2; ++pair) {
+                const double radius = double(z.radius[std::size_t(pair)]);
+                const double distance = double(abs(exact_zero_from(c, pair, 80) - stored_zero(c, pair)));
+                EXPECT_LE(distance, radius) << what << " pair " << pair;
+                EXPECT_LE(8 * radius, double(z.im[std::size_t(pair)])) << what << " pair " << pair << ": radius " << radius;
+                ++checked;
+            }
+        }
+    EXPECT_EQ(checked, sizeof(Real) == 8 ? 80 : 32);
+}
+
+TEST(speed_factorization_test, near_double_stops_in_space_are_certified) {
+    check_near_double_stops<double>();
+    check_near_double_stops<float>();
+}
+
 // A curve with a stop in a tilted plane (stops_in_tilted_planes: |Q'|^2 has a double zero, or a
 // pair nearer the real axis than eps where the rotation rounds) takes the planar form in its
 // plane, in double and float: its residual bounds |f - f0| point by point and is rounding

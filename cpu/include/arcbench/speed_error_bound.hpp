@@ -25,7 +25,9 @@
 // Near a stop of a curve in space (a near-cusp), a pair lies very near the real axis, nearly a
 // double zero of P, which P's rounded coefficients resolve only to about sqrt(eps): there the
 // pair comes from Q' expanded about it (zero_near_stop) and its radius from P evaluated through
-// Q''s components (component_smith_radius; refine_near_stops).  A curve in space whose
+// Q''s components (component_smith_radius; refine_near_stops); where all four zeros lie close
+// together (a near-double stop), the quartic is solved again about their mean
+// (recentred_pair_zeros).  A curve in space whose
 // derivative lies in a plane (every exact stop: Q' = (u - t0)(a + b u) there) takes the planar
 // form in that plane where the parts out of it are within 16 eps of the coefficients' sizes
 // (factor_in_plane; the scalar path), its residual widened by those parts, the frame's rounding
@@ -754,6 +756,47 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
     return true;
 }
 
+// Both stored pairs' disks within an eighth of their height (the lanes' test, speed_factorization.hpp).
+template <class Real>
+bool pairs_certified(const speed_zeros<Real>& o) {
+    return Real(8) * o.radius[0] <= o.im[0] && Real(8) * o.radius[1] <= o.im[1];
+}
+
+// The larger of the two pairs' radius over height (0 for a radius of 0, infinite for a real
+// zero with a positive radius): the smaller, the nearer the certified ellipses come to the zeros.
+template <class Real>
+Real uncertified_share(const speed_zeros<Real>& o) {
+    Real worst(0);
+    for (int k = 0; k < 2; ++k)
+        if (o.radius[std::size_t(k)] > Real(0)) {
+            const Real share = o.im[std::size_t(k)] > Real(0) ? o.radius[std::size_t(k)] / o.im[std::size_t(k)] : std::numeric_limits<Real>::infinity();
+            worst = share > worst || share != share ? share : worst;
+        }
+    return worst == worst ? worst : std::numeric_limits<Real>::infinity();
+}
+
+// P's pairs from the quartic of Q' expanded about t0: Q'(t0 + s) = v + w s + d3 s^2 with v =
+// Q'(t0), w = Q''(t0), so P(t0 + s) = |d3|^2 s^4 + 2 (w . d3) s^3 + (|w|^2 + 2 v . d3) s^2 +
+// 2 (v . w) s + |v|^2.  Where P's four zeros lie within delta of each other (a near-double stop,
+// Q' = (u - t)^2 V plus parts of order delta and delta^2), P's coefficients about 0 resolve them
+// only to about eps^(1/4) of the coefficients' sizes, while about t0 = their mean (-c3 / (4 c4))
+// v and w are of order delta^2 and delta, each within eps of the sizes of Q''s terms, and the
+// zeros come to about eps / delta.
+template <class Z, int Dim>
+void recentred_pair_zeros(const Z (&d1)[Dim], const Z (&d2)[Dim], const Z (&d3)[Dim], const Z& t0, cplx<Z> (&z)[2]) {
+    std::array<Z, 5> local{};
+    for (int i = 0; i < Dim; ++i) {
+        const Z v = d1[i] + t0 * (d2[i] + t0 * d3[i]), w = d2[i] + Z(2) * t0 * d3[i];
+        local[0] += v * v;
+        local[1] += Z(2) * v * w;
+        local[2] += w * w + Z(2) * v * d3[i];
+        local[3] += Z(2) * w * d3[i];
+        local[4] += d3[i] * d3[i];
+    }
+    quartic_pair_zeros(local, z);
+    for (auto& zk : z) zk.x += t0;
+}
+
 // The factored speed: zeros in Real, residuals in W (wider than Real where possible).
 template <class Real, class W, int Dim>
 speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Dim], const Real (&d3)[Dim]) {
@@ -795,32 +838,50 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         m[1] += Real(2) * abs(d2[i] * d1[i]);
         m[0] += d1[i] * d1[i];
     }
-    // The product of the quadratic factors (u - z)(u - conj z) = u^2 + t1 u + t0, t1 = -2 x,
-    // t0 = |z|^2, in W; its terms' sizes in Real.
-    std::array<W, 5> q{W(1)};
-    std::array<Real, 5> qm{Real(1)};
-    W lead = c[0];
     // Q''s coefficients in the arithmetic of the zeros and radii (exactly: Z is at least Real).
     using Z = quartic_zero_type<Real>;
     Z e1[Dim], e2[Dim], e3[Dim];
     for (int i = 0; i < Dim; ++i) e1[i] = Z(d1[i]), e2[i] = Z(d2[i]), e3[i] = Z(d3[i]);
+    // The residual E = P - lead q of the product q of the factors (u - z)(u - conj z) = u^2 - 2 x u
+    // + |z|^2, in W (the sizes of q's terms, qm, in Real).
+    const auto finish = [&](speed_zeros<Real>& o, const std::array<W, 5>& q, const std::array<Real, 5>& qm, const W& lead) {
+        const Real lead_size = Real(lead);
+        for (int j = 0; j <= 4; ++j) {
+            const W e = c[j] - lead * q[j];
+            o.residual[j] = round_up<Real>(abs(e)) + Real(ulp16) * Real(2) * (m[j] + lead_size * qm[j]);
+        }
+        o.scale = Real(sqrt(lead));
+    };
     if (c[4] > W(0)) {
+        const auto from_pairs = [&](const cplx<Z> (&z)[2]) {
+            speed_zeros<Real> o;
+            o.squared = true;
+            o.re = {Real(z[0].x), Real(z[1].x)};
+            o.im = {abs(Real(z[0].y)), abs(Real(z[1].y))};
+            const W a1 = W(-2) * W(o.re[0]), b1 = W(o.re[0]) * W(o.re[0]) + W(o.im[0]) * W(o.im[0]);
+            const W a2 = W(-2) * W(o.re[1]), b2 = W(o.re[1]) * W(o.re[1]) + W(o.im[1]) * W(o.im[1]);
+            pair_radii<Real, W, 4>(c, m, o);
+            take_component_radii<Real, Z, Dim, 4>(e1, e2, e3, o);
+            const Real A1 = Real(abs(a1)), B1 = Real(b1), A2 = Real(abs(a2)), B2 = Real(b2);
+            o.count = 2;
+            finish(o, {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)},
+                   {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)}, c[4]);
+            return o;
+        };
         std::array<Z, 5> cr;
         for (int j = 0; j < 5; ++j) cr[j] = Z(c[j]);
         cplx<Z> z[2];
         quartic_pair_zeros(cr, z);
         refine_near_stops<Z, Dim>(e1, e2, e3, z);
-        store(0, {Real(z[0].x), Real(z[0].y)});
-        store(1, {Real(z[1].x), Real(z[1].y)});
-        const W a1 = W(-2) * W(out.re[0]), b1 = W(out.re[0]) * W(out.re[0]) + W(out.im[0]) * W(out.im[0]);
-        const W a2 = W(-2) * W(out.re[1]), b2 = W(out.re[1]) * W(out.re[1]) + W(out.im[1]) * W(out.im[1]);
-        q = {b1 * b2, a1 * b2 + a2 * b1, b1 + b2 + a1 * a2, a1 + a2, W(1)};
-        pair_radii<Real, W, 4>(c, m, out);
-        take_component_radii<Real, Z, Dim, 4>(e1, e2, e3, out);
-        const Real A1 = Real(abs(a1)), B1 = Real(b1), A2 = Real(abs(a2)), B2 = Real(b2);
-        qm = {B1 * B2, A1 * B2 + A2 * B1, B1 + B2 + A1 * A2, A1 + A2, Real(1)};
-        out.count = 2;
-        lead = c[4];
+        out = from_pairs(z);
+        // Four zeros close together (a near-double stop): solved again about their mean.
+        if (!(pairs_certified(out))) {
+            recentred_pair_zeros<Z, Dim>(e1, e2, e3, Z(-c[3] / (W(4) * c[4])), z);
+            refine_near_stops<Z, Dim>(e1, e2, e3, z);
+            const speed_zeros<Real> again = from_pairs(z);
+            if (uncertified_share(again) < uncertified_share(out)) out = again;
+        }
+        return out;
     } else if (c[2] > W(0)) {
         // d3 = 0: P = c2 u^2 + c1 u + c0 = |d1 + d2 u|^2, whose zeros are
         // (-(d1 . d2) +- i |d1 x d2|) / |d2|^2 (Lagrange's identity, as in zero_near_stop: no
@@ -830,19 +891,13 @@ speed_zeros<Real> find_speed_zeros_in(const Real (&d1)[Dim], const Real (&d2)[Di
         const cplx<Real> z{Real(-c[1] / (W(2) * c[2])), Real(sqrt(squared_cross(v, w)) / c[2])};
         store(0, z);
         const W a1 = W(-2) * W(z.x), b1 = W(z.x) * W(z.x) + W(z.y) * W(z.y);
-        q = {b1, a1, W(1), W(0), W(0)};
         pair_radii<Real, W, 2>(std::array<W, 3>{c[0], c[1], c[2]}, std::array<Real, 3>{m[0], m[1], m[2]}, out);
         take_component_radii<Real, Z, Dim, 2>(e1, e2, e3, out);
-        qm = {Real(b1), Real(abs(a1)), Real(1), Real(0), Real(0)};
         out.count = 1;
-        lead = c[2];
+        finish(out, {b1, a1, W(1), W(0), W(0)}, {Real(b1), Real(abs(a1)), Real(1), Real(0), Real(0)}, c[2]);
+        return out;
     }
-    const Real lead_size = Real(lead);
-    for (int j = 0; j <= 4; ++j) {
-        const W e = c[j] - lead * q[j];
-        out.residual[j] = round_up<Real>(abs(e)) + Real(ulp16) * Real(2) * (m[j] + lead_size * qm[j]);
-    }
-    out.scale = Real(sqrt(lead));
+    finish(out, {W(1), W(0), W(0), W(0), W(0)}, {Real(1), Real(0), Real(0), Real(0), Real(0)}, c[0]);
     return out;
 }
 
