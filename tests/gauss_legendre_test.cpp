@@ -430,6 +430,57 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
     EXPECT_EQ(unconverged, 0);
 }
 
+// Lines in space that stop twice close together: Q'(u) = alpha (u - t0)(u - t1), alpha of random
+// direction, t0 in [0.05, 0.9] and t1 - t0 from 1e-7 to 1e-5 (a line whose control points
+// zigzag, at the edge of turning back), whose rounding takes Q' off the line by a few eps, so
+// that factor_in_plane takes the planar form.  Each stop is a simple zero of F there, which F's
+// own zeros resolve to rounding, while the stops of the curve in space, refined from Q''s
+// components, lie about eps / (t1 - t0) from them and certify no disk: F's zeros are kept for
+// them.  At relative tolerances 1e-9 and 1e-12 (float: 1e-3) every result converges, meets the
+// tolerance and bounds its error against the 50-digit reference.  With the refined zeros kept,
+// 7 of the 24 double results do not converge, all at 1e-12, with estimates 1e-11 to 1e-10 of
+// the length (this test against a copy of the headers so changed).
+TEST(gauss_legendre_test, lines_that_stop_twice_close_together_converge) {
+    std::mt19937_64 g(67);
+    const auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(g); };
+    int unconverged = 0, below = 0, unmet = 0, cases = 0;
+    for (int k = 0; k < 12; ++k) {
+        const vec<double, 3> al{U(-1, 1), U(-1, 1), U(-1, 1)};
+        const double t0 = U(0.05, 0.9), t1 = t0 + std::pow(10.0, U(-7, -5));
+        cubic<double, 3> c;
+        c.p[0] = {U(-1, 1), U(-1, 1), U(-1, 1)};
+        c.p[1] = (t0 * t1) * al, c.p[2] = (-0.5 * (t0 + t1)) * al, c.p[3] = (1.0 / 3.0) * al;
+        for (bool single : {false, true}) {
+            const cubic<float, 3> cf = c.cast<float>();
+            const reference_real ref = checked_reference_arclength(single ? cf.cast<double>() : c);
+            const double L = double(ref);
+            for (double tol : single ? std::vector<double>{1e-3} : std::vector<double>{1e-9, 1e-12}) {
+                quadrature_result<double> r;
+                if (single) {
+                    arclength_options<float> o;
+                    o.method = arclength_method::gauss_legendre_bounded;
+                    o.tol = {float(tol), 0.0f};
+                    const auto rf = segment_arclength(cf, o);
+                    r = {double(rf.value), double(rf.error_estimate), rf.evaluations, rf.subdivisions, rf.status};
+                } else {
+                    r = segment_arclength(c, with_tolerance({tol, 0}));
+                }
+                const double err = std::fabs(double(reference_real(r.value) - ref));
+                ++cases;
+                if (r.status != quadrature_status::converged && unconverged++ < 10)
+                    ADD_FAILURE() << (single ? "float" : "double") << " stops " << t1 - t0 << " apart, tol " << tol << ": "
+                                  << to_string(r.status) << ", estimate " << r.error_estimate << " of " << L;
+                if (!(err <= r.error_estimate)) ++below;
+                if (r.status == quadrature_status::converged && !(err <= tol * L)) ++unmet;
+            }
+        }
+    }
+    EXPECT_EQ(cases, 36);
+    EXPECT_EQ(unconverged, 0);
+    EXPECT_EQ(below, 0);
+    EXPECT_EQ(unmet, 0);
+}
+
 // A panel at its floor (what no split reduces, the factorization's residual, is above its share)
 // is still split while its bound is far above that floor.  Lines in space that stop and turn
 // back twice, bent out of every plane by 2e-14 of their size, Q' = v (u - t0)(u - t1) + e (w1 +

@@ -700,33 +700,52 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
     using Z = quartic_zero_type<Real>;
     Z z1[3], z2[3], z3[3];
     for (int i = 0; i < 3; ++i) z1[i] = Z(d1[i]), z2[i] = Z(d2[i]), z3[i] = Z(d3[i]);
-    cplx<Z> z[2] = {{Z(in.re[0]), Z(in.im[0])}, {Z(in.re[1]), Z(in.im[1])}};
-    refine_near_stops<Z, 3>(z1, z2, z3, z, in.count);
-    // The refined zeros, on F's side of the real axis, for its residual.
-    for (int k = 0; k < in.count; ++k) {
-        in.re[k] = Real(z[k].x), in.im[k] = Real(abs(z[k].y));
-        w[k] = {in.re[k], w[k].y < Real(0) ? -in.im[k] : in.im[k]};
-        in.radius[k] = std::numeric_limits<Real>::infinity();
-    }
-    if (d1[0] == Real(0) && d1[1] == Real(0) && d1[2] == Real(0)) {
-        // An exact stop at u = 0 (Q'(u) = u (d2 + d3 u): a Bezier curve whose first two control
-        // points coincide): P = u^2 R with R = |d2 + d3 u|^2, so 0 is an exact double zero of P
-        // (radius 0, where Smith's radius from P, whose approximations of it coincide, is
-        // infinite), and P's other zeros are R's, in the disks Smith's theorem gives from R alone
-        // (component_smith_radius of the linear d2 + d3 u, at the other stored zero).  F's zero
-        // nearest 0 is taken as 0 itself, which F = u (F1 + F2 u) has too.
-        const int k0 = in.count == 2 && modulus(w[1]) < modulus(w[0]) ? 1 : 0;
-        in.re[k0] = Real(0), in.im[k0] = Real(0), w[k0] = {Real(0), Real(0)}, in.radius[k0] = Real(0);
-        if (in.count == 2) {
-            const int j = 1 - k0;
-            const Z none[3] = {Z(0), Z(0), Z(0)};
-            const cplx<Z> zs[2] = {{Z(in.re[j]), Z(in.im[j])}, {Z(in.re[j]), -Z(in.im[j])}};
-            in.radius[j] = radius_in<Real>(component_smith_radius<Z, 3, 2>(z2, z3, none, zs, 0));
+    const cplx<Real> w_of_f[2] = {w[0], w[1]};
+    const cplx<Z> of_f[2] = {{Z(in.re[0]), Z(in.im[0])}, {Z(in.re[1]), Z(in.im[1])}};
+    const auto place = [&](const cplx<Z> (&z)[2]) {
+        // The refined zeros, on F's side of the real axis, for its residual.
+        for (int k = 0; k < in.count; ++k) {
+            in.re[k] = Real(z[k].x), in.im[k] = Real(abs(z[k].y));
+            w[k] = {in.re[k], w_of_f[k].y < Real(0) ? -in.im[k] : in.im[k]};
+            in.radius[k] = std::numeric_limits<Real>::infinity();
         }
-    } else if (in.count == 2) {
-        take_component_radii<Real, Z, 3, 4>(z1, z2, z3, in);
-    } else {
-        take_component_radii<Real, Z, 3, 2>(z1, z2, z3, in);
+        if (d1[0] == Real(0) && d1[1] == Real(0) && d1[2] == Real(0)) {
+            // An exact stop at u = 0 (Q'(u) = u (d2 + d3 u): a Bezier curve whose first two control
+            // points coincide): P = u^2 R with R = |d2 + d3 u|^2, so 0 is an exact double zero of P
+            // (radius 0, where Smith's radius from P, whose approximations of it coincide, is
+            // infinite), and P's other zeros are R's, in the disks Smith's theorem gives from R alone
+            // (component_smith_radius of the linear d2 + d3 u, at the other stored zero).  F's zero
+            // nearest 0 is taken as 0 itself, which F = u (F1 + F2 u) has too.
+            const int k0 = in.count == 2 && modulus(w[1]) < modulus(w[0]) ? 1 : 0;
+            in.re[k0] = Real(0), in.im[k0] = Real(0), w[k0] = {Real(0), Real(0)}, in.radius[k0] = Real(0);
+            if (in.count == 2) {
+                const int j = 1 - k0;
+                const Z none[3] = {Z(0), Z(0), Z(0)};
+                const cplx<Z> zs[2] = {{Z(in.re[j]), Z(in.im[j])}, {Z(in.re[j]), -Z(in.im[j])}};
+                in.radius[j] = radius_in<Real>(component_smith_radius<Z, 3, 2>(z2, z3, none, zs, 0));
+            }
+        } else if (in.count == 2) {
+            take_component_radii<Real, Z, 3, 4>(z1, z2, z3, in);
+        } else {
+            take_component_radii<Real, Z, 3, 2>(z1, z2, z3, in);
+        }
+    };
+    cplx<Z> z[2] = {of_f[0], of_f[1]};
+    refine_near_stops<Z, 3>(z1, z2, z3, z, in.count);
+    place(z);
+    // A refined zero whose disk still reaches past an eighth of its height certifies nothing the
+    // variation bound can use near it; where the refined zeros also widen F's residual past 64
+    // times what it is at F's own zeros with the parts out of the plane (by |F2| times their
+    // distance from F's zeros: a line in space that stops twice close together, 1e-11 to 1e-9 of
+    // the speed for stops 1e-7 to 1e-5 apart, and 1e-4 in float), F's zeros are kept for those
+    // pairs.  (At a cusp in a tilted plane the refined zero moves by about an ulp and keeps a
+    // smaller disk than F's, which the panels beside it use.)
+    const std::array<W, 2> refined_residual = planar_residual<Real, W>(f, w, in.count), own_residual = planar_residual<Real, W>(f, w_of_f, in.count);
+    if (!(refined_residual[0] + refined_residual[1] <= W(64) * (own_residual[0] + own_residual[1] + extra[0] + extra[1] + extra[2]))) {
+        bool revert = false;
+        for (int k = 0; k < in.count; ++k)
+            if ((z[k].x != of_f[k].x || z[k].y != of_f[k].y) && !(Real(8) * in.radius[k] <= in.im[k])) z[k] = of_f[k], revert = true;
+        if (revert) place(z);
     }
     const std::array<W, 2> e = planar_residual<Real, W>(f, w, in.count);
     const W lead = in.count == 2 ? dot(v[2], v[2]) : dot(v[1], v[1]);
