@@ -703,7 +703,7 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
     const cplx<Real> w_of_f[2] = {w[0], w[1]};
     const cplx<Z> of_f[2] = {{Z(in.re[0]), Z(in.im[0])}, {Z(in.re[1]), Z(in.im[1])}};
     const auto place = [&](const cplx<Z> (&z)[2]) {
-        // The refined zeros, on F's side of the real axis, for its residual.
+        // The zeros z (refined, or F's), on F's side of the real axis, for its residual.
         for (int k = 0; k < in.count; ++k) {
             in.re[k] = Real(z[k].x), in.im[k] = Real(abs(z[k].y));
             w[k] = {in.re[k], w_of_f[k].y < Real(0) ? -in.im[k] : in.im[k]};
