@@ -39,6 +39,16 @@ arclength_options<double> with_tolerance(const tolerance<double>& t) {
     return o;
 }
 
+// Bounded Gauss-Legendre on the float curve cf over [a, b] at relative tolerance tol, its result
+// widened to double.
+quadrature_result<double> bounded_in_float(const cubic<float, 3>& cf, float a, float b, double tol) {
+    arclength_options<float> o;
+    o.method = arclength_method::gauss_legendre_bounded;
+    o.tol = {float(tol), 0.0f};
+    const auto rf = segment_arclength(cf, a, b, o);
+    return {double(rf.value), double(rf.error_estimate), rf.evaluations, rf.subdivisions, rf.status};
+}
+
 // The curves and panels of the variation bound's tests: the adversarial curves and 12 random
 // cubics each in 2D and 3D; the segment, and panels beside and across each zero's real part, of
 // widths 0.3 to 1e-4.
@@ -399,11 +409,7 @@ TEST(gauss_legendre_test, estimate_bounds_the_error_on_drawn_families) {
                 if (single && tol < 1e-3) continue;
                 quadrature_result<double> r;
                 if (single) {
-                    arclength_options<float> o;
-                    o.method = arclength_method::gauss_legendre_bounded;
-                    o.tol = {float(tol), 0.0f};
-                    const auto rf = segment_arclength(cf, float(a), float(b), o);
-                    r = {double(rf.value), double(rf.error_estimate), rf.evaluations, rf.subdivisions, rf.status};
+                    r = bounded_in_float(cf, float(a), float(b), tol);
                 } else if (d.planar) {
                     cubic<double, 2> c2;
                     for (int k = 0; k < 4; ++k) c2.p[k] = {c.p[k][0], c.p[k][1]};
@@ -455,16 +461,7 @@ TEST(gauss_legendre_test, lines_that_stop_twice_close_together_converge) {
             const reference_real ref = checked_reference_arclength(single ? cf.cast<double>() : c);
             const double L = double(ref);
             for (double tol : single ? std::vector<double>{1e-3} : std::vector<double>{1e-9, 1e-12}) {
-                quadrature_result<double> r;
-                if (single) {
-                    arclength_options<float> o;
-                    o.method = arclength_method::gauss_legendre_bounded;
-                    o.tol = {float(tol), 0.0f};
-                    const auto rf = segment_arclength(cf, o);
-                    r = {double(rf.value), double(rf.error_estimate), rf.evaluations, rf.subdivisions, rf.status};
-                } else {
-                    r = segment_arclength(c, with_tolerance({tol, 0}));
-                }
+                const quadrature_result<double> r = single ? bounded_in_float(cf, 0.0f, 1.0f, tol) : segment_arclength(c, with_tolerance({tol, 0}));
                 const double err = std::fabs(double(reference_real(r.value) - ref));
                 ++cases;
                 if (r.status != quadrature_status::converged && unconverged++ < 10)

@@ -588,6 +588,13 @@ void factor_complex_quadratic(const cplx<Real> (&f)[3], speed_zeros<Real>& out, 
     out.residual[1] = round_up<Real>(e[1]);
 }
 
+// A pair's disk within an eighth of its height, so that the variation bound's ellipses pass
+// between the disk and the real axis (the lanes' test, speed_factorization.hpp).
+template <class Real>
+bool pair_certified(const Real& radius, const Real& im) {
+    return Real(8) * radius <= im;
+}
+
 // The planar form for a curve in space whose derivative lies in a plane to within a few units of
 // rounding of its coefficients.  An exact cusp or stop makes it one (Q'(t0) = 0 gives Q'(u) =
 // (u - t0)(w + d3 (u - t0)), in the plane of w and d3; a line is in every plane through it), and
@@ -736,18 +743,23 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
     // A refined zero whose disk still reaches past an eighth of its height certifies nothing the
     // variation bound can use near it; where the refined zeros also widen F's residual past 64
     // times what it is at F's own zeros with the parts out of the plane (by |F2| times their
-    // distance from F's zeros: a line in space that stops twice close together, 1e-11 to 1e-9 of
-    // the speed for stops 1e-7 to 1e-5 apart, and 1e-4 in float), F's zeros are kept for those
-    // pairs.  (At a cusp in a tilted plane the refined zero moves by about an ulp and keeps a
-    // smaller disk than F's, which the panels beside it use.)
-    const std::array<W, 2> refined_residual = planar_residual<Real, W>(f, w, in.count), own_residual = planar_residual<Real, W>(f, w_of_f, in.count);
-    if (!(refined_residual[0] + refined_residual[1] <= W(64) * (own_residual[0] + own_residual[1] + extra[0] + extra[1] + extra[2]))) {
-        bool revert = false;
-        for (int k = 0; k < in.count; ++k)
-            if ((z[k].x != of_f[k].x || z[k].y != of_f[k].y) && !(Real(8) * in.radius[k] <= in.im[k])) z[k] = of_f[k], revert = true;
-        if (revert) place(z);
+    // distance from F's zeros: on the lines of
+    // gauss_legendre_test.lines_that_stop_twice_close_together_converge, 2e-13 to 3e-10 of the
+    // scale, float 2e-4 to 4e-4, against 1e-16 to 7e-16 at F's zeros, printed from a copy of this
+    // function), F's zeros are kept for those pairs.  (At the cusps in tilted planes of a
+    // throwaway draw the refined zero moved by 1e-16 to 3e-16 and its disk was 0.4 to 0.7 times
+    // F's: they keep it.)
+    const auto moved = [&](int k) { return z[k].x != of_f[k].x || z[k].y != of_f[k].y; };
+    std::array<W, 2> e = planar_residual<Real, W>(f, w, in.count);
+    if (moved(0) || moved(1)) {
+        const std::array<W, 2> own = planar_residual<Real, W>(f, w_of_f, in.count);
+        if (!(e[0] + e[1] <= W(64) * (own[0] + own[1] + extra[0] + extra[1] + extra[2]))) {
+            bool revert = false;
+            for (int k = 0; k < in.count; ++k)
+                if (moved(k) && !pair_certified(in.radius[k], in.im[k])) z[k] = of_f[k], revert = true;
+            if (revert) place(z), e = planar_residual<Real, W>(f, w, in.count);
+        }
     }
-    const std::array<W, 2> e = planar_residual<Real, W>(f, w, in.count);
     const W lead = in.count == 2 ? dot(v[2], v[2]) : dot(v[1], v[1]);
     in.scale = Real(sqrt(lead));
     const cplx<Real>& top = f[in.count];
@@ -775,23 +787,24 @@ bool factor_in_plane(const Real (&d1)[3], const Real (&d2)[3], const Real (&d3)[
     return true;
 }
 
-// Both stored pairs' disks within an eighth of their height (the lanes' test, speed_factorization.hpp).
+// Both stored pairs' disks within an eighth of their height.
 template <class Real>
 bool pairs_certified(const speed_zeros<Real>& o) {
-    return Real(8) * o.radius[0] <= o.im[0] && Real(8) * o.radius[1] <= o.im[1];
+    return pair_certified(o.radius[0], o.im[0]) && pair_certified(o.radius[1], o.im[1]);
 }
 
 // The larger of the two pairs' radius over height (0 for a radius of 0, infinite for a real
-// zero with a positive radius): the smaller, the nearer the certified ellipses come to the zeros.
+// zero with a positive radius or a NaN): the smaller, the nearer the certified ellipses come to
+// the zeros.
 template <class Real>
 Real uncertified_share(const speed_zeros<Real>& o) {
     Real worst(0);
-    for (int k = 0; k < 2; ++k)
-        if (o.radius[std::size_t(k)] > Real(0)) {
-            const Real share = o.im[std::size_t(k)] > Real(0) ? o.radius[std::size_t(k)] / o.im[std::size_t(k)] : std::numeric_limits<Real>::infinity();
-            worst = share > worst || share != share ? share : worst;
-        }
-    return worst == worst ? worst : std::numeric_limits<Real>::infinity();
+    for (int k = 0; k < 2; ++k) {
+        const Real r = o.radius[std::size_t(k)], h = o.im[std::size_t(k)];
+        const Real share = r == Real(0) ? Real(0) : h > Real(0) ? r / h : std::numeric_limits<Real>::infinity();
+        if (!(share <= worst)) worst = share == share ? share : std::numeric_limits<Real>::infinity();
+    }
+    return worst;
 }
 
 // P's pairs from the quartic of Q' expanded about t0: Q'(t0 + s) = v + w s + d3 s^2 with v =
